@@ -1,0 +1,5 @@
+file(GLOB SRMESH_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cxx")
+add_executable(srmesh ${SRMESH_APP_SOURCES})
+target_link_libraries(srmesh PRIVATE srmesh_core SRMesh::Filters ${VTK_LIBRARIES})
+target_include_directories(srmesh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+vtk_module_autoinit(TARGETS srmesh MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,105 @@
+// Shared pieces of the srmesh command-line program: argument parsing, exit codes, mesh I/O,
+// running a VTK filter with its error turned into an exception.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkPolyData;
+
+namespace srmesh
+{
+namespace cli
+{
+
+enum ExitCode
+{
+  kOk = 0,
+  kUsage = 2,      ///< bad command line
+  kInput = 3,      ///< unreadable or invalid input
+  kProcessing = 4, ///< processing failed (also: output could not be written)
+};
+
+/// Failures carry their exit code; main prints "srmesh: error: <what>" and returns the code.
+class Failure : public std::runtime_error
+{
+public:
+  Failure(ExitCode code, const std::string& what)
+    : std::runtime_error(what)
+    , code(code)
+  {
+  }
+  ExitCode code;
+};
+inline Failure usage_error(const std::string& w) { return Failure(kUsage, w); }
+inline Failure input_error(const std::string& w) { return Failure(kInput, w); }
+inline Failure processing_error(const std::string& w) { return Failure(kProcessing, w); }
+
+/// Command line of one subcommand: positionals and --options (values follow the option as the
+/// next word or after '='). Every option a command reads must be declared through the getters;
+/// finish() rejects anything left over.
+class Args
+{
+public:
+  Args(const std::string& command, int argc, char** argv, const std::vector<std::string>& flags);
+
+  const std::string& command() const { return command_; }
+  bool help() const { return help_; }
+  const std::vector<std::string>& positionals() const { return positionals_; }
+  /// Exactly `n` positionals, else a usage error naming `what`.
+  void expect_positionals(std::size_t n, const std::string& what) const;
+
+  bool has(const std::string& name) const;
+  std::string get(const std::string& name, const std::string& fallback);
+  /// Required string option.
+  std::string require(const std::string& name);
+  long get_int(const std::string& name, long fallback, long min, long max);
+  double get_double(const std::string& name, double fallback, double min, double max);
+  bool flag(const std::string& name);
+  /// Throws a usage error for options no getter asked for.
+  void finish() const;
+
+private:
+  std::string command_;
+  bool help_ = false;
+  std::vector<std::string> positionals_;
+  std::map<std::string, std::string> options_;
+  std::map<std::string, bool> flags_;
+  mutable std::map<std::string, bool> read_;
+};
+
+/// Reads PLY, OBJ, STL, VTP, legacy VTK and OFF by extension; polygons are triangulated.
+/// Throws input errors for missing, unreadable, empty or non-finite meshes.
+vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path);
+/// Writes by extension (.vtp, .ply, .obj, .stl, .vtk), atomically (temporary file + rename).
+void write_mesh(vtkPolyData* mesh, const std::string& path);
+
+/// Updates `algorithm`; if it reports an error (or the output is empty), throws a processing
+/// error with the filter's own message.
+void run(vtkAlgorithm* algorithm, ExitCode code = kProcessing);
+
+/// A subcommand: its name, one-line summary and entry point.
+struct Command
+{
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv);
+  int order; ///< position in `srmesh --help`
+};
+/// Registers a command (used through SRMESH_COMMAND in each cmd_*.cxx).
+struct Registrar
+{
+  explicit Registrar(const Command& c);
+};
+const std::vector<Command>& commands();
+
+} // namespace cli
+} // namespace srmesh
+
+#define SRMESH_COMMAND(order, name, summary, fn)                                                  \
+  static const srmesh::cli::Registrar srmesh_registrar_##fn({ name, summary, fn, order })

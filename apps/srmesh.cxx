@@ -1,0 +1,68 @@
+// srmesh: curvature-adapted semi-regular remeshing from the command line.
+#include "cli.h"
+
+#include <vtkObject.h>
+
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+void print_help()
+{
+  std::cout << "usage: srmesh <command> [arguments]   (srmesh <command> --help for details)\n\n"
+               "commands:\n";
+  for (const auto& c : srmesh::cli::commands())
+  {
+    std::cout << "  " << c.name << std::string(12 - std::min<size_t>(11, std::strlen(c.name)), ' ')
+              << c.summary << "\n";
+  }
+  std::cout << "\nexit codes: 0 success, 2 usage error, 3 unreadable or invalid input, "
+               "4 processing failure\n";
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  // Filters report errors through events the commands turn into one line of their own.
+  vtkObject::GlobalWarningDisplayOff();
+  if (argc < 2)
+  {
+    print_help();
+    std::cerr << "srmesh: error: no command given\n";
+    return srmesh::cli::kUsage;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help")
+  {
+    print_help();
+    return 0;
+  }
+  for (const auto& c : srmesh::cli::commands())
+  {
+    if (name == c.name)
+    {
+      try
+      {
+        return c.run(argc - 1, argv + 1);
+      }
+      catch (const srmesh::cli::Failure& f)
+      {
+        std::cerr << "srmesh: error: " << f.what() << "\n";
+        return f.code;
+      }
+      catch (const std::bad_alloc&)
+      {
+        std::cerr << "srmesh: error: out of memory\n";
+        return srmesh::cli::kProcessing;
+      }
+      catch (const std::exception& e)
+      {
+        std::cerr << "srmesh: error: " << e.what() << "\n";
+        return srmesh::cli::kProcessing;
+      }
+    }
+  }
+  std::cerr << "srmesh: error: unknown command '" << name << "' (see srmesh --help)\n";
+  return srmesh::cli::kUsage;
+}

@@ -1,0 +1,46 @@
+#include "vtkSRCurvature.h"
+
+#include "vtkSRMeshConvertInternal.h"
+
+#include "curvature/curvature.h"
+
+#include <vtkDataArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkSRCurvature);
+
+void vtkSRCurvature::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
+
+int vtkSRCurvature::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  try
+  {
+    const srmesh::TriMesh mesh = srmesh::bridge::to_trimesh(input);
+    srmesh::CurvatureOptions options;
+    options.progress = srmesh::bridge::progress_for(this);
+    const srmesh::CurvatureResult r = srmesh::compute_curvature(mesh, options);
+    output->ShallowCopy(input);
+    vtkPointData* pd = output->GetPointData();
+    pd->AddArray(srmesh::bridge::make_array("Gauss_Curvature", r.gauss));
+    pd->AddArray(srmesh::bridge::make_array("Mean_Curvature", r.mean));
+    pd->AddArray(srmesh::bridge::make_array("Vertex_Area", r.area));
+    pd->AddArray(srmesh::bridge::make_array("Curvature_Density", r.density));
+    pd->SetActiveScalars("Curvature_Density");
+  }
+  catch (const srmesh::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}

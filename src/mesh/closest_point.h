@@ -1,0 +1,56 @@
+// Closest point on a triangle mesh: an axis-aligned bounding-box tree over the triangles.
+#pragma once
+
+#include "mesh/tri_mesh.h"
+
+#include <vector>
+
+namespace srmesh
+{
+
+/// Closest point on triangle (a, b, c) to p; `bary` receives its barycentric coordinates.
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+  Vec3* bary = nullptr);
+
+/// Answers closest-point queries against a fixed set of triangles (a subset of a mesh's
+/// faces, or all of them). The mesh must outlive the query object. Thread-safe for queries.
+class ClosestPointQuery
+{
+public:
+  struct Hit
+  {
+    Vec3 point = Vec3::Zero();
+    Vec3 bary = Vec3::Zero(); ///< barycentric coordinates in the hit face
+    int face = -1;            ///< index into the mesh's faces
+    double distance2 = 0.0;
+  };
+
+  /// All faces of `mesh`.
+  explicit ClosestPointQuery(const TriMesh& mesh);
+  /// Only the listed faces of `mesh`.
+  ClosestPointQuery(const TriMesh& mesh, std::vector<int> faces);
+
+  /// Closest point on the surface. Throws ProcessingError when there are no triangles.
+  Hit closest(const Vec3& p) const;
+  /// Closest point searched no farther than sqrt(max_distance2); face = -1 when none.
+  Hit closest_within(const Vec3& p, double max_distance2) const;
+
+  bool empty() const { return faces_.empty(); }
+
+private:
+  struct Node
+  {
+    Eigen::Vector3d lo, hi;
+    int left = -1, right = -1; // children, or -1 for a leaf
+    int begin = 0, end = 0;    // range in faces_ for a leaf
+  };
+  void build();
+  int build_node(int begin, int end, std::vector<Vec3>& centroids);
+  void search(int node, const Vec3& p, Hit& best) const;
+
+  const TriMesh* mesh_;
+  std::vector<int> faces_;
+  std::vector<Node> nodes_;
+};
+
+} // namespace srmesh
