@@ -1,0 +1,66 @@
+// Tangential relaxation that keeps the connectivity: every vertex moves towards the centroid of
+// its neighbours within the tangent plane of the input surface, then back onto the input
+// surface (interior vertices) or the input's boundary curves (boundary vertices). This is the
+// final step of stitching (see README, "Stitching"): it improves triangle shapes without
+// changing valences, so the semi-regular structure is kept.
+#pragma once
+
+#include "mesh/closest_point.h"
+#include "mesh/tri_mesh.h"
+
+#include <memory>
+#include <vector>
+
+namespace srmesh
+{
+
+/// The input surface, prepared once for projections: closest point on its triangles and on
+/// its boundary edges, and its face normals.
+class SurfaceProjector
+{
+public:
+  explicit SurfaceProjector(const TriMesh& surface);
+  ~SurfaceProjector();
+
+  struct Projection
+  {
+    Vec3 point = Vec3::Zero();
+    Vec3 normal = Vec3::UnitZ(); ///< unit normal of the face hit (input orientation)
+    int face = -1;
+  };
+  Projection onto_surface(const Vec3& p) const;
+  /// Closest point on the input's boundary edges; `ok` false when the input is closed.
+  Vec3 onto_boundary(const Vec3& p, bool* ok = nullptr) const;
+  bool has_boundary() const { return boundary_query_ != nullptr; }
+  const TriMesh& surface() const { return *surface_; }
+
+private:
+  const TriMesh* surface_;
+  std::vector<Vec3> face_normals_;
+  ClosestPointQuery surface_query_;
+  TriMesh boundary_edges_; ///< each boundary edge (a, b) stored as a degenerate triangle (a, b, b)
+  std::unique_ptr<ClosestPointQuery> boundary_query_;
+};
+
+struct RelaxOptions
+{
+  /// Number of relaxation sweeps (0 disables; default 10).
+  int iterations = 10;
+  /// Fraction of the way to the tangential target moved per sweep (0, 1]; default 0.5.
+  double step = 0.5;
+  /// Vertices that must not move (e.g. none by default); size 0 or mesh size.
+  std::vector<char> fixed;
+  ProgressCallback progress;
+};
+
+struct RelaxResult
+{
+  int moves_rejected = 0; ///< moves undone because they would have flipped a triangle
+};
+
+/// Relaxes `mesh` in place against `surface`. Boundary vertices of `mesh` slide along the
+/// input's boundary. Deterministic (Gauss-Seidel order = vertex order).
+RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
+  const RelaxOptions& options = {});
+
+} // namespace srmesh

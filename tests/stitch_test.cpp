@@ -1,0 +1,171 @@
+#include "mesh/topology.h"
+#include "stitch/relax.h"
+#include "stitch/stitch.h"
+#include "test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+using namespace srmesh;
+
+namespace
+{
+// Every directed edge of the strip; each side edge must appear exactly once, reversed for a.
+void check_strip(const std::vector<int>& a, const std::vector<int>& b)
+{
+  const std::vector<Face> faces = qr_strip(a, b);
+  ASSERT_EQ(faces.size(), a.size() - 1 + b.size() - 1);
+  std::map<std::pair<int, int>, int> directed;
+  for (const Face& f : faces)
+  {
+    EXPECT_TRUE(f[0] != f[1] && f[1] != f[2] && f[0] != f[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      ++directed[{ f[k], f[(k + 1) % 3] }];
+    }
+  }
+  for (std::size_t i = 0; i + 1 < a.size(); ++i)
+  {
+    EXPECT_EQ(directed[std::make_pair(a[i + 1], a[i])], 1) << "a edge " << i << " used backwards once";
+    EXPECT_EQ(directed[std::make_pair(a[i], a[i + 1])], 0);
+  }
+  for (std::size_t j = 0; j + 1 < b.size(); ++j)
+  {
+    EXPECT_EQ(directed[std::make_pair(b[j], b[j + 1])], 1) << "b edge " << j << " used forwards once";
+  }
+  // Interior edges are used once in each direction (a consistently oriented disk).
+  for (const auto& kv : directed)
+  {
+    EXPECT_LE(kv.second, 1);
+  }
+}
+
+std::vector<int> range(int begin, int n)
+{
+  std::vector<int> v(n);
+  for (int i = 0; i < n; ++i)
+  {
+    v[i] = begin + i;
+  }
+  return v;
+}
+
+double mean_quality(const TriMesh& m)
+{
+  double sum = 0;
+  for (const Face& f : m.faces)
+  {
+    const Vec3 &a = m.points[f[0]], &b = m.points[f[1]], &c = m.points[f[2]];
+    const double la = (b - c).norm(), lb = (a - c).norm(), lc = (a - b).norm();
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    const double inradius = 2 * area / (la + lb + lc);
+    sum += 6.0 / std::sqrt(3.0) * inradius / std::max({ la, lb, lc });
+  }
+  return sum / m.faces.size();
+}
+} // namespace
+
+TEST(QRStrip, PaperExampleSixAndFive)
+{
+  // Figure 8-c: L1 = 6 vertices, L2 = 5 vertices -> Q = 1, R = 1.
+  check_strip(range(0, 6), range(10, 5));
+}
+
+TEST(QRStrip, EqualLengthsMakeALadder)
+{
+  const std::vector<Face> faces = qr_strip(range(0, 4), range(10, 4));
+  EXPECT_EQ(faces.size(), 6u);
+  check_strip(range(0, 4), range(10, 4));
+}
+
+TEST(QRStrip, AllLengthCombinations)
+{
+  for (int l1 = 1; l1 <= 9; ++l1)
+  {
+    for (int l2 = 1; l2 <= 9; ++l2)
+    {
+      if (l1 == 1 && l2 == 1)
+      {
+        continue;
+      }
+      SCOPED_TRACE(std::to_string(l1) + " x " + std::to_string(l2));
+      check_strip(range(0, l1), range(100, l2));
+    }
+  }
+}
+
+TEST(QRStrip, DirectFacesShareTheirHead)
+{
+  // L1 = 7, L2 = 3: Q = 2, R = 1; the first short vertex heads Q = 2 direct faces.
+  const std::vector<Face> faces = qr_strip(range(0, 7), range(10, 3));
+  EXPECT_EQ(faces[0][2], 10);
+  EXPECT_EQ(faces[1][2], 10);
+}
+
+TEST(Relax, ImprovesJitteredSphereAndStaysOnIt)
+{
+  const TriMesh sphere = test::icosphere(5, 1.0); // the surface
+  TriMesh m = test::icosphere(3, 1.0);            // the mesh to relax, jittered
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  for (Vec3& p : m.points)
+  {
+    p = (p + Vec3(noise(rng), noise(rng), noise(rng))).normalized();
+  }
+  const double before = mean_quality(m);
+  const SurfaceProjector projector(sphere);
+  RelaxOptions options;
+  options.iterations = 10;
+  relax_on_surface(m, projector, options);
+  const double after = mean_quality(m);
+  EXPECT_GT(after, before + 0.02);
+  EXPECT_GT(after, 0.9);
+  for (const Vec3& p : m.points)
+  {
+    EXPECT_NEAR(p.norm(), 1.0, 2e-3) << "vertices stay on the (polyhedral) sphere";
+  }
+}
+
+TEST(Relax, BoundaryVerticesSlideAlongTheBoundary)
+{
+  const TriMesh plane = test::grid(20, 20);
+  TriMesh m = test::grid(5, 5);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  const Topology topo(m);
+  for (int v = 0; v < m.num_vertices(); ++v)
+  {
+    if (!topo.is_boundary_vertex(v))
+    {
+      m.points[v] += Vec3(u(rng), u(rng), 0);
+    }
+  }
+  const SurfaceProjector projector(plane);
+  relax_on_surface(m, projector);
+  for (int v = 0; v < m.num_vertices(); ++v)
+  {
+    const Vec3& p = m.points[v];
+    EXPECT_NEAR(p.z(), 0.0, 1e-12);
+    if (topo.is_boundary_vertex(v))
+    {
+      const double d = std::min({ p.x(), p.y(), 1 - p.x(), 1 - p.y() });
+      EXPECT_NEAR(d, 0.0, 1e-12) << "boundary vertex " << v << " left the boundary";
+    }
+  }
+}
+
+TEST(Relax, RejectsBadParameters)
+{
+  TriMesh m = test::grid(2, 2);
+  const SurfaceProjector projector(m);
+  RelaxOptions o;
+  o.step = 0;
+  EXPECT_THROW(relax_on_surface(m, projector, o), InvalidParameter);
+  o.step = 0.5;
+  o.iterations = -1;
+  EXPECT_THROW(relax_on_surface(m, projector, o), InvalidParameter);
+}
