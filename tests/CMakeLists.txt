@@ -18,7 +18,7 @@ file(GLOB SRMESH_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_t
 foreach(src IN LISTS SRMESH_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
-  target_link_libraries(${name} PRIVATE srmesh_testlib srmesh_core SRMesh::Filters
+  target_link_libraries(${name} PRIVATE srmesh_testlib srmesh_cli srmesh_core SRMesh::Filters
     GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60

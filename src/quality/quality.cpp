@@ -1,0 +1,278 @@
+#include "quality/quality.h"
+
+#include "mesh/closest_point.h"
+#include "mesh/topology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace srmesh
+{
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+// Angle at corner p between the sides towards q and r, radians; 0 when a side has zero length.
+double corner_angle(const Vec3& p, const Vec3& q, const Vec3& r)
+{
+  const Vec3 u = q - p, v = r - p;
+  if (u.squaredNorm() == 0.0 || v.squaredNorm() == 0.0)
+  {
+    return 0.0;
+  }
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+struct OneSided
+{
+  double max = 0.0;
+  double rms = 0.0;
+};
+
+// Distances from `points` to the surface `query` answers for.
+OneSided measure(const std::vector<Vec3>& points, const ClosestPointQuery& query, int threads,
+  const ProgressCallback& progress, double begin, double end)
+{
+  OneSided out;
+  double sum2 = 0.0;
+  const int n = static_cast<int>(points.size());
+  const int block = 32768;
+  for (int b0 = 0; b0 < n; b0 += block)
+  {
+    const int b1 = std::min(n, b0 + block);
+    std::vector<double> part_max(std::max(1, threads), 0.0), part_sum(std::max(1, threads), 0.0);
+    const int nt = std::max(1, threads);
+    const int chunk = (b1 - b0 + nt - 1) / nt;
+    auto work = [&](int t) {
+      const int s = b0 + t * chunk, e = std::min(b1, s + chunk);
+      double m = 0.0, acc = 0.0;
+      for (int i = s; i < e; ++i)
+      {
+        const double d2 = query.closest(points[i]).distance2;
+        m = std::max(m, d2);
+        acc += d2;
+      }
+      part_max[t] = m;
+      part_sum[t] = acc;
+    };
+    std::vector<std::thread> workers;
+    for (int t = 1; t < nt && b0 + t * chunk < b1; ++t)
+    {
+      workers.emplace_back(work, t);
+    }
+    work(0);
+    for (auto& w : workers)
+    {
+      w.join();
+    }
+    for (int t = 0; t < nt; ++t)
+    {
+      out.max = std::max(out.max, part_max[t]);
+      sum2 += part_sum[t];
+    }
+    report_progress(progress, begin + (end - begin) * b1 / std::max(1, n));
+  }
+  out.max = std::sqrt(out.max);
+  out.rms = n > 0 ? std::sqrt(sum2 / n) : 0.0;
+  return out;
+}
+} // namespace
+
+double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
+  const double perimeter = la + lb + lc;
+  const double longest = std::max({ la, lb, lc });
+  if (perimeter == 0.0 || longest == 0.0)
+  {
+    return 0.0;
+  }
+  const double area = 0.5 * (b - a).cross(c - a).norm();
+  const double inradius = 2.0 * area / perimeter;
+  return (6.0 / std::sqrt(3.0)) * inradius / longest;
+}
+
+double triangle_min_angle(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const double m =
+    std::min({ corner_angle(a, b, c), corner_angle(b, c, a), corner_angle(c, a, b) });
+  return m * 180.0 / kPi;
+}
+
+QualityResult compute_quality(const TriMesh& mesh, const QualityOptions& options)
+{
+  validate_mesh(mesh);
+  if (!(options.degenerate_tolerance >= 0.0))
+  {
+    throw InvalidParameter("degenerate_tolerance must be >= 0");
+  }
+  QualityResult r;
+  const int nf = mesh.num_faces();
+  r.triangles = nf;
+  r.quality.resize(nf);
+  r.min_angle.resize(nf);
+  const double diag = bounding_box_diagonal(mesh.points);
+  const double degenerate_limit = options.degenerate_tolerance * diag * diag;
+  r.q_min = std::numeric_limits<double>::infinity();
+  r.theta_min = std::numeric_limits<double>::infinity();
+  double q_sum = 0.0, theta_sum = 0.0;
+  int below_30 = 0;
+  for (int f = 0; f < nf; ++f)
+  {
+    const Vec3& a = mesh.points[mesh.faces[f][0]];
+    const Vec3& b = mesh.points[mesh.faces[f][1]];
+    const Vec3& c = mesh.points[mesh.faces[f][2]];
+    const double q = triangle_quality(a, b, c);
+    const double t = triangle_min_angle(a, b, c);
+    r.quality[f] = q;
+    r.min_angle[f] = t;
+    r.q_min = std::min(r.q_min, q);
+    r.theta_min = std::min(r.theta_min, t);
+    q_sum += q;
+    theta_sum += t;
+    below_30 += t < 30.0;
+    r.degenerate_triangles += (b - a).cross(c - a).norm() <= degenerate_limit;
+  }
+  r.q_avg = q_sum / nf;
+  r.theta_min_avg = theta_sum / nf;
+  r.pct_theta_lt_30 = 100.0 * below_30 / nf;
+  report_progress(options.progress, 0.5);
+
+  const Topology topo(mesh);
+  int regular = 0;
+  for (int v = 0; v < topo.num_vertices(); ++v)
+  {
+    if (!topo.is_used(v))
+    {
+      continue;
+    }
+    ++r.vertices;
+    const int want = topo.is_boundary_vertex(v) ? 4 : 6;
+    regular += topo.valence(v) == want;
+  }
+  r.irregular_vertices = r.vertices - regular;
+  r.regular_vertex_pct = r.vertices > 0 ? 100.0 * regular / r.vertices : 0.0;
+  r.boundary_loops = static_cast<int>(topo.boundary_loops().size());
+  r.nonmanifold_edges = topo.num_nonmanifold_edges();
+  r.euler = topo.euler_characteristic();
+  report_progress(options.progress, 1.0);
+  return r;
+}
+
+std::vector<Vec3> sample_surface(const TriMesh& mesh, int count)
+{
+  std::vector<Vec3> out;
+  std::vector<char> used(mesh.points.size(), 0);
+  for (const Face& f : mesh.faces)
+  {
+    for (int v : f)
+    {
+      used[v] = 1;
+    }
+  }
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+  {
+    if (used[v])
+    {
+      out.push_back(mesh.points[v]);
+    }
+  }
+  if (count <= 0)
+  {
+    return out;
+  }
+  std::vector<double> area(mesh.faces.size());
+  double total = 0.0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    const Face& t = mesh.faces[f];
+    area[f] = 0.5 * (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]).norm();
+    total += area[f];
+  }
+  if (!(total > 0.0))
+  {
+    return out;
+  }
+  out.reserve(out.size() + count);
+  // Error diffusion keeps the running number of samples at round(cumulative expected count),
+  // so the counts add up to `count` exactly and small faces still get their share on average.
+  // Positions inside a face follow the R2 low-discrepancy sequence (Roberts 2018), folded
+  // into the triangle, with one global index so that neighbouring faces do not repeat.
+  const double g = 1.32471795724474602596; // plastic number
+  const double a1 = 1.0 / g, a2 = 1.0 / (g * g);
+  double cumulative = 0.0;
+  long emitted = 0, index = 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    cumulative += area[f] / total * count;
+    const long target = std::min<long>(count, std::lround(cumulative));
+    const Vec3& a = mesh.points[mesh.faces[f][0]];
+    const Vec3 e1 = mesh.points[mesh.faces[f][1]] - a, e2 = mesh.points[mesh.faces[f][2]] - a;
+    for (; emitted < target; ++emitted, ++index)
+    {
+      double u = std::fmod(0.5 + a1 * (index + 1), 1.0);
+      double v = std::fmod(0.5 + a2 * (index + 1), 1.0);
+      if (u + v > 1.0)
+      {
+        u = 1.0 - u;
+        v = 1.0 - v;
+      }
+      out.push_back(a + u * e1 + v * e2);
+    }
+  }
+  return out;
+}
+
+DistanceResult compute_distance(const TriMesh& mesh, const TriMesh& reference,
+  const DistanceOptions& options)
+{
+  validate_mesh(mesh);
+  validate_mesh(reference);
+  if (options.samples < 0)
+  {
+    throw InvalidParameter("the number of distance samples must be >= 0, got " +
+      std::to_string(options.samples));
+  }
+  if (options.threads < 0)
+  {
+    throw InvalidParameter("the number of threads must be >= 0, got " +
+      std::to_string(options.threads));
+  }
+  int threads = options.threads;
+  if (threads == 0)
+  {
+    threads = std::max(1u, std::thread::hardware_concurrency());
+  }
+  int samples = options.samples;
+  if (samples == 0)
+  {
+    samples = std::clamp(2 * std::max(mesh.num_faces(), reference.num_faces()), 20000, 300000);
+  }
+  DistanceResult r;
+  r.reference_diagonal = bounding_box_diagonal(reference.points);
+  const ClosestPointQuery to_ref(reference), to_mesh(mesh);
+  report_progress(options.progress, 0.05);
+  const std::vector<Vec3> from_mesh = sample_surface(mesh, samples);
+  const std::vector<Vec3> from_ref = sample_surface(reference, samples);
+  r.samples_mesh = static_cast<int>(from_mesh.size());
+  r.samples_ref = static_cast<int>(from_ref.size());
+  const OneSided a = measure(from_mesh, to_ref, threads, options.progress, 0.05, 0.5);
+  const OneSided b = measure(from_ref, to_mesh, threads, options.progress, 0.5, 1.0);
+  r.hausdorff_mesh_to_ref = a.max;
+  r.hausdorff_ref_to_mesh = b.max;
+  r.rms_mesh_to_ref = a.rms;
+  r.rms_ref_to_mesh = b.rms;
+  r.hausdorff = std::max(a.max, b.max);
+  r.rms = std::max(a.rms, b.rms);
+  if (r.reference_diagonal > 0.0)
+  {
+    r.hausdorff_pct_diag = 100.0 * r.hausdorff / r.reference_diagonal;
+    r.rms_pct_diag = 100.0 * r.rms / r.reference_diagonal;
+  }
+  return r;
+}
+
+} // namespace srmesh
