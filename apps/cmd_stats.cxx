@@ -50,7 +50,7 @@ int stats_main(int argc, char** argv)
          "  --ref REF      reference surface for the distances\n"
          "  --json         print one JSON object with exactly the keys above\n"
          "  --samples N    sample points per surface besides the vertices (default 0 = automatic:\n"
-         "                 2 x triangles of the larger mesh, clamped to [20000, 300000])\n";
+         "                 4 x triangles of the larger mesh, clamped to [50000, 1000000])\n";
     return 0;
   }
   args.expect_positionals(1, "one input mesh");

@@ -175,7 +175,7 @@ void render_to_png(vtkPolyData* mesh, const RenderOptions& options, const std::s
     bar->SetNumberOfLabels(5);
     bar->SetLabelFormat("%-#8.3g");
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar->GetPositionCoordinate()->SetValue(0.86, 0.1);
+    bar->GetPositionCoordinate()->SetValue(0.80, 0.1);
     bar->SetWidth(0.12);
     bar->SetHeight(0.8);
     for (vtkTextProperty* t : { bar->GetTitleTextProperty(), bar->GetLabelTextProperty() })

@@ -60,7 +60,7 @@ public:
   ///@{
   /**
    * Area-weighted sample points per surface for the distances, in addition to the vertices.
-   * Default 0 = automatic: clamp(2 * triangles of the larger mesh, 20000, 300000).
+   * Default 0 = automatic: clamp(4 * triangles of the larger mesh, 50000, 1000000).
    */
   vtkSetClampMacro(NumberOfSamples, int, 0, 100000000);
   vtkGetMacro(NumberOfSamples, int);

@@ -249,7 +249,7 @@ DistanceResult compute_distance(const TriMesh& mesh, const TriMesh& reference,
   int samples = options.samples;
   if (samples == 0)
   {
-    samples = std::clamp(2 * std::max(mesh.num_faces(), reference.num_faces()), 20000, 300000);
+    samples = std::clamp(4 * std::max(mesh.num_faces(), reference.num_faces()), 50000, 1000000);
   }
   DistanceResult r;
   r.reference_diagonal = bounding_box_diagonal(reference.points);

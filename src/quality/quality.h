@@ -55,7 +55,7 @@ QualityResult compute_quality(const TriMesh& mesh, const QualityOptions& options
 struct DistanceOptions
 {
   /// Points sampled over each surface (area-weighted, deterministic), in addition to its
-  /// vertices. 0 = automatic: clamp(2 * faces of the larger mesh, 20000, 300000).
+  /// vertices. 0 = automatic: clamp(4 * faces of the larger mesh, 50000, 1000000).
   int samples = 0;
   /// Worker threads for the closest-point queries (0 = all hardware threads).
   int threads = 0;
