@@ -291,6 +291,13 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
     {
       throw input_error("'" + path + "' is empty");
     }
+    // vtkPLYReader reports a file without the PLY magic only through a generic warning.
+    char magic[3] = { c, 0, 0 };
+    probe.read(magic + 1, 2);
+    if (extension(path) == "ply" && std::string(magic, 3) != "ply")
+    {
+      throw input_error("cannot read '" + path + "': not a PLY file (no 'ply' header)");
+    }
   }
   const std::string ext = extension(path);
   vtkSmartPointer<vtkPolyData> raw;

@@ -26,7 +26,7 @@ int stats_main(int argc, char** argv)
   if (args.help())
   {
     std::cout
-      << "usage: srmesh stats MESH [--ref REF] [--json] [--samples N]\n\n"
+      << "usage: srmesh stats MESH [--ref REF] [--json] [--samples N] [-o OUT.vtp]\n\n"
          "Triangle quality and topology statistics of MESH (vtkSRMeshQuality):\n"
          "  vertices              vertices used by faces\n"
          "  triangles             number of triangles (polygons are triangulated)\n"
@@ -50,7 +50,8 @@ int stats_main(int argc, char** argv)
          "  --ref REF      reference surface for the distances\n"
          "  --json         print one JSON object with exactly the keys above\n"
          "  --samples N    sample points per surface besides the vertices (default 0 = automatic:\n"
-         "                 4 x triangles of the larger mesh, clamped to [50000, 1000000])\n";
+         "                 4 x triangles of the larger mesh, clamped to [50000, 1000000])\n"
+         "  -o OUT         also write MESH with the cell arrays Quality and MinAngle (.vtp)\n";
     return 0;
   }
   args.expect_positionals(1, "one input mesh");
@@ -61,6 +62,7 @@ int stats_main(int argc, char** argv)
   }
   const bool json = args.flag("json");
   const long samples = args.get_int("samples", 0, 0, 100000000);
+  const std::string out = args.get("output", "");
   args.finish();
 
   auto mesh = srmesh::cli::read_mesh(args.positionals()[0]);
@@ -77,6 +79,10 @@ int stats_main(int argc, char** argv)
   }
   filter->SetNumberOfSamples(static_cast<int>(samples));
   srmesh::cli::run(filter);
+  if (!out.empty())
+  {
+    srmesh::cli::write_mesh(filter->GetOutput(), out);
+  }
 
   std::vector<std::pair<std::string, std::string>> rows = {
     { "vertices", std::to_string(filter->GetNumberOfUsedVertices()) },

@@ -199,11 +199,11 @@ void render_to_png(vtkPolyData* mesh, const RenderOptions& options, const std::s
   camera->SetFocalPoint(0.0, 0.0, 0.0);
   camera->SetPosition(0.45, 0.35, 1.0);
   camera->SetViewUp(0.0, 1.0, 0.0);
-  renderer->ResetCamera(bounds);
+  renderer->ResetCamera(bounds); // fits the bounding sphere: zoom in a little
+  camera->Zoom(options.array.empty() ? 1.3 : 1.15);
   if (!options.array.empty())
   {
     // Move the model left of the colour bar.
-    camera->Zoom(0.92);
     double fp[3], pos[3];
     camera->GetFocalPoint(fp);
     camera->GetPosition(pos);

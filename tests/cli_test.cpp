@@ -1,0 +1,237 @@
+// The srmesh program end to end: exit codes, the exact error messages, the JSON keys of
+// `srmesh stats`, and `srmesh render` writing a non-blank PNG (needs X: ctest runs under
+// xvfb-run -a).
+#include "test_meshes.h"
+
+#include <vtkImageData.h>
+#include <vtkPNGReader.h>
+#include <vtkSmartPointer.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+namespace
+{
+const std::string kBinary = SRMESH_BINARY;
+
+std::string temp_dir()
+{
+  const std::string dir = std::string(SRMESH_BUILD_DIR) + "/Testing/Temporary/cli_test";
+  ::mkdir((std::string(SRMESH_BUILD_DIR) + "/Testing").c_str(), 0755);
+  ::mkdir((std::string(SRMESH_BUILD_DIR) + "/Testing/Temporary").c_str(), 0755);
+  ::mkdir(dir.c_str(), 0755);
+  return dir;
+}
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const std::string& path, const std::string& text)
+{
+  std::ofstream(path) << text;
+}
+
+struct CliRun
+{
+  int code;
+  std::string out, err;
+};
+
+// Runs `srmesh <args>` through the shell.
+CliRun run_srmesh(const std::string& args, const std::string& env = "")
+{
+  const std::string dir = temp_dir();
+  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
+  const std::string cmd = env + " '" + kBinary + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string q(const std::string& s)
+{
+  return "'" + s + "'";
+}
+} // namespace
+
+TEST(Cli, UnreadableInput)
+{
+  const std::string missing = temp_dir() + "/does_not_exist.ply";
+  const CliRun r = run_srmesh("stats " + q(missing));
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "srmesh: error: cannot read '" + missing + "': No such file or directory\n");
+  EXPECT_EQ(r.out, "");
+
+  const std::string garbage = temp_dir() + "/garbage.ply";
+  write_file(garbage, "this is not a mesh\n");
+  const CliRun g = run_srmesh("stats " + q(garbage));
+  EXPECT_EQ(g.code, 3);
+  EXPECT_EQ(g.err, "srmesh: error: cannot read '" + garbage + "': not a PLY file (no 'ply' header)\n");
+
+  const std::string unknown = temp_dir() + "/mesh.xyz";
+  write_file(unknown, "1 2 3\n");
+  const CliRun u = run_srmesh("stats " + q(unknown));
+  EXPECT_EQ(u.code, 3);
+  EXPECT_EQ(u.err, "srmesh: error: '" + unknown +
+      "': unknown mesh format (expected .ply, .obj, .stl, .vtp, .vtk or .off)\n");
+}
+
+TEST(Cli, EmptyInput)
+{
+  const std::string empty = temp_dir() + "/empty.obj";
+  write_file(empty, "");
+  const CliRun r = run_srmesh("stats " + q(empty));
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "srmesh: error: '" + empty + "' is empty\n");
+
+  // A valid PLY header with no vertices and no faces.
+  const std::string nofaces = temp_dir() + "/nofaces.ply";
+  write_file(nofaces, "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 0\nproperty list uchar int vertex_indices\n"
+                      "end_header\n");
+  const CliRun n = run_srmesh("curvature " + q(nofaces) + " -o " + q(temp_dir() + "/x.vtp"));
+  EXPECT_EQ(n.code, 3);
+  EXPECT_EQ(n.err, "srmesh: error: '" + nofaces + "' holds no triangles (empty mesh)\n");
+}
+
+TEST(Cli, NonFiniteInput)
+{
+  const std::string nan = temp_dir() + "/nan.ply";
+  write_file(nan, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                  "end_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n");
+  const CliRun r = run_srmesh("stats " + q(nan) + " --json");
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err, "srmesh: error: '" + nan + "': point 1 has a non-finite coordinate\n");
+  EXPECT_EQ(r.out, "");
+  // The same through --ref.
+  const CliRun f = run_srmesh("stats " + q(srmesh::test::data_path("eight.ply")) + " --ref " + q(nan));
+  EXPECT_EQ(f.code, 3);
+  EXPECT_EQ(f.err, "srmesh: error: '" + nan + "': point 1 has a non-finite coordinate\n");
+}
+
+TEST(Cli, BadUsage)
+{
+  const CliRun none = run_srmesh("");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_EQ(none.err, "srmesh: error: no command given\n");
+  const CliRun unknown = run_srmesh("frobnicate");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_EQ(unknown.err, "srmesh: error: unknown command 'frobnicate' (see srmesh --help)\n");
+  const CliRun stats = run_srmesh("stats");
+  EXPECT_EQ(stats.code, 2);
+  EXPECT_EQ(stats.err, "srmesh: error: expected one input mesh (see srmesh stats --help)\n");
+  const std::string mesh = q(srmesh::test::data_path("eight.ply"));
+  const CliRun bogus = run_srmesh("stats " + mesh + " --bogus 3");
+  EXPECT_EQ(bogus.code, 2);
+  EXPECT_EQ(bogus.err, "srmesh: error: unknown option --bogus (see srmesh stats --help)\n");
+  const CliRun samples = run_srmesh("stats " + mesh + " --samples -4");
+  EXPECT_EQ(samples.code, 2);
+  EXPECT_EQ(samples.err, "srmesh: error: --samples must be in [0, 100000000], got -4\n");
+  const CliRun no_out = run_srmesh("render " + mesh);
+  EXPECT_EQ(no_out.code, 2);
+  EXPECT_EQ(no_out.err, "srmesh: error: missing -o OUTPUT (see srmesh render --help)\n");
+  const CliRun size = run_srmesh("render " + mesh + " -o x.png --size 640by480");
+  EXPECT_EQ(size.code, 2);
+  EXPECT_EQ(size.err,
+    "srmesh: error: --size must look like WIDTHxHEIGHT (e.g. 800x600), got '640by480'\n");
+  const CliRun tiny = run_srmesh("render " + mesh + " -o x.png --size 8x8");
+  EXPECT_EQ(tiny.code, 2);
+  EXPECT_EQ(tiny.err, "srmesh: error: --size must be within 16x16 .. 8192x8192, got '8x8'\n");
+  for (const char* cmd : { "stats", "render", "curvature" })
+  {
+    const CliRun help = run_srmesh(std::string(cmd) + " --help");
+    EXPECT_EQ(help.code, 0) << cmd;
+    EXPECT_EQ(help.out.rfind(std::string("usage: srmesh ") + cmd, 0), 0u) << cmd;
+  }
+}
+
+TEST(Cli, StatsJsonHasExactlyTheKeys)
+{
+  const std::string mesh = srmesh::test::data_path("eight.ply");
+  const CliRun r = run_srmesh("stats " + q(mesh) + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> keys;
+  const std::regex key("\"([A-Za-z_0-9]+)\":");
+  for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), key); it != std::sregex_iterator();
+       ++it)
+  {
+    keys.push_back((*it)[1]);
+  }
+  const std::vector<std::string> expected = { "vertices", "triangles", "Qmin", "Qavg", "theta_min",
+    "theta_min_avg", "pct_theta_lt_30", "regular_vertex_pct", "irregular_vertices",
+    "boundary_loops", "nonmanifold_edges", "euler", "degenerate_triangles" };
+  EXPECT_EQ(keys, expected);
+  // eight.ply: double torus, closed, 315 vertices, 634 triangles, Euler characteristic -2.
+  EXPECT_NE(r.out.find("\"vertices\": 315,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"triangles\": 634,"), std::string::npos);
+  EXPECT_NE(r.out.find("\"euler\": -2,"), std::string::npos);
+  EXPECT_NE(r.out.find("\"boundary_loops\": 0,"), std::string::npos);
+
+  const CliRun ref = run_srmesh("stats " + q(mesh) + " --ref " + q(mesh) + " --json");
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  EXPECT_NE(ref.out.find("\"degenerate_triangles\": 0,\n  \"hausdorff_pct_diag\": "),
+    std::string::npos) << ref.out;
+  EXPECT_NE(ref.out.find("\"rms_pct_diag\": "), std::string::npos);
+}
+
+TEST(Cli, RenderWritesNonBlankPng)
+{
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run the tests under xvfb-run -a";
+  const std::string dir = temp_dir();
+  const std::string vtp = dir + "/bunny_curvature.vtp", png = dir + "/bunny.png";
+  std::remove(png.c_str());
+  ASSERT_EQ(run_srmesh("curvature " + q(srmesh::test::data_path("bunny_lowres.ply")) + " -o " + q(vtp)).code, 0);
+  const CliRun r = run_srmesh("render " + q(vtp) + " -o " + q(png) +
+    " --array Curvature_Density --edges --size 320x240 --clip 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto reader = vtkSmartPointer<vtkPNGReader>::New();
+  ASSERT_TRUE(reader->CanReadFile(png.c_str()));
+  reader->SetFileName(png.c_str());
+  reader->Update();
+  vtkImageData* img = reader->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 320);
+  EXPECT_EQ(dims[1], 240);
+  long non_white = 0, coloured = 0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = 0; x < dims[0]; ++x)
+    {
+      const auto* p = static_cast<unsigned char*>(img->GetScalarPointer(x, y, 0));
+      non_white += !(p[0] == 255 && p[1] == 255 && p[2] == 255);
+      coloured += std::abs(int(p[0]) - int(p[2])) > 60; // red or blue, not grey
+    }
+  }
+  EXPECT_GT(non_white, 320 * 240 / 10) << "the model covers a good part of the image";
+  EXPECT_GT(coloured, 320 * 240 / 20) << "the array is colour mapped";
+
+  const CliRun missing = run_srmesh("render " + q(vtp) + " -o " + q(png) + " --array Nope");
+  EXPECT_EQ(missing.code, 3);
+  EXPECT_EQ(missing.err, "srmesh: error: the mesh has no numeric point or cell array 'Nope'\n");
+}
+
+TEST(Cli, RenderWithoutDisplayFailsClearly)
+{
+  const CliRun r = run_srmesh("render " + q(srmesh::test::data_path("eight.ply")) + " -o " +
+      q(temp_dir() + "/never.png"), "env -u DISPLAY");
+  EXPECT_EQ(r.code, 4);
+  EXPECT_EQ(r.err, "srmesh: error: rendering needs an X display (DISPLAY is not set): run under "
+                   "'xvfb-run -a' (Debian's VTK has no OSMesa/EGL)\n");
+}
