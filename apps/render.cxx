@@ -6,6 +6,7 @@
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkPNGWriter.h>
@@ -172,6 +173,19 @@ void render_to_png(vtkPolyData* mesh, const RenderOptions& options, const std::s
     auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
     bar->SetLookupTable(lut);
     bar->SetTitle((options.bar_title.empty() ? options.array : options.bar_title).c_str());
+    // Evenly spaced labels with rounding noise snapped to 0 (no "2.2e-16" for zero).
+    auto labels = vtkSmartPointer<vtkDoubleArray>::New();
+    for (int k = 0; k < 5; ++k)
+    {
+      double v = range[0] + (range[1] - range[0]) * k / 4.0;
+      if (std::abs(v) < 1e-9 * (range[1] - range[0]))
+      {
+        v = 0.0;
+      }
+      labels->InsertNextValue(v);
+    }
+    bar->SetUseCustomLabels(true);
+    bar->SetCustomLabels(labels);
     bar->SetNumberOfLabels(5);
     bar->SetLabelFormat("%-#8.3g");
     bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
