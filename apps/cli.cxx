@@ -9,6 +9,8 @@
 #include <vtkDataArray.h>
 #include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
@@ -426,6 +428,25 @@ void write_mesh(vtkPolyData* mesh, const std::string& path)
     std::remove(tmp.c_str());
     throw processing_error("cannot write '" + path + "': " + why);
   }
+}
+
+namespace
+{
+// Discards the text of messages no observer took.
+class QuietOutputWindow : public vtkOutputWindow
+{
+public:
+  static QuietOutputWindow* New();
+  vtkTypeMacro(QuietOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+};
+vtkStandardNewMacro(QuietOutputWindow);
+} // namespace
+
+void quiet_vtk_output()
+{
+  auto w = vtkSmartPointer<QuietOutputWindow>::New();
+  vtkOutputWindow::SetInstance(w);
 }
 
 void run(vtkAlgorithm* algorithm, ExitCode code)

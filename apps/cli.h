@@ -83,6 +83,12 @@ void write_mesh(vtkPolyData* mesh, const std::string& path);
 /// error with the filter's own message.
 void run(vtkAlgorithm* algorithm, ExitCode code = kProcessing);
 
+/// Stops VTK from printing warnings and errors on the console while keeping ErrorEvents (which
+/// run() and read_mesh() turn into one "srmesh: error:" line). Do not use
+/// vtkObject::GlobalWarningDisplayOff() for this: it also disables every vtkErrorMacro, so
+/// filter failures would go unnoticed.
+void quiet_vtk_output();
+
 /// A subcommand: its name, one-line summary and entry point.
 struct Command
 {

@@ -24,8 +24,9 @@ void print_help()
 
 int main(int argc, char** argv)
 {
-  // Filters report errors through events the commands turn into one line of their own.
-  vtkObject::GlobalWarningDisplayOff();
+  // Filters report errors through events the commands turn into one line of their own; VTK's
+  // console output is silenced (not GlobalWarningDisplayOff: that would disable the events).
+  srmesh::cli::quiet_vtk_output();
   if (argc < 2)
   {
     print_help();

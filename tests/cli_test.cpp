@@ -1,7 +1,11 @@
 // The srmesh program end to end: exit codes, the exact error messages, the JSON keys of
 // `srmesh stats`, and `srmesh render` writing a non-blank PNG (needs X: ctest runs under
 // xvfb-run -a).
+#include "cli.h"
 #include "test_meshes.h"
+#include "vtkSRMeshQuality.h"
+
+#include <vtkPolyData.h>
 
 #include <vtkImageData.h>
 #include <vtkPNGReader.h>
@@ -234,4 +238,22 @@ TEST(Cli, RenderWithoutDisplayFailsClearly)
   EXPECT_EQ(r.code, 4);
   EXPECT_EQ(r.err, "srmesh: error: rendering needs an X display (DISPLAY is not set): run under "
                    "'xvfb-run -a' (Debian's VTK has no OSMesa/EGL)\n");
+}
+
+TEST(Cli, FilterErrorsBecomeFailures)
+{
+  // As in main(): console output silenced, ErrorEvents still delivered to run().
+  srmesh::cli::quiet_vtk_output();
+  auto filter = vtkSmartPointer<vtkSRMeshQuality>::New();
+  filter->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  try
+  {
+    srmesh::cli::run(filter);
+    FAIL() << "no Failure thrown";
+  }
+  catch (const srmesh::cli::Failure& f)
+  {
+    EXPECT_EQ(f.code, srmesh::cli::kProcessing);
+    EXPECT_STREQ(f.what(), "the mesh is empty (0 points, 0 triangles)");
+  }
 }
