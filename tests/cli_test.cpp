@@ -25,11 +25,15 @@ namespace
 {
 const std::string kBinary = SRMESH_BINARY;
 
+// One directory per test: ctest runs the tests of this file in parallel processes.
 std::string temp_dir()
 {
-  const std::string dir = std::string(SRMESH_BUILD_DIR) + "/Testing/Temporary/cli_test";
+  const std::string base = std::string(SRMESH_BUILD_DIR) + "/Testing/Temporary";
   ::mkdir((std::string(SRMESH_BUILD_DIR) + "/Testing").c_str(), 0755);
-  ::mkdir((std::string(SRMESH_BUILD_DIR) + "/Testing/Temporary").c_str(), 0755);
+  ::mkdir(base.c_str(), 0755);
+  ::mkdir((base + "/cli_test").c_str(), 0755);
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = base + "/cli_test/" + (info ? info->name() : "common");
   ::mkdir(dir.c_str(), 0755);
   return dir;
 }
