@@ -250,6 +250,38 @@ void watch(vtkObject* object, ErrorCatcher& catcher)
   object->AddObserver(vtkCommand::WarningEvent, vtkSmartPointer<vtkCallbackCommand>::New());
 }
 
+// vtkOBJReader 9.1 parses "nan" and "inf" as 0: scan the vertex lines ourselves.
+void check_obj_coordinates(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string line;
+  long index = 0;
+  while (std::getline(in, line))
+  {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t'))
+    {
+      continue;
+    }
+    const char* p = line.c_str() + 2;
+    for (int k = 0; k < 3; ++k)
+    {
+      char* end = nullptr;
+      const double x = std::strtod(p, &end);
+      if (end == p)
+      {
+        break; // malformed: left to the reader
+      }
+      if (!std::isfinite(x))
+      {
+        throw input_error("'" + path + "': point " + std::to_string(index) +
+          " has a non-finite coordinate");
+      }
+      p = end;
+    }
+    ++index;
+  }
+}
+
 vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
 {
   TriMesh mesh;
@@ -316,6 +348,7 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   }
   else if (ext == "obj")
   {
+    check_obj_coordinates(path);
     read_with(vtkSmartPointer<vtkOBJReader>::New());
   }
   else if (ext == "stl")

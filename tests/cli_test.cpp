@@ -127,6 +127,12 @@ TEST(Cli, NonFiniteInput)
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(r.err, "srmesh: error: '" + nan + "': point 1 has a non-finite coordinate\n");
   EXPECT_EQ(r.out, "");
+  // vtkOBJReader would read "inf" as 0: read_mesh scans OBJ vertex lines itself.
+  const std::string inf = temp_dir() + "/inf.obj";
+  write_file(inf, "v 0 0 0\nv 1 0 0\nv 0 -inf 0\nf 1 2 3\n");
+  const CliRun o = run_srmesh("stats " + q(inf));
+  EXPECT_EQ(o.code, 3);
+  EXPECT_EQ(o.err, "srmesh: error: '" + inf + "': point 2 has a non-finite coordinate\n");
   // The same through --ref.
   const CliRun f = run_srmesh("stats " + q(srmesh::test::data_path("eight.ply")) + " --ref " + q(nan));
   EXPECT_EQ(f.code, 3);
