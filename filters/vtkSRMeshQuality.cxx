@@ -206,6 +206,8 @@ int vtkSRMeshQuality::RequestData(
   }
   catch (const srmesh::Error& e)
   {
+    output->Initialize(); // no partial result
+    this->HasDistance = false;
     vtkErrorMacro(<< e.what());
     return 0;
   }

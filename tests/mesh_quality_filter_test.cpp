@@ -4,6 +4,7 @@
 #include "test_meshes.h"
 #include "vtkSRMeshQuality.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -151,4 +152,45 @@ TEST(MeshQualityFilter, EmptyReferenceReportsAnError)
   EXPECT_NE(observer->GetErrorMessage().find("reference: the mesh is empty"), std::string::npos)
     << observer->GetErrorMessage();
   EXPECT_FALSE(f->GetHasDistance());
+}
+
+TEST(MeshQualityFilter, ProgressAndAbort)
+{
+  auto f = vtkSmartPointer<vtkSRMeshQuality>::New();
+  auto s = sphere();
+  s->SetThetaResolution(200);
+  s->SetPhiResolution(200);
+  f->SetInputConnection(s->GetOutputPort());
+  f->SetReferenceConnection(s->GetOutputPort());
+  f->SetNumberOfSamples(200000);
+  // Count progress events, and abort at the first one past 30%.
+  struct State
+  {
+    int events = 0;
+    bool abort = false;
+  } state;
+  auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
+  cb->SetClientData(&state);
+  cb->SetCallback([](vtkObject* caller, unsigned long, void* client, void* call) {
+    auto* st = static_cast<State*>(client);
+    ++st->events;
+    if (st->abort && *static_cast<double*>(call) > 0.3)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  });
+  f->AddObserver(vtkCommand::ProgressEvent, cb);
+  f->Update();
+  EXPECT_GT(state.events, 3);
+  EXPECT_TRUE(f->GetHasDistance());
+
+  auto observer = vtkSmartPointer<vtkTest::ErrorObserver>::New();
+  f->AddObserver(vtkCommand::ErrorEvent, observer);
+  state.abort = true;
+  f->Modified();
+  f->Update();
+  ASSERT_TRUE(observer->GetError());
+  EXPECT_NE(observer->GetErrorMessage().find("aborted by the user"), std::string::npos);
+  EXPECT_FALSE(f->GetHasDistance());
+  EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0); // no partial output
 }
