@@ -9,6 +9,8 @@
 #include <vtkDataArray.h>
 #include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
@@ -248,6 +250,38 @@ void watch(vtkObject* object, ErrorCatcher& catcher)
   object->AddObserver(vtkCommand::WarningEvent, vtkSmartPointer<vtkCallbackCommand>::New());
 }
 
+// vtkOBJReader 9.1 parses "nan" and "inf" as 0: scan the vertex lines ourselves.
+void check_obj_coordinates(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string line;
+  long index = 0;
+  while (std::getline(in, line))
+  {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t'))
+    {
+      continue;
+    }
+    const char* p = line.c_str() + 2;
+    for (int k = 0; k < 3; ++k)
+    {
+      char* end = nullptr;
+      const double x = std::strtod(p, &end);
+      if (end == p)
+      {
+        break; // malformed: left to the reader
+      }
+      if (!std::isfinite(x))
+      {
+        throw input_error("'" + path + "': point " + std::to_string(index) +
+          " has a non-finite coordinate");
+      }
+      p = end;
+    }
+    ++index;
+  }
+}
+
 vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
 {
   TriMesh mesh;
@@ -291,6 +325,13 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
     {
       throw input_error("'" + path + "' is empty");
     }
+    // vtkPLYReader reports a file without the PLY magic only through a generic warning.
+    char magic[3] = { c, 0, 0 };
+    probe.read(magic + 1, 2);
+    if (extension(path) == "ply" && std::string(magic, 3) != "ply")
+    {
+      throw input_error("cannot read '" + path + "': not a PLY file (no 'ply' header)");
+    }
   }
   const std::string ext = extension(path);
   vtkSmartPointer<vtkPolyData> raw;
@@ -307,6 +348,7 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   }
   else if (ext == "obj")
   {
+    check_obj_coordinates(path);
     read_with(vtkSmartPointer<vtkOBJReader>::New());
   }
   else if (ext == "stl")
@@ -419,6 +461,25 @@ void write_mesh(vtkPolyData* mesh, const std::string& path)
     std::remove(tmp.c_str());
     throw processing_error("cannot write '" + path + "': " + why);
   }
+}
+
+namespace
+{
+// Discards the text of messages no observer took.
+class QuietOutputWindow : public vtkOutputWindow
+{
+public:
+  static QuietOutputWindow* New();
+  vtkTypeMacro(QuietOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+};
+vtkStandardNewMacro(QuietOutputWindow);
+} // namespace
+
+void quiet_vtk_output()
+{
+  auto w = vtkSmartPointer<QuietOutputWindow>::New();
+  vtkOutputWindow::SetInstance(w);
 }
 
 void run(vtkAlgorithm* algorithm, ExitCode code)
