@@ -11,6 +11,17 @@
 namespace srmesh
 {
 
+/// How the CVT density rho is made from the curvature density D = |K| + |H| (paper eq. 4).
+enum class DensityMode
+{
+  /// rho = (floor + min(D / mean(D), clamp))^exponent, mean(D) the area-weighted mean of D over
+  /// the mesh: scale-free, never zero on planes, bounded on CAD creases (the default).
+  Adapted,
+  /// rho = D exactly as the paper's eq. 5 (zero on planes: such regions only get the sites
+  /// drawn there initially, and flat components have no weight at all).
+  Paper,
+};
+
 struct SegmentationOptions
 {
   /// Number of sites m requested (>= 1, <= number of used vertices). Segments may be added
@@ -20,7 +31,21 @@ struct SegmentationOptions
   int lloyd_iterations = 15;
   /// Seed of the deterministic random initial sites.
   std::uint64_t seed = 1;
-  // (density parameters: see segmentation.cpp's owner; documented in the README)
+  /// Density form (see DensityMode; default Adapted).
+  DensityMode density_mode = DensityMode::Adapted;
+  /// Adapted mode: floor added to the normalised density (>= 0; default 0.5).
+  double density_floor = 0.5;
+  /// Adapted mode: exponent gamma (> 0; default 1). A CVT cell's diameter scales like
+  /// rho^(-1/4), so the cell diameter ratio between the flattest and the most curved parts is
+  /// at most ((floor + clamp) / floor)^(gamma / 4).
+  double density_exponent = 1.0;
+  /// Adapted mode: upper clamp of D / mean(D) (> 0; default 20).
+  double density_clamp = 20.0;
+  /// Optional precomputed curvature density D per vertex (size num_vertices, e.g. the
+  /// Curvature_Density array); empty: computed with compute_curvature().
+  std::vector<double> curvature_density;
+  /// Cap on the rounds of site insertion that make every segment a disk (>= 1; default 64).
+  int max_split_rounds = 64;
   ProgressCallback progress;
 };
 
@@ -42,6 +67,35 @@ struct Segmentation
   std::vector<int> vertex_type;      ///< per vertex: 0 interior, 1 strip, 2 corner
   std::vector<double> density;       ///< per vertex: Curvature_Density D = |K| + |H|
   std::vector<double> lloyd_energy;  ///< CVT energy (eq. 3) after each Lloyd iteration
+  int lloyd_iterations_done = 0;     ///< iterations that moved sites (the rest were at a fixed point)
+  int split_rounds = 0;              ///< rounds of site insertion needed for the disk invariant
+  /// Wall-clock seconds of the stages (diagnostics for the benchmark).
+  double seconds_curvature = 0.0, seconds_lloyd = 0.0, seconds_invariants = 0.0;
 };
+
+/// Curvature-adapted CVT segmentation (paper 2.1-2.3): initial sites drawn (deterministically
+/// from options.seed) in proportion to density x area, at least one per connected component;
+/// Lloyd relaxation (each site moves to the vertex of its region closest to the region's
+/// density-weighted centroid; a step that would raise the energy of eq. 3 is rejected and the
+/// relaxation stops there); fast-marching labelling from all sites at once (eq. 6); islands
+/// reassigned and non-disk segments split by extra sites until the invariants above hold.
+/// Throws InvalidParameter (sites < 1, sites > used vertices, iterations < 0, density options
+/// out of range), InvalidInput (invalid mesh), ProcessingError (no disk segmentation within
+/// max_split_rounds), Aborted.
+Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& options);
+
+/// The CVT density rho of every vertex from the curvature density D and the vertex areas,
+/// as options.density_mode prescribes (used by segment_mesh; exposed for tests and tools).
+std::vector<double> cvt_density(const std::vector<double>& curvature_density,
+  const std::vector<double>& vertex_area, const SegmentationOptions& options);
+
+/// Face and vertex types of a labelling (paper 2.3), as documented in Segmentation.
+void classify_faces_and_vertices(const TriMesh& mesh, const std::vector<int>& label,
+  std::vector<int>& face_type, std::vector<int>& vertex_type);
+
+/// Checks the per-segment invariant: returns, for each segment, whether its vertex-induced
+/// subcomplex is connected with Euler characteristic 1.
+std::vector<bool> segment_is_disk(const TriMesh& mesh, const std::vector<int>& label,
+  int num_segments);
 
 } // namespace srmesh

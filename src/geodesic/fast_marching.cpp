@@ -1,0 +1,352 @@
+#include "geodesic/fast_marching.h"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <string>
+#include <utility>
+
+namespace srmesh
+{
+namespace
+{
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/// Distance at C of the planar point source S with |SA| = ta, |SB| = tb, in the triangle with
+/// |CA| = b, |CB| = a, |AB| = c, when the segment S-C crosses the edge AB; infinity otherwise.
+double virtual_source_update(double ta, double tb, double b, double a, double c)
+{
+  if (c <= 0.0)
+  {
+    return kInf;
+  }
+  const double cx = (b * b + c * c - a * a) / (2.0 * c);
+  const double cy = std::sqrt(std::max(0.0, b * b - cx * cx));
+  const double sx = (ta * ta + c * c - tb * tb) / (2.0 * c);
+  const double sy2 = ta * ta - sx * sx;
+  if (sy2 < 0.0)
+  {
+    return kInf;
+  }
+  const double sy = -std::sqrt(sy2);
+  const double denom = cy - sy;
+  if (denom <= 0.0)
+  {
+    return kInf;
+  }
+  const double t = -sy / denom;
+  const double x = sx + t * (cx - sx);
+  const double tol = 1e-12 * c;
+  if (x < -tol || x > c + tol)
+  {
+    return kInf;
+  }
+  return std::hypot(cx - sx, cy - sy);
+}
+
+} // namespace
+
+FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
+  : mesh_(mesh)
+  , topology_(topology)
+{
+  const int nf = mesh.num_faces();
+  edge_length_.resize(nf);
+  split_index_.assign(nf, -1);
+  for (int f = 0; f < nf; ++f)
+  {
+    const Face& t = mesh.faces[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      edge_length_[f][k] = (mesh.points[t[(k + 1) % 3]] - mesh.points[t[(k + 2) % 3]]).norm();
+    }
+  }
+  // Obtuse corners: unfold the neighbouring triangles into the plane of the face until a vertex
+  // lands inside the angle (Kimmel & Sethian, section "obtuse triangles").
+  for (int f = 0; f < nf; ++f)
+  {
+    const Face& t = mesh.faces[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double lc = edge_length_[f][k];           // |AB|, opposite C
+      const double la = edge_length_[f][(k + 1) % 3]; // |CB|... see below
+      const double lb = edge_length_[f][(k + 2) % 3];
+      // edge_length_[f][j] is the edge opposite corner j: opposite A=(k+1) is |CB|, opposite
+      // B=(k+2) is |CA|.
+      if (!(lc * lc > la * la + lb * lb) || la <= 0.0 || lb <= 0.0)
+      {
+        continue;
+      }
+      const int c = t[k];
+      const int a = t[(k + 1) % 3];
+      const int b = t[(k + 2) % 3];
+      const double cos_c = (la * la + lb * lb - lc * lc) / (2.0 * la * lb);
+      const Eigen::Vector2d a2(lb, 0.0);
+      const Eigen::Vector2d b2(la * cos_c, la * std::sqrt(std::max(0.0, 1.0 - cos_c * cos_c)));
+      int p = a, q = b, cur = f;
+      Eigen::Vector2d p2 = a2, q2 = b2, prev2(0.0, 0.0);
+      Split found;
+      for (int step = 0; step < 32; ++step)
+      {
+        const int e = topology_.find_edge(p, q);
+        if (e < 0 || topology_.edge_face_count(e) != 2)
+        {
+          break;
+        }
+        const std::vector<int> ef = topology_.edge_faces(e);
+        const int g = ef[0] == cur ? ef[1] : ef[0];
+        if (g == cur)
+        {
+          break;
+        }
+        const Face& tg = mesh.faces[g];
+        int r = -1;
+        for (int j = 0; j < 3; ++j)
+        {
+          if (tg[j] != p && tg[j] != q)
+          {
+            r = tg[j];
+          }
+        }
+        if (r < 0 || r == c || r == a || r == b)
+        {
+          break;
+        }
+        const double lpr = (mesh.points[r] - mesh.points[p]).norm();
+        const double lqr = (mesh.points[r] - mesh.points[q]).norm();
+        const Eigen::Vector2d u = q2 - p2;
+        const double d = u.norm();
+        if (d <= 0.0)
+        {
+          break;
+        }
+        const Eigen::Vector2d ud = u / d;
+        Eigen::Vector2d n(-ud.y(), ud.x());
+        if (n.dot(prev2 - p2) > 0.0)
+        {
+          n = -n;
+        }
+        const double x = (lpr * lpr - lqr * lqr + d * d) / (2.0 * d);
+        const double y = std::sqrt(std::max(0.0, lpr * lpr - x * x));
+        const Eigen::Vector2d r2 = p2 + x * ud + y * n;
+        const bool past_a = cross2(a2, r2) > 0.0;
+        const bool before_b = cross2(r2, b2) > 0.0;
+        if (past_a && before_b)
+        {
+          found.vertex = r;
+          found.to_c = r2.norm();
+          found.to_a = (r2 - a2).norm();
+          found.to_b = (r2 - b2).norm();
+          break;
+        }
+        if (!past_a)
+        {
+          prev2 = p2;
+          p = r;
+          p2 = r2;
+        }
+        else
+        {
+          prev2 = q2;
+          q = r;
+          q2 = r2;
+        }
+        cur = g;
+      }
+      if (found.vertex >= 0)
+      {
+        if (split_index_[f] < 0)
+        {
+          split_index_[f] = static_cast<int>(split_.size());
+          split_.emplace_back();
+        }
+        split_[split_index_[f]][k] = found;
+        ++num_split_;
+      }
+    }
+  }
+  // Reverse map: the split corners that use each vertex as their virtual vertex D.
+  const int n = mesh.num_vertices();
+  user_offset_.assign(n + 1, 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    if (split_index_[f] >= 0)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int d = split_[split_index_[f]][k].vertex;
+        if (d >= 0)
+        {
+          ++user_offset_[d + 1];
+        }
+      }
+    }
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    user_offset_[v + 1] += user_offset_[v];
+  }
+  user_.resize(user_offset_[n]);
+  std::vector<int> fill(user_offset_.begin(), user_offset_.end() - 1);
+  for (int f = 0; f < nf; ++f)
+  {
+    if (split_index_[f] >= 0)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int d = split_[split_index_[f]][k].vertex;
+        if (d >= 0)
+        {
+          user_[fill[d]++] = { f, k };
+        }
+      }
+    }
+  }
+}
+
+double FastMarching::update(int f, int k, const std::vector<double>& dist,
+  const std::vector<int>& src, const std::vector<char>& done, int& label) const
+{
+  const Face& t = mesh_.faces[f];
+  const int a = t[(k + 1) % 3];
+  const int b = t[(k + 2) % 3];
+  const double lab = edge_length_[f][k];
+  const double lcb = edge_length_[f][(k + 1) % 3];
+  const double lca = edge_length_[f][(k + 2) % 3];
+  double best = kInf;
+  label = -1;
+  auto consider = [&](double value, int l) {
+    if (value < best)
+    {
+      best = value;
+      label = l;
+    }
+  };
+  if (done[a])
+  {
+    consider(dist[a] + lca, src[a]);
+  }
+  if (done[b])
+  {
+    consider(dist[b] + lcb, src[b]);
+  }
+  const Split* s = split_index_[f] >= 0 ? &split_[split_index_[f]][k] : nullptr;
+  if (s && s->vertex >= 0)
+  {
+    const int d = s->vertex;
+    if (done[d])
+    {
+      consider(dist[d] + s->to_c, src[d]);
+      if (done[a] && src[a] == src[d])
+      {
+        consider(virtual_source_update(dist[a], dist[d], lca, s->to_c, s->to_a), src[a]);
+      }
+      if (done[b] && src[b] == src[d])
+      {
+        consider(virtual_source_update(dist[d], dist[b], s->to_c, lcb, s->to_b), src[b]);
+      }
+    }
+  }
+  else if (done[a] && done[b] && src[a] == src[b])
+  {
+    consider(virtual_source_update(dist[a], dist[b], lca, lcb, lab), src[a]);
+  }
+  return best;
+}
+
+FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
+{
+  const int n = mesh_.num_vertices();
+  FastMarchingResult r;
+  r.distance.assign(n, kInf);
+  r.source.assign(n, -1);
+  std::vector<char> done(n, 0);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  for (int i = 0; i < static_cast<int>(sources.size()); ++i)
+  {
+    const int v = sources[i];
+    if (v < 0 || v >= n || !topology_.is_used(v))
+    {
+      throw InvalidParameter("fast marching: source " + std::to_string(i) + " (vertex " +
+        std::to_string(v) + ") is not a used vertex of the mesh");
+    }
+    if (r.source[v] >= 0)
+    {
+      throw InvalidParameter("fast marching: vertex " + std::to_string(v) +
+        " is given twice as a source");
+    }
+    r.distance[v] = 0.0;
+    r.source[v] = i;
+    heap.emplace(0.0, v);
+  }
+  while (!heap.empty())
+  {
+    const auto [d, v] = heap.top();
+    heap.pop();
+    if (done[v] || d > r.distance[v])
+    {
+      continue;
+    }
+    done[v] = 1;
+    for (const int* it = topology_.vertex_faces_begin(v); it != topology_.vertex_faces_end(v);
+         ++it)
+    {
+      const int f = *it;
+      const Face& t = mesh_.faces[f];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int c = t[k];
+        if (done[c])
+        {
+          continue;
+        }
+        int label;
+        const double value = update(f, k, r.distance, r.source, done, label);
+        if (value < r.distance[c])
+        {
+          r.distance[c] = value;
+          r.source[c] = label;
+          heap.emplace(value, c);
+        }
+      }
+    }
+    // Split corners whose virtual vertex D is v.
+    for (int u = user_offset_[v]; u < user_offset_[v + 1]; ++u)
+    {
+      const auto [f, k] = user_[u];
+      const int c = mesh_.faces[f][k];
+      if (done[c])
+      {
+        continue;
+      }
+      int label;
+      const double value = update(f, k, r.distance, r.source, done, label);
+      if (value < r.distance[c])
+      {
+        r.distance[c] = value;
+        r.source[c] = label;
+        heap.emplace(value, c);
+      }
+    }
+  }
+  return r;
+}
+
+FastMarchingResult fast_marching(const TriMesh& mesh, const std::vector<int>& sources)
+{
+  validate_mesh(mesh);
+  const Topology topology(mesh);
+  const FastMarching solver(mesh, topology);
+  return solver.run(sources);
+}
+
+} // namespace srmesh

@@ -1,0 +1,691 @@
+#include "segment/segmentation.h"
+
+#include "curvature/curvature.h"
+#include "geodesic/fast_marching.h"
+#include "mesh/topology.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <random>
+#include <string>
+#include <utility>
+
+namespace srmesh
+{
+namespace
+{
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void check_options(const SegmentationOptions& o, int used)
+{
+  if (o.sites < 1)
+  {
+    throw InvalidParameter(
+      "segmentation: the number of sites must be at least 1 (got " + std::to_string(o.sites) + ")");
+  }
+  if (o.lloyd_iterations < 0)
+  {
+    throw InvalidParameter("segmentation: the number of Lloyd iterations must be at least 0 (got " +
+      std::to_string(o.lloyd_iterations) + ")");
+  }
+  if (o.sites > used)
+  {
+    throw InvalidParameter("segmentation: " + std::to_string(o.sites) +
+      " sites requested but the mesh has only " + std::to_string(used) + " used vertices");
+  }
+  if (o.density_mode == DensityMode::Adapted)
+  {
+    if (!(o.density_floor >= 0.0) || !std::isfinite(o.density_floor))
+    {
+      throw InvalidParameter("segmentation: the density floor must be finite and >= 0");
+    }
+    if (!(o.density_exponent > 0.0) || !std::isfinite(o.density_exponent))
+    {
+      throw InvalidParameter("segmentation: the density exponent must be finite and > 0");
+    }
+    if (!(o.density_clamp > 0.0))
+    {
+      throw InvalidParameter("segmentation: the density clamp must be > 0");
+    }
+  }
+  if (o.max_split_rounds < 1)
+  {
+    throw InvalidParameter("segmentation: the number of split rounds must be at least 1");
+  }
+}
+
+/// Vertex-connected components (through faces) of the used vertices; -1 for unused vertices.
+int vertex_components(const TriMesh& mesh, std::vector<int>& comp)
+{
+  const int n = mesh.num_vertices();
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int x) {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  std::vector<char> used(n, 0);
+  for (const Face& f : mesh.faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      used[f[k]] = 1;
+      const int a = find(f[k]), b = find(f[(k + 1) % 3]);
+      if (a != b)
+      {
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  comp.assign(n, -1);
+  std::vector<int> id(n, -1);
+  int count = 0;
+  for (int v = 0; v < n; ++v)
+  {
+    if (used[v])
+    {
+      const int r = find(v);
+      if (id[r] < 0)
+      {
+        id[r] = count++;
+      }
+      comp[v] = id[r];
+    }
+  }
+  return count;
+}
+
+/// Initial sites: at least one per component, the rest in proportion to the components'
+/// weights; within a component drawn without replacement in proportion to the vertex weight
+/// (Efraimidis & Spirakis keys), deterministic for a seed.
+std::vector<int> initial_sites(const std::vector<double>& weight, const std::vector<double>& area,
+  const std::vector<int>& comp, int num_comp, int m, std::uint64_t seed)
+{
+  const int n = static_cast<int>(weight.size());
+  std::vector<double> cw(num_comp, 0.0), ca(num_comp, 0.0);
+  std::vector<int> cn(num_comp, 0);
+  for (int v = 0; v < n; ++v)
+  {
+    if (comp[v] >= 0)
+    {
+      cw[comp[v]] += weight[v];
+      ca[comp[v]] += area[v];
+      ++cn[comp[v]];
+    }
+  }
+  double total_w = std::accumulate(cw.begin(), cw.end(), 0.0);
+  std::vector<double> share(num_comp);
+  const double total_a = std::accumulate(ca.begin(), ca.end(), 0.0);
+  for (int c = 0; c < num_comp; ++c)
+  {
+    share[c] = total_w > 0.0 ? m * cw[c] / total_w
+                             : (total_a > 0.0 ? m * ca[c] / total_a : double(m) / num_comp);
+  }
+  std::vector<int> k(num_comp);
+  int assigned = 0;
+  for (int c = 0; c < num_comp; ++c)
+  {
+    k[c] = std::min(cn[c], std::max(1, static_cast<int>(std::floor(share[c]))));
+    assigned += k[c];
+  }
+  // Largest remainders for what is left.
+  std::vector<int> order(num_comp);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const double ra = share[a] - k[a], rb = share[b] - k[b];
+    return ra != rb ? ra > rb : a < b;
+  });
+  while (assigned < m)
+  {
+    bool any = false;
+    for (int c : order)
+    {
+      if (assigned >= m)
+      {
+        break;
+      }
+      if (k[c] < cn[c])
+      {
+        ++k[c];
+        ++assigned;
+        any = true;
+      }
+    }
+    if (!any)
+    {
+      break;
+    }
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::vector<std::vector<std::pair<double, int>>> keys(num_comp);
+  for (int v = 0; v < n; ++v)
+  {
+    const double u = uni(rng);
+    if (comp[v] < 0)
+    {
+      continue;
+    }
+    // Smaller key first; zero-weight vertices only after every positive-weight vertex.
+    const double key = weight[v] > 0.0 ? -std::log(std::max(u, 1e-300)) / weight[v] : kInf;
+    keys[comp[v]].emplace_back(key, v);
+  }
+  std::vector<int> sites;
+  for (int c = 0; c < num_comp; ++c)
+  {
+    auto& kc = keys[c];
+    // Ties among zero-weight vertices: keep a deterministic pseudo-random order.
+    for (auto& e : kc)
+    {
+      if (!std::isfinite(e.first))
+      {
+        e.first = std::numeric_limits<double>::max() * (0.5 + 0.5 * uni(rng));
+      }
+    }
+    std::partial_sort(kc.begin(), kc.begin() + k[c], kc.end());
+    for (int i = 0; i < k[c]; ++i)
+    {
+      sites.push_back(kc[i].second);
+    }
+  }
+  return sites;
+}
+
+double cvt_energy(const TriMesh& mesh, const std::vector<double>& weight,
+  const std::vector<int>& sites, const std::vector<int>& label)
+{
+  double e = 0.0;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+  {
+    if (label[v] >= 0)
+    {
+      e += weight[v] * (mesh.points[v] - mesh.points[sites[label[v]]]).squaredNorm();
+    }
+  }
+  return e;
+}
+
+/// Lloyd step: each site moves to the vertex of its region closest to the region's weighted
+/// centroid (paper 2.1). Regions without weight keep their site.
+std::vector<int> lloyd_step(const TriMesh& mesh, const std::vector<double>& weight,
+  const std::vector<int>& sites, const std::vector<int>& label)
+{
+  const int m = static_cast<int>(sites.size());
+  std::vector<Vec3> sum(m, Vec3::Zero());
+  std::vector<double> w(m, 0.0);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+  {
+    if (label[v] >= 0)
+    {
+      sum[label[v]] += weight[v] * mesh.points[v];
+      w[label[v]] += weight[v];
+    }
+  }
+  std::vector<Vec3> centroid(m);
+  std::vector<double> best(m, kInf);
+  std::vector<int> next = sites;
+  for (int i = 0; i < m; ++i)
+  {
+    if (w[i] > 0.0)
+    {
+      centroid[i] = sum[i] / w[i];
+      best[i] = (mesh.points[sites[i]] - centroid[i]).squaredNorm();
+    }
+  }
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+  {
+    const int i = label[v];
+    if (i >= 0 && w[i] > 0.0)
+    {
+      const double d = (mesh.points[v] - centroid[i]).squaredNorm();
+      if (d < best[i])
+      {
+        best[i] = d;
+        next[i] = v;
+      }
+    }
+  }
+  return next;
+}
+
+/// Gives every vertex that is not connected (through edges inside its segment) to its site the
+/// label of a neighbouring segment, growing the segments in order of distance so that each
+/// stays connected. `distance` becomes the length of the growth path for those vertices.
+void reassign_islands(const TriMesh& mesh, const Topology& topo, const std::vector<int>& sites,
+  std::vector<int>& label, std::vector<double>& distance)
+{
+  const int n = mesh.num_vertices();
+  std::vector<char> reached(n, 0);
+  std::vector<int> queue;
+  queue.reserve(n);
+  for (int s : sites)
+  {
+    reached[s] = 1;
+    queue.push_back(s);
+  }
+  for (std::size_t h = 0; h < queue.size(); ++h)
+  {
+    const int v = queue[h];
+    for (const int* it = topo.neighbors_begin(v); it != topo.neighbors_end(v); ++it)
+    {
+      if (!reached[*it] && label[*it] == label[v])
+      {
+        reached[*it] = 1;
+        queue.push_back(*it);
+      }
+    }
+  }
+  bool any = false;
+  for (int v = 0; v < n; ++v)
+  {
+    if (!reached[v] && topo.is_used(v))
+    {
+      label[v] = -1;
+      distance[v] = kInf;
+      any = true;
+    }
+  }
+  if (!any)
+  {
+    return;
+  }
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  auto relax_from = [&](int v) {
+    for (const int* it = topo.neighbors_begin(v); it != topo.neighbors_end(v); ++it)
+    {
+      const int u = *it;
+      if (reached[u])
+      {
+        continue;
+      }
+      const double d = distance[v] + (mesh.points[u] - mesh.points[v]).norm();
+      if (d < distance[u])
+      {
+        distance[u] = d;
+        label[u] = label[v];
+        heap.emplace(d, u);
+      }
+    }
+  };
+  for (int v = 0; v < n; ++v)
+  {
+    if (reached[v])
+    {
+      relax_from(v);
+    }
+  }
+  while (!heap.empty())
+  {
+    const auto [d, v] = heap.top();
+    heap.pop();
+    if (reached[v] || d > distance[v])
+    {
+      continue;
+    }
+    reached[v] = 1;
+    relax_from(v);
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    if (topo.is_used(v) && label[v] < 0)
+    {
+      throw ProcessingError("segmentation: vertex " + std::to_string(v) +
+        " is on a connected component without a site");
+    }
+  }
+}
+
+struct SegmentStats
+{
+  std::vector<int> v, e, f;
+};
+
+SegmentStats segment_counts(
+  const TriMesh& mesh, const Topology& topo, const std::vector<int>& label, int m)
+{
+  SegmentStats s;
+  s.v.assign(m, 0);
+  s.e.assign(m, 0);
+  s.f.assign(m, 0);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+  {
+    if (label[v] >= 0)
+    {
+      ++s.v[label[v]];
+    }
+  }
+  for (int e = 0; e < topo.num_edges(); ++e)
+  {
+    const auto& ev = topo.edge_vertices(e);
+    if (label[ev[0]] >= 0 && label[ev[0]] == label[ev[1]])
+    {
+      ++s.e[label[ev[0]]];
+    }
+  }
+  for (const Face& f : mesh.faces)
+  {
+    if (label[f[0]] >= 0 && label[f[0]] == label[f[1]] && label[f[0]] == label[f[2]])
+    {
+      ++s.f[label[f[0]]];
+    }
+  }
+  return s;
+}
+
+} // namespace
+
+std::vector<double> cvt_density(const std::vector<double>& d, const std::vector<double>& area,
+  const SegmentationOptions& options)
+{
+  const std::size_t n = d.size();
+  std::vector<double> rho(n, 0.0);
+  if (options.density_mode == DensityMode::Paper)
+  {
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      rho[v] = std::isfinite(d[v]) ? std::max(0.0, d[v]) : 0.0;
+    }
+    return rho;
+  }
+  double sum_da = 0.0, sum_a = 0.0;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (std::isfinite(d[v]) && area[v] > 0.0)
+    {
+      sum_da += std::abs(d[v]) * area[v];
+      sum_a += area[v];
+    }
+  }
+  const double mean = sum_a > 0.0 ? sum_da / sum_a : 0.0;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    double x = (mean > 0.0 && std::isfinite(d[v])) ? std::abs(d[v]) / mean : 0.0;
+    x = std::min(x, options.density_clamp);
+    rho[v] = std::pow(options.density_floor + x, options.density_exponent);
+  }
+  return rho;
+}
+
+void classify_faces_and_vertices(const TriMesh& mesh, const std::vector<int>& label,
+  std::vector<int>& face_type, std::vector<int>& vertex_type)
+{
+  face_type.assign(mesh.num_faces(), 1);
+  vertex_type.assign(mesh.num_vertices(), 0);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+  {
+    const Face& t = mesh.faces[f];
+    const int a = label[t[0]], b = label[t[1]], c = label[t[2]];
+    int distinct = 1 + (b != a) + (c != a && c != b);
+    face_type[f] = distinct;
+  }
+  for (int f = 0; f < mesh.num_faces(); ++f)
+  {
+    if (face_type[f] == 3)
+    {
+      for (int v : mesh.faces[f])
+      {
+        vertex_type[v] = 2;
+      }
+    }
+  }
+  for (int f = 0; f < mesh.num_faces(); ++f)
+  {
+    if (face_type[f] == 2)
+    {
+      for (int v : mesh.faces[f])
+      {
+        vertex_type[v] = std::max(vertex_type[v], 1);
+      }
+    }
+  }
+}
+
+std::vector<bool> segment_is_disk(const TriMesh& mesh, const std::vector<int>& label, int m)
+{
+  const Topology topo(mesh);
+  const SegmentStats s = segment_counts(mesh, topo, label, m);
+  // Connectivity: union-find over the edges inside each segment.
+  const int n = mesh.num_vertices();
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  for (int e = 0; e < topo.num_edges(); ++e)
+  {
+    const auto& ev = topo.edge_vertices(e);
+    if (label[ev[0]] >= 0 && label[ev[0]] == label[ev[1]])
+    {
+      const int a = find(ev[0]), b = find(ev[1]);
+      if (a != b)
+      {
+        parent[a] = b;
+      }
+    }
+  }
+  std::vector<int> pieces(m, 0);
+  for (int v = 0; v < n; ++v)
+  {
+    if (label[v] >= 0 && label[v] < m && find(v) == v)
+    {
+      ++pieces[label[v]];
+    }
+  }
+  std::vector<bool> ok(m);
+  for (int i = 0; i < m; ++i)
+  {
+    ok[i] = pieces[i] == 1 && s.v[i] - s.e[i] + s.f[i] == 1;
+  }
+  return ok;
+}
+
+Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& options)
+{
+  validate_mesh(mesh);
+  const Topology topo(mesh);
+  const int n = mesh.num_vertices();
+  int used = 0;
+  for (int v = 0; v < n; ++v)
+  {
+    used += topo.is_used(v) ? 1 : 0;
+  }
+  check_options(options, used);
+  const ProgressCallback& progress = options.progress;
+  report_progress(progress, 0.0);
+
+  using Clock = std::chrono::steady_clock;
+  auto seconds_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  auto t0 = Clock::now();
+  Segmentation result;
+  std::vector<double> area;
+  if (options.curvature_density.empty())
+  {
+    CurvatureResult curv = compute_curvature(mesh);
+    result.density = std::move(curv.density);
+    area = std::move(curv.area);
+  }
+  else
+  {
+    if (static_cast<int>(options.curvature_density.size()) != n)
+    {
+      throw InvalidParameter("segmentation: the curvature density has " +
+        std::to_string(options.curvature_density.size()) + " values for " + std::to_string(n) +
+        " vertices");
+    }
+    result.density = options.curvature_density;
+    area = mixed_vertex_areas(mesh);
+  }
+  report_progress(progress, 0.05);
+  result.seconds_curvature = seconds_since(t0);
+  t0 = Clock::now();
+  const std::vector<double> rho = cvt_density(result.density, area, options);
+  std::vector<double> weight(n, 0.0);
+  for (int v = 0; v < n; ++v)
+  {
+    weight[v] = topo.is_used(v) ? area[v] * rho[v] : 0.0;
+  }
+
+  std::vector<int> comp;
+  const int num_comp = vertex_components(mesh, comp);
+  std::vector<int> sites = initial_sites(weight, area, comp, num_comp, options.sites, options.seed);
+
+  const FastMarching marching(mesh, topo);
+  FastMarchingResult fm = marching.run(sites);
+  double energy = cvt_energy(mesh, weight, sites, fm.source);
+  const int iterations = options.lloyd_iterations;
+  bool stalled = false;
+  for (int it = 0; it < iterations; ++it)
+  {
+    if (!stalled)
+    {
+      const std::vector<int> moved = lloyd_step(mesh, weight, sites, fm.source);
+      // Sites that move, largest decrease of their region's energy (under the current
+      // labelling) first.
+      std::vector<std::pair<double, int>> gain;
+      {
+        std::vector<double> e_old(sites.size(), 0.0), e_new(sites.size(), 0.0);
+        for (int v = 0; v < n; ++v)
+        {
+          const int i = fm.source[v];
+          if (i >= 0 && moved[i] != sites[i])
+          {
+            e_old[i] += weight[v] * (mesh.points[v] - mesh.points[sites[i]]).squaredNorm();
+            e_new[i] += weight[v] * (mesh.points[v] - mesh.points[moved[i]]).squaredNorm();
+          }
+        }
+        for (std::size_t i = 0; i < sites.size(); ++i)
+        {
+          if (moved[i] != sites[i])
+          {
+            gain.emplace_back(e_new[i] - e_old[i], static_cast<int>(i));
+          }
+        }
+        std::sort(gain.begin(), gain.end());
+      }
+      // Try all moves; when the geodesic relabelling undoes the Euclidean decrease (eq. 3 is
+      // Euclidean, the labels are geodesic), retry with the better half of the moves, a few
+      // times, and keep the old state if nothing lowers the energy (monotone by construction).
+      bool accepted = false;
+      for (std::size_t count = gain.size(); count > 0 && !accepted; count /= 2)
+      {
+        std::vector<int> next = sites;
+        for (std::size_t j = 0; j < count; ++j)
+        {
+          next[gain[j].second] = moved[gain[j].second];
+        }
+        FastMarchingResult fm_next = marching.run(next);
+        const double e_next = cvt_energy(mesh, weight, next, fm_next.source);
+        if (e_next <= energy)
+        {
+          sites = std::move(next);
+          fm = std::move(fm_next);
+          energy = e_next;
+          ++result.lloyd_iterations_done;
+          accepted = true;
+        }
+        if (count < gain.size() / 8)
+        {
+          break;
+        }
+      }
+      stalled = !accepted;
+    }
+    result.lloyd_energy.push_back(energy);
+    report_progress(progress, 0.05 + 0.75 * (it + 1) / std::max(1, iterations));
+  }
+
+  result.seconds_lloyd = seconds_since(t0);
+  t0 = Clock::now();
+  // Invariants: connected segments whose subcomplex is a disk.
+  std::vector<int> label = std::move(fm.source);
+  std::vector<double> distance = std::move(fm.distance);
+  bool all_disks = false;
+  for (int round = 0; round < options.max_split_rounds; ++round)
+  {
+    reassign_islands(mesh, topo, sites, label, distance);
+    const int m = static_cast<int>(sites.size());
+    const SegmentStats s = segment_counts(mesh, topo, label, m);
+    std::vector<int> bad;
+    for (int i = 0; i < m; ++i)
+    {
+      if (s.v[i] - s.e[i] + s.f[i] != 1)
+      {
+        bad.push_back(i);
+      }
+    }
+    result.split_rounds = round;
+    if (bad.empty())
+    {
+      all_disks = true;
+      break;
+    }
+    // Split each non-disk segment by a new site at its vertex farthest from its site (behind
+    // the handle or hole the segment wraps, or opposite the site on a whole component).
+    std::vector<int> far(m, -1);
+    std::vector<double> far_d(m, -1.0);
+    for (int v = 0; v < n; ++v)
+    {
+      const int i = label[v];
+      if (i >= 0 && distance[v] > far_d[i])
+      {
+        far_d[i] = distance[v];
+        far[i] = v;
+      }
+    }
+    int added = 0;
+    for (int i : bad)
+    {
+      if (far[i] >= 0 && far[i] != sites[i])
+      {
+        sites.push_back(far[i]);
+        ++added;
+      }
+    }
+    if (added == 0)
+    {
+      break;
+    }
+    FastMarchingResult again = marching.run(sites);
+    label = std::move(again.source);
+    distance = std::move(again.distance);
+    report_progress(progress, 0.8 + 0.15 * (round + 1) / options.max_split_rounds);
+  }
+  if (!all_disks)
+  {
+    throw ProcessingError("segmentation: could not make every segment a topological disk within " +
+      std::to_string(options.max_split_rounds) +
+      " rounds of site insertion (the mesh may be non-manifold or have components too small "
+      "for disk segments)");
+  }
+  for (std::size_t i = 0; i < sites.size(); ++i)
+  {
+    distance[sites[i]] = 0.0;
+  }
+  result.sites = std::move(sites);
+  result.label = std::move(label);
+  result.distance = std::move(distance);
+  classify_faces_and_vertices(mesh, result.label, result.face_type, result.vertex_type);
+  result.seconds_invariants = seconds_since(t0);
+  report_progress(progress, 1.0);
+  return result;
+}
+
+} // namespace srmesh
