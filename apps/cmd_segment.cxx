@@ -1,0 +1,95 @@
+// srmesh segment IN -o OUT.vtp --sites M [--lloyd-iterations K] [--seed S] [density options]
+#include "cli.h"
+
+#include "vtkSRSegmentation.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkPolyData.h>
+
+#include <climits>
+#include <iostream>
+
+namespace
+{
+int segment_main(int argc, char** argv)
+{
+  srmesh::cli::Args args("segment", argc, argv, { "paper-density" });
+  if (args.help())
+  {
+    std::cout
+      << "usage: srmesh segment IN -o OUT.vtp --sites M [--lloyd-iterations K] [--seed S]\n"
+         "                      [--density-floor F] [--density-exponent G] [--density-clamp C]\n"
+         "                      [--paper-density] [--max-split-rounds R]\n\n"
+         "Curvature-adapted CVT segmentation (paper 2.1-2.3): M sites drawn from seed S, K Lloyd\n"
+         "iterations with density rho from D = |K| + |H|, every vertex labelled with its\n"
+         "geodesically nearest site (fast marching); segments are made connected topological\n"
+         "disks (sites are added where needed).\n\n"
+         "  --sites M               number of sites (required, 1 .. number of vertices)\n"
+         "  --lloyd-iterations K    Lloyd iterations (default 15)\n"
+         "  --seed S                random seed of the initial sites (default 1)\n"
+         "  --density-floor F       rho = (F + min(D/mean(D), C))^G: floor (default 0.5)\n"
+         "  --density-exponent G    exponent (default 1)\n"
+         "  --density-clamp C       clamp of D/mean(D) (default 20)\n"
+         "  --paper-density         rho = D exactly (paper eq. 5)\n"
+         "  --max-split-rounds R    rounds of site insertion for the disk invariant (default 64)\n\n"
+         "Output arrays: point SegmentId, GeodesicDistance, VertexType (0 interior, 1 strip,\n"
+         "2 corner), Curvature_Density; cell FaceType (1, 2, 3); field SiteVertexId,\n"
+         "LloydEnergy. OUT should be .vtp to keep them.\n";
+    return 0;
+  }
+  args.expect_positionals(1, "one input mesh");
+  const std::string out = args.require("output");
+  if (!args.has("sites"))
+  {
+    throw srmesh::cli::usage_error("segment: --sites M is required");
+  }
+  const long sites = args.get_int("sites", 100, 1, INT_MAX);
+  const long iterations = args.get_int("lloyd-iterations", 15, 0, INT_MAX);
+  const long seed = args.get_int("seed", 1, 0, INT_MAX);
+  const double floor = args.get_double("density-floor", 0.5, 0.0, 1e6);
+  const double exponent = args.get_double("density-exponent", 1.0, 0.001, 100.0);
+  const double clamp = args.get_double("density-clamp", 20.0, 0.001, 1e6);
+  const long rounds = args.get_int("max-split-rounds", 64, 1, INT_MAX);
+  const bool paper = args.flag("paper-density");
+  args.finish();
+  auto mesh = srmesh::cli::read_mesh(args.positionals()[0]);
+  auto filter = vtkSmartPointer<vtkSRSegmentation>::New();
+  filter->SetInputData(mesh);
+  filter->SetNumberOfSites(static_cast<int>(sites));
+  filter->SetLloydIterations(static_cast<int>(iterations));
+  filter->SetSeed(static_cast<int>(seed));
+  filter->SetDensityFloor(floor);
+  filter->SetDensityExponent(exponent);
+  filter->SetDensityClamp(clamp);
+  filter->SetMaxSplitRounds(static_cast<int>(rounds));
+  if (paper)
+  {
+    filter->SetDensityModeToPaper();
+  }
+  // main() turns VTK's global warning display off, and in VTK 9.1 that silences vtkErrorMacro
+  // completely (no ErrorEvent reaches cli::run's observer): re-enable it while the filter runs
+  // so its error message becomes the command's error. With the observer attached nothing is
+  // printed by VTK itself.
+  // The executive's own "returned failure" report is swallowed by an empty observer.
+  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, vtkSmartPointer<vtkCallbackCommand>::New());
+  const bool display = vtkObject::GetGlobalWarningDisplay() != 0;
+  vtkObject::GlobalWarningDisplayOn();
+  try
+  {
+    srmesh::cli::run(filter);
+  }
+  catch (...)
+  {
+    vtkObject::SetGlobalWarningDisplay(display);
+    throw;
+  }
+  vtkObject::SetGlobalWarningDisplay(display);
+  srmesh::cli::write_mesh(filter->GetOutput(), out);
+  return 0;
+}
+} // namespace
+
+SRMESH_COMMAND(30, "segment", "curvature-adapted CVT segmentation with geodesic labelling",
+  segment_main);

@@ -1,0 +1,107 @@
+#include "vtkSRSegmentation.h"
+
+#include "vtkSRMeshConvertInternal.h"
+
+#include "segment/segmentation.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkSRSegmentation);
+
+void vtkSRSegmentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfSites: " << this->NumberOfSites << "\n";
+  os << indent << "LloydIterations: " << this->LloydIterations << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "DensityMode: " << (this->DensityMode == DENSITY_PAPER ? "Paper" : "Adapted")
+     << "\n";
+  os << indent << "DensityFloor: " << this->DensityFloor << "\n";
+  os << indent << "DensityExponent: " << this->DensityExponent << "\n";
+  os << indent << "DensityClamp: " << this->DensityClamp << "\n";
+  os << indent << "MaxSplitRounds: " << this->MaxSplitRounds << "\n";
+}
+
+int vtkSRSegmentation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  try
+  {
+    const srmesh::TriMesh mesh = srmesh::bridge::to_trimesh(input);
+    srmesh::SegmentationOptions options;
+    options.sites = this->NumberOfSites;
+    options.lloyd_iterations = this->LloydIterations;
+    options.seed = static_cast<std::uint64_t>(this->Seed);
+    options.density_mode = this->DensityMode == DENSITY_PAPER ? srmesh::DensityMode::Paper
+                                                               : srmesh::DensityMode::Adapted;
+    options.density_floor = this->DensityFloor;
+    options.density_exponent = this->DensityExponent;
+    options.density_clamp = this->DensityClamp;
+    options.max_split_rounds = this->MaxSplitRounds;
+    options.progress = srmesh::bridge::progress_for(this);
+    vtkDataArray* given = input->GetPointData()->GetArray("Curvature_Density");
+    if (given && given->GetNumberOfComponents() == 1 &&
+      given->GetNumberOfTuples() == mesh.num_vertices())
+    {
+      options.curvature_density.resize(mesh.num_vertices());
+      for (int v = 0; v < mesh.num_vertices(); ++v)
+      {
+        options.curvature_density[v] = given->GetComponent(v, 0);
+      }
+    }
+    const srmesh::Segmentation seg = srmesh::segment_mesh(mesh, options);
+
+    // Keep the input's cells when they are exactly the triangles the core saw.
+    const bool all_triangles = input->GetNumberOfVerts() == 0 && input->GetNumberOfLines() == 0 &&
+      input->GetNumberOfStrips() == 0 && input->GetNumberOfPolys() == mesh.num_faces() &&
+      input->GetPolys()->IsHomogeneous() == 3;
+    if (all_triangles)
+    {
+      output->ShallowCopy(input);
+    }
+    else
+    {
+      vtkSmartPointer<vtkPolyData> tri = srmesh::bridge::to_polydata(mesh);
+      output->ShallowCopy(tri);
+      output->GetPointData()->PassData(input->GetPointData());
+    }
+    vtkPointData* pd = output->GetPointData();
+    pd->AddArray(srmesh::bridge::make_int_array("SegmentId", seg.label));
+    pd->AddArray(srmesh::bridge::make_array("GeodesicDistance", seg.distance));
+    pd->AddArray(srmesh::bridge::make_int_array("VertexType", seg.vertex_type));
+    if (!given || options.curvature_density.empty())
+    {
+      pd->AddArray(srmesh::bridge::make_array("Curvature_Density", seg.density));
+    }
+    pd->SetActiveScalars("SegmentId");
+    output->GetCellData()->AddArray(srmesh::bridge::make_int_array("FaceType", seg.face_type));
+    auto sites = vtkSmartPointer<vtkIdTypeArray>::New();
+    sites->SetName("SiteVertexId");
+    sites->SetNumberOfTuples(static_cast<vtkIdType>(seg.sites.size()));
+    for (std::size_t i = 0; i < seg.sites.size(); ++i)
+    {
+      sites->SetValue(static_cast<vtkIdType>(i), seg.sites[i]);
+    }
+    output->GetFieldData()->AddArray(sites);
+    vtkSmartPointer<vtkDataArray> energy = srmesh::bridge::make_array("LloydEnergy", seg.lloyd_energy);
+    output->GetFieldData()->AddArray(energy);
+  }
+  catch (const srmesh::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
