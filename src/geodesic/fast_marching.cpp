@@ -81,7 +81,7 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
       const double lb = edge_length_[f][(k + 2) % 3];
       // edge_length_[f][j] is the edge opposite corner j: opposite A=(k+1) is |CB|, opposite
       // B=(k+2) is |CA|.
-      if (!(lc * lc > la * la + lb * lb) || la <= 0.0 || lb <= 0.0)
+      if (!(lc * lc > (la * la + lb * lb) * (1.0 + 1e-9)) || la <= 0.0 || lb <= 0.0)
       {
         continue;
       }
@@ -255,7 +255,7 @@ double FastMarching::update(int f, int k, const std::vector<double>& dist,
       }
     }
   }
-  else if (done[a] && done[b] && src[a] == src[b])
+  if (done[a] && done[b] && src[a] == src[b])
   {
     consider(virtual_source_update(dist[a], dist[b], lca, lcb, lab), src[a]);
   }
