@@ -13,6 +13,7 @@
 #include <queue>
 #include <random>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace srmesh
@@ -108,8 +109,9 @@ int vertex_components(const TriMesh& mesh, std::vector<int>& comp)
 /// Initial sites: at least one per component, the rest in proportion to the components'
 /// weights; within a component drawn without replacement in proportion to the vertex weight
 /// (Efraimidis & Spirakis keys), deterministic for a seed.
-std::vector<int> initial_sites(const std::vector<double>& weight, const std::vector<double>& area,
-  const std::vector<int>& comp, int num_comp, int m, std::uint64_t seed)
+std::vector<int> initial_sites(const std::vector<Vec3>& mesh_points_,
+  const std::vector<double>& weight, const std::vector<double>& area, const std::vector<int>& comp,
+  int num_comp, int m, std::uint64_t seed)
 {
   const int n = static_cast<int>(weight.size());
   std::vector<double> cw(num_comp, 0.0), ca(num_comp, 0.0);
@@ -180,6 +182,12 @@ std::vector<int> initial_sites(const std::vector<double>& weight, const std::vec
     const double key = weight[v] > 0.0 ? -std::log(std::max(u, 1e-300)) / weight[v] : kInf;
     keys[comp[v]].emplace_back(key, v);
   }
+  // Dart throwing in the weighted random order: a candidate is accepted unless it lies closer
+  // to an accepted site than (a fraction of) their expected cell radii, r_v = sqrt(A_v / pi)
+  // with A_v = (W_c / k_c) / rho_v the area of a cell of weight W_c / k_c at density rho_v.
+  // This spreads the initial sites (pure weighted sampling clumps them, and the vertex-snapped
+  // Lloyd iteration freezes before it has spread them). The fraction starts at 1.5 (about
+  // the densest random packing) and shrinks by 0.8 per pass until k_c sites are placed.
   std::vector<int> sites;
   for (int c = 0; c < num_comp; ++c)
   {
@@ -192,10 +200,85 @@ std::vector<int> initial_sites(const std::vector<double>& weight, const std::vec
         e.first = std::numeric_limits<double>::max() * (0.5 + 0.5 * uni(rng));
       }
     }
-    std::partial_sort(kc.begin(), kc.begin() + k[c], kc.end());
-    for (int i = 0; i < k[c]; ++i)
+    std::sort(kc.begin(), kc.end());
+    const int want = k[c];
+    const double cell_weight = cw[c] > 0.0 ? cw[c] / want : 0.0;
+    std::vector<double> radius(kc.size(), 0.0);
+    double r_max = 0.0;
+    for (std::size_t j = 0; j < kc.size(); ++j)
     {
-      sites.push_back(kc[i].second);
+      const int v = kc[j].second;
+      const double rho = area[v] > 0.0 ? weight[v] / area[v] : 0.0;
+      radius[j] = (rho > 0.0 && cell_weight > 0.0)
+        ? std::sqrt(cell_weight / rho / 3.14159265358979)
+        : (ca[c] > 0.0 ? std::sqrt(ca[c] / want / 3.14159265358979) : 0.0);
+      r_max = std::max(r_max, radius[j]);
+    }
+    std::vector<char> taken(kc.size(), 0);
+    std::vector<std::pair<Vec3, double>> accepted; // position, radius
+    int placed = 0;
+    double factor = 1.5;
+    for (int pass = 0; placed < want; ++pass)
+    {
+      const bool last = pass >= 30 || r_max <= 0.0;
+      // Uniform grid hash of the accepted sites for this pass.
+      const double h = std::max(factor * r_max, 1e-300);
+      std::unordered_map<std::int64_t, std::vector<int>> grid;
+      auto key_of = [&](long x, long y, long z) {
+        return (static_cast<std::int64_t>(x) * 73856093) ^ (static_cast<std::int64_t>(y) * 19349663) ^
+          (static_cast<std::int64_t>(z) * 83492791);
+      };
+      auto cell = [&](const Vec3& p, int axis) { return static_cast<long>(std::floor(p[axis] / h)); };
+      auto insert = [&](int index) {
+        const Vec3& p = accepted[index].first;
+        grid[key_of(cell(p, 0), cell(p, 1), cell(p, 2))].push_back(index);
+      };
+      for (int i = 0; i < static_cast<int>(accepted.size()); ++i)
+      {
+        insert(i);
+      }
+      for (std::size_t j = 0; j < kc.size() && placed < want; ++j)
+      {
+        if (taken[j])
+        {
+          continue;
+        }
+        const int v = kc[j].second;
+        const Vec3& p = mesh_points_[v];
+        bool ok = true;
+        if (!last)
+        {
+          const long cx = cell(p, 0), cy = cell(p, 1), cz = cell(p, 2);
+          for (long dx = -1; dx <= 1 && ok; ++dx)
+            for (long dy = -1; dy <= 1 && ok; ++dy)
+              for (long dz = -1; dz <= 1 && ok; ++dz)
+              {
+                auto it = grid.find(key_of(cx + dx, cy + dy, cz + dz));
+                if (it == grid.end())
+                {
+                  continue;
+                }
+                for (int i : it->second)
+                {
+                  const double d = 0.5 * factor * (radius[j] + accepted[i].second);
+                  if ((accepted[i].first - p).squaredNorm() < d * d)
+                  {
+                    ok = false;
+                    break;
+                  }
+                }
+              }
+        }
+        if (ok)
+        {
+          taken[j] = 1;
+          accepted.emplace_back(p, radius[j]);
+          insert(static_cast<int>(accepted.size()) - 1);
+          sites.push_back(v);
+          ++placed;
+        }
+      }
+      factor *= 0.8;
     }
   }
   return sites;
@@ -545,7 +628,7 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
 
   std::vector<int> comp;
   const int num_comp = vertex_components(mesh, comp);
-  std::vector<int> sites = initial_sites(weight, area, comp, num_comp, options.sites, options.seed);
+  std::vector<int> sites = initial_sites(mesh.points, weight, area, comp, num_comp, options.sites, options.seed);
 
   const FastMarching marching(mesh, topo);
   FastMarchingResult fm = marching.run(sites);
