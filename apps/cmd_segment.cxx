@@ -29,7 +29,7 @@ int segment_main(int argc, char** argv)
          "  --sites M               number of sites (required, 1 .. number of vertices)\n"
          "  --lloyd-iterations K    Lloyd iterations (default 15)\n"
          "  --seed S                random seed of the initial sites (default 1)\n"
-         "  --density-floor F       rho = (F + min(D/mean(D), C))^G: floor (default 0.5)\n"
+         "  --density-floor F       rho = (F + min(D/mean(D), C))^G: floor (default 2)\n"
          "  --density-exponent G    exponent (default 1)\n"
          "  --density-clamp C       clamp of D/mean(D) (default 20)\n"
          "  --paper-density         rho = D exactly (paper eq. 5)\n"
@@ -48,7 +48,7 @@ int segment_main(int argc, char** argv)
   const long sites = args.get_int("sites", 100, 1, INT_MAX);
   const long iterations = args.get_int("lloyd-iterations", 15, 0, INT_MAX);
   const long seed = args.get_int("seed", 1, 0, INT_MAX);
-  const double floor = args.get_double("density-floor", 0.5, 0.0, 1e6);
+  const double floor = args.get_double("density-floor", 2.0, 0.0, 1e6);
   const double exponent = args.get_double("density-exponent", 1.0, 0.001, 100.0);
   const double clamp = args.get_double("density-clamp", 20.0, 0.001, 1e6);
   const long rounds = args.get_int("max-split-rounds", 64, 1, INT_MAX);

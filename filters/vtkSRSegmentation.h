@@ -72,7 +72,7 @@ public:
   ///@}
 
   ///@{
-  /// Adapted density: floor added to D / mean(D), >= 0. Default 0.5.
+  /// Adapted density: floor added to D / mean(D), >= 0. Default 2.
   vtkSetClampMacro(DensityFloor, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(DensityFloor, double);
   ///@}
@@ -105,7 +105,7 @@ protected:
   int LloydIterations = 15;
   int Seed = 1;
   int DensityMode = DENSITY_ADAPTED;
-  double DensityFloor = 0.5;
+  double DensityFloor = 2.0;
   double DensityExponent = 1.0;
   double DensityClamp = 20.0;
   int MaxSplitRounds = 64;

@@ -33,8 +33,8 @@ struct SegmentationOptions
   std::uint64_t seed = 1;
   /// Density form (see DensityMode; default Adapted).
   DensityMode density_mode = DensityMode::Adapted;
-  /// Adapted mode: floor added to the normalised density (>= 0; default 0.5).
-  double density_floor = 0.5;
+  /// Adapted mode: floor added to the normalised density (>= 0; default 2).
+  double density_floor = 2.0;
   /// Adapted mode: exponent gamma (> 0; default 1). A CVT cell's diameter scales like
   /// rho^(-1/4), so the cell diameter ratio between the flattest and the most curved parts is
   /// at most ((floor + clamp) / floor)^(gamma / 4).
