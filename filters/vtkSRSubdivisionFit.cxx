@@ -1,0 +1,71 @@
+#include "vtkSRSubdivisionFit.h"
+
+#include "vtkSRLayoutInternal.h"
+#include "vtkSRMeshConvertInternal.h"
+
+#include "fit/subdivision_fit.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkSRSubdivisionFit);
+
+vtkSRSubdivisionFit::vtkSRSubdivisionFit()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+void vtkSRSubdivisionFit::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Levels: " << this->Levels << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "TangentWeight: " << this->TangentWeight << "\n";
+  os << indent << "Fairness: " << this->Fairness << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}
+
+int vtkSRSubdivisionFit::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  (void)port;
+  return 1;
+}
+
+int vtkSRSubdivisionFit::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* patches = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* segmented = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  try
+  {
+    if (!segmented)
+    {
+      throw srmesh::InvalidInput("input port 1 (the segmented mesh) is not connected");
+    }
+    const srmesh::PatchLayout layout = srmesh::bridge::layout_from_polydata(patches);
+    const srmesh::TriMesh mesh = srmesh::bridge::to_trimesh(segmented);
+    const srmesh::Segmentation seg = srmesh::bridge::segmentation_from_polydata(segmented);
+    srmesh::FitOptions options;
+    options.levels = this->Levels;
+    options.max_iterations = this->MaxIterations;
+    options.tolerance = this->Tolerance;
+    options.tangent_weight = this->TangentWeight;
+    options.fairness = this->Fairness;
+    options.threads = this->NumberOfThreads;
+    options.progress = srmesh::bridge::progress_for(this);
+    const auto submeshes = srmesh::fit_submeshes(mesh, seg, layout, options);
+    output->ShallowCopy(srmesh::bridge::submeshes_to_polydata(submeshes));
+  }
+  catch (const srmesh::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
