@@ -679,22 +679,57 @@ std::vector<Submesh> fit_submeshes(const TriMesh& mesh, const Segmentation& seg,
       " triangles at this level exceed the limit of " + std::to_string(options.max_triangles));
   }
   const int ns = static_cast<int>(layout.patches.size());
-  // Faces with a vertex in each segment (the segment's own surface for the closest points).
+  // The segment's own surface for the closest points: the faces with a vertex in the segment,
+  // plus one ring of faces around them (merged / clustered corners may sit just outside).
   std::vector<std::vector<int>> faces(ns);
-  for (int f = 0; f < mesh.num_faces(); ++f)
   {
-    int last = -1;
-    for (int k = 0; k < 3; ++k)
+    std::vector<std::vector<int>> vertex_faces(mesh.points.size());
+    for (int f = 0; f < mesh.num_faces(); ++f)
     {
-      const int l = seg.label[mesh.faces[f][k]];
-      if (l >= 0 && l < ns && l != last)
+      for (int k = 0; k < 3; ++k)
       {
-        if (faces[l].empty() || faces[l].back() != f)
+        vertex_faces[mesh.faces[f][k]].push_back(f);
+      }
+    }
+    std::vector<int> mark(mesh.faces.size(), -1), vmark(mesh.points.size(), -1);
+    std::vector<std::vector<int>> members(ns);
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+    {
+      if (seg.label[v] >= 0 && seg.label[v] < ns)
+      {
+        members[seg.label[v]].push_back(v);
+      }
+    }
+    for (int s = 0; s < ns; ++s)
+    {
+      std::vector<int> ring;
+      for (int v : members[s])
+      {
+        for (int f : vertex_faces[v])
         {
-          faces[l].push_back(f);
+          for (int k = 0; k < 3; ++k)
+          {
+            const int w = mesh.faces[f][k];
+            if (vmark[w] != s)
+            {
+              vmark[w] = s;
+              ring.push_back(w);
+            }
+          }
         }
       }
-      last = l;
+      for (int v : ring)
+      {
+        for (int f : vertex_faces[v])
+        {
+          if (mark[f] != s)
+          {
+            mark[f] = s;
+            faces[s].push_back(f);
+          }
+        }
+      }
+      std::sort(faces[s].begin(), faces[s].end());
     }
   }
   for (int s = 0; s < ns; ++s)

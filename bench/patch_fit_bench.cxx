@@ -1,0 +1,146 @@
+// Measures stages 3-4 on real meshes: patch_fit_bench MESH [SITES=300] [LEVELS...]
+// The segmentation is the test-only graph-geodesic nearest-site labelling of farthest-point
+// sites (tests/test_labelling.h), not the CVT segmentation of src/segment.
+#include "../tests/test_labelling.h"
+
+#include "fit/subdivision_fit.h"
+#include "mesh/closest_point.h"
+#include "patch/patch_builder.h"
+
+#include "vtkSRMeshConvertInternal.h"
+
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+using namespace srmesh;
+
+int main(int argc, char** argv)
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: patch_fit_bench MESH [SITES] [LEVELS...]\n");
+    return 2;
+  }
+  const std::string path = argv[1];
+  const int sites = argc > 2 ? std::atoi(argv[2]) : 300;
+  std::vector<int> levels;
+  for (int i = 3; i < argc; ++i)
+  {
+    levels.push_back(std::atoi(argv[i]));
+  }
+  if (levels.empty())
+  {
+    levels = { 1, 2 };
+  }
+  vtkSmartPointer<vtkPolyData> pd;
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
+  {
+    vtkNew<vtkOBJReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    pd = r->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkPLYReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    pd = r->GetOutput();
+  }
+  const TriMesh mesh = bridge::to_trimesh(pd);
+  using clock = std::chrono::steady_clock;
+  auto t0 = clock::now();
+  const Segmentation seg = test::dijkstra_segmentation(mesh, sites);
+  const int bad = test::count_non_disks(mesh, seg.label, sites);
+  auto t1 = clock::now();
+  std::printf("%s: %d vertices, %d faces, %d sites, %d non-disk segments, labelling %.2f s\n",
+    path.c_str(), mesh.num_vertices(), mesh.num_faces(), sites, bad,
+    std::chrono::duration<double>(t1 - t0).count());
+  const PatchLayout layout = build_patches(mesh, seg);
+  auto t2 = clock::now();
+  std::map<int, int> hist, orig;
+  int hex = 0, minc = 1000;
+  for (const Patch& p : layout.patches)
+  {
+    const int n = static_cast<int>(p.sides.size());
+    ++hist[n];
+    ++orig[p.original_corners];
+    hex += n == 6;
+    minc = std::min(minc, n);
+  }
+  std::printf("patches: %zu, corners %zu, arcs %zu, hexagons %.1f%%, min corners %d, %.3f s\n  "
+              "corner histogram:",
+    layout.patches.size(), layout.corners.size(), layout.arcs.size(),
+    100.0 * hex / layout.patches.size(), minc, std::chrono::duration<double>(t2 - t1).count());
+  for (auto& kv : hist)
+  {
+    std::printf(" %d:%d", kv.first, kv.second);
+  }
+  std::printf("\n  before median rule:");
+  for (auto& kv : orig)
+  {
+    std::printf(" %d:%d", kv.first, kv.second);
+  }
+  std::printf("\n");
+  const double diag = bounding_box_diagonal(mesh.points);
+  ClosestPointQuery query(mesh);
+  for (int L : levels)
+  {
+    FitOptions fo;
+    fo.levels = L;
+    auto t3 = clock::now();
+    const auto subs = fit_submeshes(mesh, seg, layout, fo);
+    auto t4 = clock::now();
+    long long tris = 0;
+    bool counts_ok = true, monotone = true;
+    double sum = 0.0, worst = 0.0, first = 0.0, last = 0.0;
+    long long nv = 0;
+    double iters = 0;
+    for (size_t s = 0; s < subs.size(); ++s)
+    {
+      const Submesh& sm = subs[s];
+      tris += sm.mesh.num_faces();
+      counts_ok &= sm.mesh.num_faces() ==
+        static_cast<int>(layout.patches[s].sides.size()) << (2 * L);
+      for (size_t i = 1; i < sm.fit_error.size(); ++i)
+      {
+        monotone &= sm.fit_error[i] <= sm.fit_error[i - 1];
+      }
+      if (getenv("DBG") && sm.fit_error.back() > 1e-3)
+      {
+        double q = 0;
+        for (const Vec3& p : sm.mesh.points) q += query.closest(p).distance2;
+        std::printf("patch 0: fit_error %g, measured %g, nv %d\n", sm.fit_error.back(), std::sqrt(q / sm.mesh.num_vertices()) / diag, sm.mesh.num_vertices());
+        for (double e : sm.fit_error) std::printf(" %g", e);
+        std::printf("\n");
+      }
+      first += sm.fit_error.front();
+      last += sm.fit_error.back();
+      iters += sm.fit_error.size() - 1;
+      for (const Vec3& p : sm.mesh.points)
+      {
+        const double d2 = query.closest(p).distance2;
+        sum += d2;
+        worst = std::max(worst, std::sqrt(d2));
+        ++nv;
+      }
+    }
+    std::printf("L=%d: %lld triangles (counts %s), FitError %s, mean FitError %.3g%% -> %.3g%%, "
+                "%.1f iterations/patch, RMS distance to input %.4f%% of diagonal (max %.3f%%), "
+                "fit %.2f s\n",
+      L, tris, counts_ok ? "ok" : "WRONG", monotone ? "monotone" : "NOT MONOTONE",
+      100.0 * first / subs.size(), 100.0 * last / subs.size(), iters / subs.size(),
+      100.0 * std::sqrt(sum / nv) / diag, 100.0 * worst / diag,
+      std::chrono::duration<double>(t4 - t3).count());
+  }
+  return 0;
+}
