@@ -534,8 +534,8 @@ private:
     return false;
   }
 
-  // Contracts arc a: corner c1 merges into c0.
-  bool try_contract(int a)
+  // Whether contracting arc a keeps the layout valid.
+  bool can_contract(int a) const
   {
     const ArcB arc = arcs_[a];
     if (arc.c0 == arc.c1)
@@ -577,6 +577,24 @@ private:
       {
         return false;
       }
+    }
+    return true;
+  }
+
+  // Contracts arc a: corner c1 merges into c0.
+  bool try_contract(int a)
+  {
+    if (!arcs_[a].alive || !can_contract(a))
+    {
+      return false;
+    }
+    const ArcB arc = arcs_[a];
+    const CornerB k0 = corners_[arc.c0];
+    const CornerB k1 = corners_[arc.c1];
+    std::set<int> expected = { arc.left };
+    if (arc.right >= 0)
+    {
+      expected.insert(arc.right);
     }
     const int keep = arc.c0, drop = arc.c1;
     if (k1.kind == CornerKind::Boundary)
@@ -812,6 +830,142 @@ private:
     }
   }
 
+  // Pairs the remaining defects (patches with too few or too many corners) through alternating
+  // paths in the patch adjacency: a split gives both patches of an arc one corner more, a
+  // contraction one less, so split, contract, split, ... from a deficient patch fixes it and the
+  // patch where the path ends (deficient after a split, surplus after a contraction, or a mesh-
+  // boundary arc), leaving the patches in between unchanged. Breadth-first, short paths only;
+  // contractions only on arcs shorter than `contract_limit`.
+  void augment_defects()
+  {
+    const int target = options_.target_corners;
+    const double contract_limit = 0.75 * median_arc_length();
+    for (int round = 0; round < 2; ++round)
+    {
+      for (int start = 0; start < num_segments_; ++start)
+      {
+        const int e0 = corners_of(start) - target;
+        if (e0 == 0)
+        {
+          continue;
+        }
+        // BFS state: patch, and whether the next operation from it is a split.
+        struct Node
+        {
+          int patch, parent, arc;
+          bool split_next;
+        };
+        std::vector<Node> nodes = { { start, -1, -1, e0 < 0 } };
+        std::vector<char> seen(num_segments_, 0);
+        seen[start] = 1;
+        int found = -1, found_boundary_arc = -1;
+        for (size_t q = 0; q < nodes.size() && found < 0 && nodes.size() < 4000; ++q)
+        {
+          const Node cur = nodes[q];
+          int depth = 0;
+          for (int p = static_cast<int>(q); nodes[p].parent >= 0; p = nodes[p].parent)
+          {
+            ++depth;
+          }
+          if (depth >= 5)
+          {
+            continue;
+          }
+          for (const SideB& side : patches_[cur.patch])
+          {
+            const ArcB& arc = arcs_[side.arc];
+            const int other = arc.left == cur.patch ? arc.right : arc.left;
+            if (cur.split_next)
+            {
+              if (arc.pts.size() < 3)
+              {
+                continue;
+              }
+              if (other < 0)
+              {
+                found = static_cast<int>(q);
+                found_boundary_arc = side.arc;
+                break;
+              }
+              if (seen[other])
+              {
+                continue;
+              }
+              nodes.push_back({ other, static_cast<int>(q), side.arc, false });
+              seen[other] = 1;
+              if (corners_of(other) < target)
+              {
+                found = static_cast<int>(nodes.size()) - 1;
+                break;
+              }
+            }
+            else
+            {
+              if (other < 0 || seen[other] || arc.length >= contract_limit ||
+                corners_of(cur.patch) <= 3 || corners_of(other) <= 3 ||
+                !can_contract(side.arc))
+              {
+                continue;
+              }
+              nodes.push_back({ other, static_cast<int>(q), side.arc, true });
+              seen[other] = 1;
+              if (corners_of(other) > target)
+              {
+                found = static_cast<int>(nodes.size()) - 1;
+                break;
+              }
+            }
+          }
+        }
+        if (found < 0)
+        {
+          continue;
+        }
+        // Apply the path from the start.
+        std::vector<std::pair<int, bool>> ops; // arc, split?
+        if (found_boundary_arc >= 0)
+        {
+          ops.push_back({ found_boundary_arc, true });
+        }
+        for (int p = found; nodes[p].parent >= 0; p = nodes[p].parent)
+        {
+          ops.push_back({ nodes[p].arc, !nodes[p].split_next });
+        }
+        std::reverse(ops.begin(), ops.end());
+        if (found_boundary_arc >= 0)
+        {
+          // the boundary split is the last operation
+          std::rotate(ops.begin(), ops.begin() + 1, ops.end());
+        }
+        for (const auto& op : ops)
+        {
+          if (op.second)
+          {
+            split_arc(op.first, median_index(static_cast<int>(arcs_[op.first].pts.size())) - 1);
+          }
+          else if (!try_contract(op.first))
+          {
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  double median_arc_length() const
+  {
+    std::vector<double> lengths;
+    for (const ArcB& a : arcs_)
+    {
+      if (a.alive)
+      {
+        lengths.push_back(a.length);
+      }
+    }
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    return lengths[lengths.size() / 2];
+  }
+
   // The paper's median rule (3.1), with the added corner shared by both patches of the arc.
   // Deficits are paired first (an arc whose two patches both lack corners, or a mesh-boundary
   // arc), largest gap first; patches with too many corners lose their shortest arc when the
@@ -851,6 +1005,10 @@ private:
           try_contract(a);
         }
       }
+    }
+    if (options_.prefer_deficient_neighbors)
+    {
+      augment_defects();
     }
     for (int s = 0; s < num_segments_; ++s)
     {
