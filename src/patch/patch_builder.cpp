@@ -1174,6 +1174,47 @@ PatchLayout build_patches(const TriMesh& mesh, const Segmentation& seg, const Pa
       throw InvalidInput("build_patches: site " + std::to_string(s) + " is not in its segment");
     }
   }
+  // The Segmentation invariant: every segment's vertex-induced subcomplex is a disk.
+  {
+    const int ns = static_cast<int>(seg.sites.size());
+    std::vector<int> chi(ns, 0);
+    Topology topo(mesh);
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+    {
+      if (topo.is_used(v))
+      {
+        const int l = seg.label[v];
+        if (l < 0 || l >= ns)
+        {
+          throw InvalidInput("build_patches: vertex " + std::to_string(v) + " has no valid label");
+        }
+        ++chi[l];
+      }
+    }
+    for (int e = 0; e < topo.num_edges(); ++e)
+    {
+      const auto& ev = topo.edge_vertices(e);
+      if (seg.label[ev[0]] == seg.label[ev[1]])
+      {
+        --chi[seg.label[ev[0]]];
+      }
+    }
+    for (const Face& f : mesh.faces)
+    {
+      if (seg.label[f[0]] == seg.label[f[1]] && seg.label[f[1]] == seg.label[f[2]])
+      {
+        ++chi[seg.label[f[0]]];
+      }
+    }
+    for (int s = 0; s < ns; ++s)
+    {
+      if (chi[s] != 1)
+      {
+        throw InvalidInput("build_patches: segment " + std::to_string(s) +
+          " is not a disk (V - E + F = " + std::to_string(chi[s]) + ")");
+      }
+    }
+  }
   PatchBuilder builder(mesh, seg, options);
   return builder.run();
 }
