@@ -1,0 +1,441 @@
+#include "clean/clean.h"
+#include "mesh/topology.h"
+#include "test_meshes.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+using namespace srmesh;
+
+namespace
+{
+
+TriMesh read_vtk(const std::string& name)
+{
+  const std::string path = test::data_path(name);
+  vtkSmartPointer<vtkPolyData> pd;
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    r->Update();
+    pd = r->GetOutput();
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    r->Update();
+    pd = r->GetOutput();
+  }
+  TriMesh m;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    m.points.emplace_back(p[0], p[1], p[2]);
+  }
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      m.faces.push_back({ int(ids[0]), int(ids[k]), int(ids[k + 1]) });
+    }
+  }
+  return m;
+}
+
+// The invariants every cleaned mesh has.
+void expect_clean(const CleanResult& r, const CleanOptions& o = {})
+{
+  const TriMesh& m = r.mesh;
+  ASSERT_GT(m.num_faces(), 0);
+  const Topology t(m);
+  EXPECT_TRUE(t.is_manifold()) << t.num_nonmanifold_edges() << " non-manifold edges, "
+                               << t.num_nonmanifold_vertices() << " non-manifold vertices";
+  EXPECT_TRUE(t.is_consistently_oriented(m));
+  for (int v = 0; v < m.num_vertices(); ++v)
+  {
+    EXPECT_TRUE(t.is_used(v)) << "unused vertex " << v;
+  }
+  const double diag = bounding_box_diagonal(m.points);
+  std::set<std::array<int, 3>> seen;
+  for (const Face& f : m.faces)
+  {
+    ASSERT_TRUE(f[0] != f[1] && f[1] != f[2] && f[0] != f[2]);
+    const double a2 =
+      (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]).norm();
+    EXPECT_GT(a2, o.area_tolerance * diag * diag);
+    std::array<int, 3> s = f;
+    std::sort(s.begin(), s.end());
+    EXPECT_TRUE(seen.insert(s).second) << "duplicate face";
+  }
+  ASSERT_EQ(r.vertex_map.size(), m.points.size());
+  ASSERT_EQ(r.face_map.size(), m.faces.size());
+  int total = 0;
+  for (int s : r.component_sizes)
+  {
+    total += s;
+  }
+  EXPECT_EQ(total, m.num_faces());
+}
+
+CleanOptions keep_all()
+{
+  CleanOptions o;
+  o.min_component_faces = 1;
+  return o;
+}
+
+} // namespace
+
+TEST(Clean, CleanMeshIsUnchanged)
+{
+  const TriMesh m = test::icosphere(2);
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.mesh.points, m.points);
+  EXPECT_EQ(r.mesh.faces, m.faces);
+  EXPECT_EQ(r.welded_vertices + r.unused_vertices_removed + r.degenerate_faces_removed() +
+      r.duplicate_faces_removed + r.nonmanifold_edges + r.nonmanifold_vertices +
+      r.vertices_added_by_splitting + r.flipped_faces + r.small_components_removed,
+    0);
+  EXPECT_EQ(r.component_sizes, std::vector<int>{ m.num_faces() });
+  expect_clean(r);
+}
+
+TEST(Clean, WeldsDuplicatedEdge)
+{
+  // Two triangles of a square, unwelded along the diagonal (points 2,3 repeat 0,... ).
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+  m.faces = { { 0, 1, 2 }, { 3, 4, 5 } };
+  const CleanResult r = clean_mesh(m, keep_all());
+  EXPECT_EQ(r.welded_vertices, 2);
+  EXPECT_EQ(r.mesh.num_vertices(), 4);
+  EXPECT_EQ(r.mesh.num_faces(), 2);
+  EXPECT_EQ(Topology(r.mesh).num_edges(), 5);
+  EXPECT_EQ(r.num_components(), 1);
+  expect_clean(r, keep_all());
+}
+
+TEST(Clean, WeldTolerance)
+{
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 1e-7, 0, 0 }, { 1, 1 + 1e-7, 0 },
+    { 0, 1, 0 } };
+  m.faces = { { 0, 1, 2 }, { 3, 4, 5 } };
+  EXPECT_EQ(clean_mesh(m, keep_all()).welded_vertices, 0);
+  CleanOptions o = keep_all();
+  o.weld_tolerance = 1e-6;
+  const CleanResult r = clean_mesh(m, o);
+  EXPECT_EQ(r.welded_vertices, 2);
+  EXPECT_EQ(r.mesh.num_vertices(), 4);
+  EXPECT_EQ(r.mesh.points[0], Vec3(0, 0, 0)) << "the lowest index keeps its position";
+}
+
+TEST(Clean, UnusedVerticesDropped)
+{
+  TriMesh m = test::icosahedron();
+  m.points.insert(m.points.begin() + 0, Vec3(5, 5, 5));
+  for (Face& f : m.faces)
+  {
+    for (int& v : f)
+    {
+      ++v;
+    }
+  }
+  m.points.push_back(Vec3(-5, 0, 0));
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.unused_vertices_removed, 2);
+  EXPECT_EQ(r.mesh.num_vertices(), 12);
+  EXPECT_EQ(r.vertex_map[0], 1);
+  expect_clean(r);
+}
+
+TEST(Clean, ZeroAreaTriangleRemoved)
+{
+  TriMesh m = test::grid(2, 2);
+  const int a = m.num_vertices();
+  m.points.push_back({ 3, 0, 0 });
+  m.points.push_back({ 4, 0, 0 });
+  m.points.push_back({ 5, 0, 0 });
+  m.faces.push_back({ a, a + 1, a + 2 }); // collinear
+  m.faces.push_back({ 0, 1, 0 });          // repeated corner
+  const CleanResult r = clean_mesh(m, keep_all());
+  EXPECT_EQ(r.zero_area_faces_removed, 1);
+  EXPECT_EQ(r.repeated_index_faces_removed, 1);
+  EXPECT_EQ(r.degenerate_faces_removed(), 2);
+  EXPECT_EQ(r.unused_vertices_removed, 0);
+  EXPECT_EQ(r.mesh.num_faces(), 8);
+  EXPECT_EQ(r.mesh.num_vertices(), 9) << "points of removed faces are dropped as well";
+  expect_clean(r, keep_all());
+}
+
+TEST(Clean, DuplicatedFaceRemoved)
+{
+  TriMesh m = test::icosahedron();
+  m.faces.push_back(m.faces[3]);
+  m.faces.push_back({ m.faces[5][0], m.faces[5][2], m.faces[5][1] }); // reversed copy
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.duplicate_faces_removed, 2);
+  EXPECT_EQ(r.mesh.num_faces(), 20);
+  EXPECT_EQ(r.face_map.back(), 19) << "the first occurrence is kept";
+  EXPECT_EQ(r.flipped_faces, 0);
+  expect_clean(r);
+}
+
+TEST(Clean, BowTieVertexSplit)
+{
+  // Two triangles touching at vertex 0 only.
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { -1, 0, 0 }, { -1, -1, 0 } };
+  m.faces = { { 0, 1, 2 }, { 0, 3, 4 } };
+  EXPECT_EQ(Topology(m).num_nonmanifold_vertices(), 1);
+  const CleanResult r = clean_mesh(m, keep_all());
+  EXPECT_EQ(r.nonmanifold_vertices, 1);
+  EXPECT_EQ(r.nonmanifold_edges, 0);
+  EXPECT_EQ(r.vertices_added_by_splitting, 1);
+  EXPECT_EQ(r.mesh.num_vertices(), 6);
+  EXPECT_EQ(r.vertex_map[5], 0);
+  EXPECT_EQ(r.num_components(), 2);
+  expect_clean(r, keep_all());
+}
+
+TEST(Clean, ThreeFacesOnOneEdgeSplit)
+{
+  // Three fins on the edge (0,1): two of them are glued, the third becomes a separate sheet.
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 0, 0, 1 }, { 1, 0, 0.5 }, { -1, 0.1, 0.5 }, { 0, 1, 0.5 } };
+  m.faces = { { 0, 1, 2 }, { 1, 0, 3 }, { 1, 0, 4 } };
+  EXPECT_EQ(Topology(m).num_nonmanifold_edges(), 1);
+  const CleanResult r = clean_mesh(m, keep_all());
+  EXPECT_EQ(r.nonmanifold_edges, 1);
+  EXPECT_EQ(r.vertices_added_by_splitting, 2) << "the edge's two endpoints are copied once";
+  EXPECT_EQ(r.mesh.num_faces(), 3);
+  EXPECT_EQ(r.mesh.num_vertices(), 7);
+  const Topology t(r.mesh);
+  for (int e = 0; e < t.num_edges(); ++e)
+  {
+    EXPECT_LE(t.edge_face_count(e), 2);
+  }
+  EXPECT_EQ(r.component_sizes, (std::vector<int>{ 2, 1 }));
+  expect_clean(r, keep_all());
+}
+
+TEST(Clean, TwoCubesSharingAnEdgeBecomeTwoClosedCubes)
+{
+  const CleanResult r = clean_mesh(read_vtk("cubes_complex_edge.obj"));
+  EXPECT_EQ(r.nonmanifold_edges, 1);
+  EXPECT_EQ(r.vertices_added_by_splitting, 2);
+  EXPECT_EQ(r.component_sizes, (std::vector<int>{ 12, 12 }));
+  const Topology t(r.mesh);
+  EXPECT_EQ(t.num_boundary_edges(), 0) << "faces paired by angle: each cube closes";
+  EXPECT_EQ(t.euler_characteristic(), 4);
+  expect_clean(r);
+}
+
+TEST(Clean, TwoCubesSharingAVertex)
+{
+  const CleanResult r = clean_mesh(read_vtk("cubes_complex_vertex.obj"));
+  EXPECT_EQ(r.nonmanifold_vertices, 1);
+  EXPECT_EQ(r.nonmanifold_edges, 0);
+  EXPECT_EQ(r.vertices_added_by_splitting, 1);
+  EXPECT_EQ(r.mesh.num_vertices(), 16);
+  EXPECT_EQ(r.component_sizes, (std::vector<int>{ 12, 12 }));
+  EXPECT_EQ(Topology(r.mesh).num_boundary_edges(), 0);
+  expect_clean(r);
+}
+
+TEST(Clean, FlippedFaceReoriented)
+{
+  TriMesh m = test::icosphere(1);
+  std::swap(m.faces[7][0], m.faces[7][1]);
+  EXPECT_FALSE(Topology(m).is_consistently_oriented(m));
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.flipped_faces, 1);
+  const TriMesh ref = test::icosphere(1);
+  for (int f = 0; f < ref.num_faces(); ++f)
+  {
+    const Face& a = r.mesh.faces[f];
+    const Face& b = ref.faces[f];
+    const bool rotation = (a == b) || (a == Face{ b[1], b[2], b[0] }) ||
+      (a == Face{ b[2], b[0], b[1] });
+    EXPECT_TRUE(rotation) << "face " << f << ": the majority orientation wins";
+  }
+  expect_clean(r);
+}
+
+TEST(Clean, MajorityOrientationKept)
+{
+  // Flip 30 of 80 faces: the 50 others decide.
+  const TriMesh ref = test::icosphere(1);
+  TriMesh m = ref;
+  for (int f = 0; f < 30; ++f)
+  {
+    std::swap(m.faces[f][1], m.faces[f][2]);
+  }
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.flipped_faces, 30);
+  for (int f = 30; f < ref.num_faces(); ++f)
+  {
+    EXPECT_EQ(r.mesh.faces[f], ref.faces[f]);
+  }
+  EXPECT_TRUE(Topology(r.mesh).is_consistently_oriented(r.mesh));
+}
+
+TEST(Clean, OrientOffCutsInconsistentEdges)
+{
+  TriMesh m = test::icosphere(1);
+  std::swap(m.faces[7][0], m.faces[7][1]);
+  CleanOptions o = keep_all();
+  o.orient = false;
+  const CleanResult r = clean_mesh(m, o);
+  EXPECT_EQ(r.flipped_faces, 0);
+  EXPECT_EQ(r.edges_cut_for_orientation, 3);
+  EXPECT_TRUE(Topology(r.mesh).is_manifold());
+  EXPECT_TRUE(Topology(r.mesh).is_consistently_oriented(r.mesh));
+}
+
+TEST(Clean, MoebiusStripIsCut)
+{
+  // A non-orientable strip: 8 quads around a loop, half-twisted.
+  TriMesh m;
+  const int n = 8;
+  for (int i = 0; i < n; ++i)
+  {
+    const double t = 2 * M_PI * i / n, h = 0.3;
+    const double c = std::cos(t / 2), s = std::sin(t / 2);
+    const Vec3 center(2 * std::cos(t), 2 * std::sin(t), 0);
+    const Vec3 radial(std::cos(t), std::sin(t), 0);
+    m.points.push_back(center + h * (c * radial + s * Vec3(0, 0, 1)));
+    m.points.push_back(center - h * (c * radial + s * Vec3(0, 0, 1)));
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    const int a = 2 * i, b = 2 * i + 1;
+    int c = 2 * ((i + 1) % n), d = 2 * ((i + 1) % n) + 1;
+    if (i == n - 1)
+    {
+      std::swap(c, d); // the half twist
+    }
+    m.faces.push_back({ a, b, d });
+    m.faces.push_back({ a, d, c });
+  }
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.edges_cut_for_orientation, 1);
+  EXPECT_EQ(r.num_components(), 1);
+  expect_clean(r);
+}
+
+TEST(Clean, SmallComponentsDropped)
+{
+  TriMesh m = test::icosphere(1); // 80 faces
+  const int a = m.num_vertices();
+  m.points.push_back({ 5, 0, 0 });
+  m.points.push_back({ 6, 0, 0 });
+  m.points.push_back({ 5, 1, 0 });
+  m.faces.push_back({ a, a + 1, a + 2 });
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.small_components_removed, 1);
+  EXPECT_EQ(r.small_component_faces_removed, 1);
+  EXPECT_EQ(r.component_sizes, std::vector<int>{ 80 });
+  EXPECT_EQ(r.mesh.num_vertices(), 42);
+  CleanOptions o;
+  o.min_component_faces = 1;
+  EXPECT_EQ(clean_mesh(m, o).component_sizes, (std::vector<int>{ 80, 1 }));
+}
+
+TEST(Clean, LargestComponentAlwaysKept)
+{
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  m.faces = { { 0, 1, 2 } };
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.mesh.num_faces(), 1);
+  EXPECT_EQ(r.small_components_removed, 0);
+}
+
+TEST(Clean, Errors)
+{
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 0, 1, 0 } };
+  m.faces = { { 0, 1, 2 }, { 0, 0, 3 }, { 3, 0, 0 } };
+  try
+  {
+    clean_mesh(m);
+    FAIL() << "expected InvalidInput";
+  }
+  catch (const InvalidInput& e)
+  {
+    EXPECT_STREQ(e.what(),
+      "nothing left after cleaning: all 3 triangles are degenerate or duplicated (2 with a "
+      "repeated corner, 1 of zero area, 0 duplicated)");
+  }
+  CleanOptions o;
+  o.weld_tolerance = -1;
+  try
+  {
+    clean_mesh(test::icosahedron(), o);
+    FAIL() << "expected InvalidParameter";
+  }
+  catch (const InvalidParameter& e)
+  {
+    EXPECT_STREQ(e.what(),
+      "weld tolerance must be in [0, 0.1] (relative to the bounding-box diagonal), got "
+      "-1.000000");
+  }
+  o = CleanOptions();
+  o.min_component_faces = 0;
+  EXPECT_THROW(clean_mesh(test::icosahedron(), o), InvalidParameter);
+  EXPECT_THROW(clean_mesh(TriMesh()), InvalidInput);
+}
+
+// Real dirty meshes (small copies in testing_data/, see testing_data/README.md).
+class CleanReal : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(CleanReal, ManifoldAfterCleaning)
+{
+  const TriMesh in = read_vtk(GetParam());
+  const CleanResult r = clean_mesh(in);
+  expect_clean(r);
+  EXPECT_LE(r.mesh.num_faces(), in.num_faces());
+}
+
+INSTANTIATE_TEST_SUITE_P(Nasty, CleanReal,
+  ::testing::Values("cubes_complex_edge.obj", "cubes_complex_vertex.obj", "degtri_sliding.ply",
+    "boeing.ply", "elephant_with_holes.ply", "cow.obj", "truck.obj"));
+
+TEST(CleanReal, DegenerateSliding)
+{
+  const CleanResult r = clean_mesh(read_vtk("degtri_sliding.ply"));
+  EXPECT_EQ(r.zero_area_faces_removed, 4);
+}
+
+TEST(CleanReal, CowPinchedVertex)
+{
+  const CleanResult r = clean_mesh(read_vtk("cow.obj"));
+  EXPECT_EQ(r.nonmanifold_vertices, 1);
+  EXPECT_EQ(r.vertices_added_by_splitting, 1);
+  EXPECT_EQ(r.mesh.num_faces(), 5804);
+}
+
+TEST(CleanReal, ElephantCracksWelded)
+{
+  const CleanResult r = clean_mesh(read_vtk("elephant_with_holes.ply"));
+  EXPECT_EQ(r.welded_vertices, 65);
+}
