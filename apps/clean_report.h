@@ -1,0 +1,20 @@
+// The lines the cleaning stage prints on stderr ("clean: welded 12 vertices", ...), shared by
+// `srmesh clean` and every command that cleans its input first.
+#pragma once
+
+#include <iosfwd>
+
+class vtkSRClean;
+
+namespace srmesh
+{
+namespace cli
+{
+
+/// Writes one "clean: ..." line per action vtkSRClean took in its last Update() (actions with a
+/// zero count are not printed; "clean: nothing to fix" when there were none), then the
+/// components and the output size. Dropped components are reported as "clean: warning: ...".
+void print_clean_report(vtkSRClean* clean, std::ostream& os);
+
+} // namespace cli
+} // namespace srmesh

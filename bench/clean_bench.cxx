@@ -1,0 +1,106 @@
+// Cleaning-stage benchmark on the shared nasty meshes (not part of ctest).
+// usage: clean_bench [MESH_DIR]   (default /work/shared/meshes); prints a Markdown table.
+#include "clean/clean.h"
+#include "mesh/topology.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+using namespace srmesh;
+
+namespace
+{
+TriMesh read(const std::string& path)
+{
+  vtkSmartPointer<vtkPolyData> pd;
+  auto ends = [&](const char* e) {
+    const std::string s(e);
+    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
+  };
+  if (ends(".obj"))
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    r->Update();
+    pd = r->GetOutput();
+  }
+  else if (ends(".stl"))
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    r->Update();
+    pd = r->GetOutput();
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    r->Update();
+    pd = r->GetOutput();
+  }
+  TriMesh m;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    m.points.emplace_back(p[0], p[1], p[2]);
+  }
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      m.faces.push_back({ int(ids[0]), int(ids[k]), int(ids[k + 1]) });
+    }
+  }
+  return m;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::string dir = argc > 1 ? argv[1] : "/work/shared/meshes";
+  const char* names[] = { "dragon_vrip_res3.ply", "truck.obj", "teapot.obj", "cow.obj", "pig.stl",
+    "boeing.ply", "spot_uv.obj", "cubes_complex_edge.obj", "cubes_complex_vertex.obj",
+    "degtri_sliding.ply", "elephant_with_holes.ply", "stanford_bunny.obj" };
+  std::cout << "| mesh | points in | triangles in | unused | welded | degenerate removed "
+               "(repeated / zero area) | duplicates removed | non-manifold edges / vertices "
+               "split (copies) | orientation cuts | flipped | components kept (dropped) | "
+               "points out | triangles out | manifold + oriented after | seconds |\n"
+               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+  for (const char* name : names)
+  {
+    const TriMesh m = read(dir + "/" + name);
+    const auto t0 = std::chrono::steady_clock::now();
+    const CleanResult r = clean_mesh(m);
+    const double sec =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Topology t(r.mesh);
+    const bool ok = t.is_manifold() && t.is_consistently_oriented(r.mesh);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", sec);
+    std::cout << "| " << name << " | " << r.input_vertices << " | " << r.input_faces << " | "
+              << r.unused_vertices_removed << " | " << r.welded_vertices << " | "
+              << r.degenerate_faces_removed() << " (" << r.repeated_index_faces_removed << " / "
+              << r.zero_area_faces_removed << ") | " << r.duplicate_faces_removed << " | "
+              << r.nonmanifold_edges << " / " << r.nonmanifold_vertices << " ("
+              << r.vertices_added_by_splitting << ") | " << r.edges_cut_for_orientation << " | "
+              << r.flipped_faces << " | " << r.num_components() << " ("
+              << r.small_components_removed << ") | " << r.mesh.num_vertices() << " | "
+              << r.mesh.num_faces() << " | " << (ok ? "yes" : "NO") << " | " << buf << " |\n";
+  }
+  return 0;
+}

@@ -1,0 +1,149 @@
+#include "vtkSRClean.h"
+
+#include "vtkSRMeshConvertInternal.h"
+
+#include "clean/clean.h"
+
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <vector>
+
+vtkStandardNewMacro(vtkSRClean);
+
+class vtkSRClean::vtkInternals
+{
+public:
+  std::vector<int> ComponentSizes;
+};
+
+vtkSRClean::vtkSRClean()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkSRClean::~vtkSRClean()
+{
+  delete this->Internals;
+}
+
+int vtkSRClean::GetComponentSize(int k) const
+{
+  const auto& s = this->Internals->ComponentSizes;
+  return k >= 0 && k < static_cast<int>(s.size()) ? s[k] : -1;
+}
+
+void vtkSRClean::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "WeldTolerance: " << this->WeldTolerance << "\n";
+  os << indent << "AreaTolerance: " << this->AreaTolerance << "\n";
+  os << indent << "MinimumComponentFaces: " << this->MinimumComponentFaces << "\n";
+  os << indent << "Orient: " << (this->Orient ? "On" : "Off") << "\n";
+  os << indent << "NumberOfInputPoints: " << this->NumberOfInputPoints << "\n";
+  os << indent << "NumberOfInputTriangles: " << this->NumberOfInputTriangles << "\n";
+  os << indent << "NumberOfWeldedVertices: " << this->NumberOfWeldedVertices << "\n";
+  os << indent << "NumberOfUnusedVertices: " << this->NumberOfUnusedVertices << "\n";
+  os << indent << "NumberOfRepeatedIndexFaces: " << this->NumberOfRepeatedIndexFaces << "\n";
+  os << indent << "NumberOfZeroAreaFaces: " << this->NumberOfZeroAreaFaces << "\n";
+  os << indent << "NumberOfDuplicateFaces: " << this->NumberOfDuplicateFaces << "\n";
+  os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
+  os << indent << "NumberOfNonManifoldVertices: " << this->NumberOfNonManifoldVertices << "\n";
+  os << indent << "NumberOfSplitVertices: " << this->NumberOfSplitVertices << "\n";
+  os << indent << "NumberOfOrientationCuts: " << this->NumberOfOrientationCuts << "\n";
+  os << indent << "NumberOfFlippedFaces: " << this->NumberOfFlippedFaces << "\n";
+  os << indent << "NumberOfComponents: " << this->NumberOfComponents << "\n";
+  os << indent << "NumberOfSmallComponentsRemoved: " << this->NumberOfSmallComponentsRemoved
+     << "\n";
+  os << indent
+     << "NumberOfSmallComponentFacesRemoved: " << this->NumberOfSmallComponentFacesRemoved
+     << "\n";
+}
+
+namespace
+{
+void add_count(vtkFieldData* fd, const char* name, int value)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(1);
+  a->SetValue(0, value);
+  fd->AddArray(a);
+}
+} // namespace
+
+int vtkSRClean::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->Internals->ComponentSizes.clear();
+  try
+  {
+    const srmesh::TriMesh mesh = srmesh::bridge::to_trimesh(input);
+    srmesh::CleanOptions options;
+    options.weld_tolerance = this->WeldTolerance;
+    options.area_tolerance = this->AreaTolerance;
+    options.min_component_faces = this->MinimumComponentFaces;
+    options.orient = this->Orient;
+    options.progress = srmesh::bridge::progress_for(this);
+    const srmesh::CleanResult r = srmesh::clean_mesh(mesh, options);
+
+    this->NumberOfInputPoints = r.input_vertices;
+    this->NumberOfInputTriangles = r.input_faces;
+    this->NumberOfWeldedVertices = r.welded_vertices;
+    this->NumberOfUnusedVertices = r.unused_vertices_removed;
+    this->NumberOfRepeatedIndexFaces = r.repeated_index_faces_removed;
+    this->NumberOfZeroAreaFaces = r.zero_area_faces_removed;
+    this->NumberOfDuplicateFaces = r.duplicate_faces_removed;
+    this->NumberOfNonManifoldEdges = r.nonmanifold_edges;
+    this->NumberOfNonManifoldVertices = r.nonmanifold_vertices;
+    this->NumberOfSplitVertices = r.vertices_added_by_splitting;
+    this->NumberOfOrientationCuts = r.edges_cut_for_orientation;
+    this->NumberOfFlippedFaces = r.flipped_faces;
+    this->NumberOfComponents = r.num_components();
+    this->NumberOfSmallComponentsRemoved = r.small_components_removed;
+    this->NumberOfSmallComponentFacesRemoved = r.small_component_faces_removed;
+    this->Internals->ComponentSizes = r.component_sizes;
+
+    vtkSmartPointer<vtkPolyData> cleaned = srmesh::bridge::to_polydata(r.mesh);
+    output->ShallowCopy(cleaned);
+    vtkPointData* inPd = input->GetPointData();
+    vtkPointData* outPd = output->GetPointData();
+    const vtkIdType n = static_cast<vtkIdType>(r.vertex_map.size());
+    outPd->CopyAllocate(inPd, n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      outPd->CopyData(inPd, r.vertex_map[i], i);
+    }
+    outPd->AddArray(srmesh::bridge::make_int_array("Original_Point_Id", r.vertex_map));
+    output->GetCellData()->AddArray(
+      srmesh::bridge::make_int_array("Original_Triangle_Id", r.face_map));
+    vtkFieldData* fd = output->GetFieldData();
+    add_count(fd, "Clean_Welded_Vertices", r.welded_vertices);
+    add_count(fd, "Clean_Unused_Vertices", r.unused_vertices_removed);
+    add_count(fd, "Clean_Repeated_Index_Faces", r.repeated_index_faces_removed);
+    add_count(fd, "Clean_Zero_Area_Faces", r.zero_area_faces_removed);
+    add_count(fd, "Clean_Duplicate_Faces", r.duplicate_faces_removed);
+    add_count(fd, "Clean_NonManifold_Edges", r.nonmanifold_edges);
+    add_count(fd, "Clean_NonManifold_Vertices", r.nonmanifold_vertices);
+    add_count(fd, "Clean_Split_Vertices", r.vertices_added_by_splitting);
+    add_count(fd, "Clean_Orientation_Cuts", r.edges_cut_for_orientation);
+    add_count(fd, "Clean_Flipped_Faces", r.flipped_faces);
+    add_count(fd, "Clean_Components", r.num_components());
+    add_count(fd, "Clean_Small_Components_Removed", r.small_components_removed);
+    add_count(fd, "Clean_Small_Component_Faces_Removed", r.small_component_faces_removed);
+  }
+  catch (const srmesh::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
