@@ -3,3 +3,35 @@ add_executable(srmesh ${SRMESH_APP_SOURCES})
 target_link_libraries(srmesh PRIVATE srmesh_core SRMesh::Filters ${VTK_LIBRARIES})
 target_include_directories(srmesh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS srmesh MODULES ${VTK_LIBRARIES})
+
+# ---- BEGIN comparison peers (apps/peers*.cxx; issue 6) ---------------------------------------
+# Self-contained: the peers (QEM, CGAL isotropic remeshing) become the static library
+# srmesh_peers, linked into srmesh and into tests/peers_test. CGAL is optional: when
+# find_package(CGAL) fails the cgal_isotropic row is reported absent (cgal_available() false).
+get_target_property(_srmesh_sources srmesh SOURCES)
+list(FILTER _srmesh_sources EXCLUDE REGEX "/peers[^/]*\\.cxx$")
+set_property(TARGET srmesh PROPERTY SOURCES ${_srmesh_sources})
+add_library(srmesh_peers STATIC
+  "${CMAKE_CURRENT_SOURCE_DIR}/peers.cxx" "${CMAKE_CURRENT_SOURCE_DIR}/peers_cgal.cxx")
+target_include_directories(srmesh_peers PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(srmesh_peers PUBLIC ${VTK_LIBRARIES})
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  message(STATUS "CGAL ${CGAL_VERSION} found: the cgal_isotropic peer is built")
+  target_compile_definitions(srmesh_peers PRIVATE SRMESH_HAVE_CGAL)
+  target_link_libraries(srmesh_peers PRIVATE CGAL::CGAL)
+else()
+  message(STATUS "CGAL not found: the cgal_isotropic peer is absent")
+endif()
+target_link_libraries(srmesh PRIVATE srmesh_peers)
+# tests/ and bench/ are configured after apps/: link the peers test and benchmark once every
+# directory is read.
+cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL srmesh_link_peers)
+function(srmesh_link_peers)
+  foreach(_t IN ITEMS peers_test peers_bench)
+    if(TARGET ${_t})
+      target_link_libraries(${_t} PRIVATE srmesh_peers)
+    endif()
+  endforeach()
+endfunction()
+# ---- END comparison peers --------------------------------------------------------------------

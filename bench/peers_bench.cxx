@@ -1,0 +1,122 @@
+// Comparison peers: vertex-count accuracy and time of QEM and CGAL isotropic remeshing.
+// usage: peers_bench [MESH ...]   (default fandisk.obj and bunny_closed.ply from
+// /work/shared/meshes); targets 10% and 30% of the input vertices (and 1942 on fandisk).
+// Prints a Markdown table. Not part of ctest.
+#include "peers.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTriangleFilter.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> read(const std::string& path)
+{
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  auto tri = vtkSmartPointer<vtkTriangleFilter>::New();
+  tri->SetInputConnection(reader->GetOutputPort());
+  tri->PassLinesOff();
+  tri->PassVertsOff();
+  tri->Update();
+  vtkSmartPointer<vtkPolyData> out = tri->GetOutput();
+  return out;
+}
+
+double average_quality(vtkPolyData* pd)
+{
+  double sum = 0.0;
+  int n = 0;
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType np;
+    const vtkIdType* ids;
+    it->GetCurrentCell(np, ids);
+    if (np != 3)
+      continue;
+    Eigen::Vector3d p[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      double x[3];
+      pd->GetPoint(ids[k], x);
+      p[k] = Eigen::Vector3d(x[0], x[1], x[2]);
+    }
+    const double a = (p[1] - p[0]).norm(), b = (p[2] - p[1]).norm(), c = (p[0] - p[2]).norm();
+    const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    sum += 6.0 / std::sqrt(3.0) * (2.0 * area / (a + b + c)) / std::max({ a, b, c });
+    ++n;
+  }
+  return n ? sum / n : 0.0;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> meshes;
+  for (int i = 1; i < argc; ++i)
+    meshes.push_back(argv[i]);
+  if (meshes.empty())
+    meshes = { "/work/shared/meshes/fandisk.obj", "/work/shared/meshes/bunny_closed.ply" };
+  std::printf("| mesh | input vertices | method | target | vertices | error %% | runs | "
+              "parameter | Qavg | seconds |\n|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const std::string& path : meshes)
+  {
+    auto in = read(path);
+    const int nv = static_cast<int>(in->GetNumberOfPoints());
+    std::vector<int> targets = { nv / 10, (3 * nv) / 10 };
+    if (path.find("fandisk") != std::string::npos)
+      targets.push_back(1942);
+    const std::string name = path.substr(path.find_last_of('/') + 1);
+    for (int target : targets)
+    {
+      for (int method = 0; method < 2; ++method)
+      {
+        if (method == 1 && !srmesh::peers::cgal_available())
+        {
+          std::printf("| %s | %d | cgal_isotropic | %d | absent | | | | | |\n", name.c_str(), nv,
+            target);
+          continue;
+        }
+        srmesh::peers::PeerInfo info;
+        const auto t0 = std::chrono::steady_clock::now();
+        auto out = method == 0 ? srmesh::peers::run_qem(in, target, &info)
+                               : srmesh::peers::run_cgal_isotropic(in, target, 5, &info);
+        const double sec =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("| %s | %d | %s | %d | %d | %+.2f | %d | %.5g | %.3f | %.2f |\n",
+          name.c_str(), nv, method == 0 ? "qem" : "cgal_isotropic", target,
+          static_cast<int>(out->GetNumberOfPoints()),
+          100.0 * (out->GetNumberOfPoints() - target) / target, info.passes, info.parameter,
+          average_quality(out), sec);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
