@@ -5,6 +5,7 @@
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -42,10 +43,14 @@ vtkSmartPointer<vtkPolyData> run_qem(vtkPolyData* in, int target_vertices, PeerI
   vtkSmartPointer<vtkPolyData> best;
   double best_r = r;
   long best_err = -1;
+  double best_seconds = 0.0;
   int passes = 0;
   for (; passes < 8;)
   {
+    const auto t0 = std::chrono::steady_clock::now();
     vtkSmartPointer<vtkPolyData> out = run(r);
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++passes;
     const long v = out->GetNumberOfPoints();
     const long err = std::labs(v - target_vertices);
@@ -54,6 +59,7 @@ vtkSmartPointer<vtkPolyData> run_qem(vtkPolyData* in, int target_vertices, PeerI
       best = out;
       best_err = err;
       best_r = r;
+      best_seconds = seconds;
     }
     if (err <= target_vertices / 100)
     {
@@ -79,6 +85,7 @@ vtkSmartPointer<vtkPolyData> run_qem(vtkPolyData* in, int target_vertices, PeerI
     info->passes = passes;
     info->parameter = best_r;
     info->vertices = static_cast<int>(best->GetNumberOfPoints());
+    info->last_run_seconds = best_seconds;
   }
   return best;
 }

@@ -17,6 +17,7 @@ struct PeerInfo
   int passes = 0;         ///< full runs of the method (calibration included)
   double parameter = 0.0; ///< final target reduction (QEM) or target edge length (CGAL)
   int vertices = 0;       ///< vertices of the returned mesh
+  double last_run_seconds = 0.0; ///< wall time of the run that produced the returned mesh
 };
 
 /// Quadric-error simplification (vtkQuadricDecimation, Garland & Heckbert 1997; the paper's
@@ -31,8 +32,8 @@ bool cgal_available();
 
 /// CGAL::Polygon_mesh_processing::isotropic_remeshing (Botsch & Kobbelt 2004) with a uniform
 /// target edge length L calibrated to `target_vertices`: L0 from the area, A ~ V sqrt(3)/2 L^2
-/// (equilateral triangles, F ~ 2V), then one correction L1 = L0 sqrt(V(L0) / V) and a second run
-/// from the input. `iterations` remeshing iterations per run; border edges are split to L and
+/// (equilateral triangles, F ~ 2V), then corrections L <- L sqrt(V(L) / V), each a new run from
+/// the input, while the count is more than 1% off (at most 3 runs; the closest is returned). `iterations` remeshing iterations per run; border edges are split to L and
 /// then protected. The input is read as a polygon soup (repaired, oriented) first. Throws
 /// std::runtime_error when CGAL is not available or cannot build a mesh from `in`, and
 /// std::invalid_argument for a target below 4.

@@ -16,6 +16,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -135,22 +136,39 @@ vtkSmartPointer<vtkPolyData> run_cgal_isotropic(
   const double area = PMP::area(input);
   // A ~ V * sqrt(3)/2 * L^2 for V vertices of equilateral triangles (F ~ 2V).
   double length = std::sqrt(2.0 * area / (std::sqrt(3.0) * target_vertices));
-  Mesh out = remesh(input, length, iterations);
-  const double v0 = static_cast<double>(out.number_of_vertices());
-  int passes = 1;
-  if (v0 > 0 && std::abs(v0 - target_vertices) > 0.01 * target_vertices)
+  Mesh best;
+  double best_length = length, best_err = -1.0, best_seconds = 0.0;
+  int passes = 0;
+  while (passes < 3)
   {
-    length *= std::sqrt(v0 / target_vertices);
-    out = remesh(input, length, iterations);
+    const auto t0 = std::chrono::steady_clock::now();
+    Mesh out = remesh(input, length, iterations);
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++passes;
+    const double v = static_cast<double>(out.number_of_vertices());
+    const double err = std::abs(v - target_vertices);
+    if (best_err < 0 || err < best_err)
+    {
+      best = std::move(out);
+      best_err = err;
+      best_length = length;
+      best_seconds = seconds;
+    }
+    if (v <= 0 || err <= 0.01 * target_vertices)
+    {
+      break;
+    }
+    length *= std::sqrt(v / target_vertices);
   }
   if (info)
   {
     info->passes = passes;
-    info->parameter = length;
-    info->vertices = static_cast<int>(out.number_of_vertices());
+    info->parameter = best_length;
+    info->vertices = static_cast<int>(best.number_of_vertices());
+    info->last_run_seconds = best_seconds;
   }
-  return to_vtk(out);
+  return to_vtk(best);
 }
 
 } // namespace peers

@@ -84,13 +84,14 @@ int main(int argc, char** argv)
   if (meshes.empty())
     meshes = { "/work/shared/meshes/fandisk.obj", "/work/shared/meshes/bunny_closed.ply" };
   std::printf("| mesh | input vertices | method | target | vertices | error %% | runs | "
-              "parameter | Qavg | seconds |\n|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
+              "parameter | Qavg | seconds (all runs) | seconds (returned run) |\n"
+              "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const std::string& path : meshes)
   {
     auto in = read(path);
     const int nv = static_cast<int>(in->GetNumberOfPoints());
     std::vector<int> targets = { nv / 10, (3 * nv) / 10 };
-    if (path.find("fandisk") != std::string::npos)
+    if (path.find("fandisk") != std::string::npos && targets[1] != 1942)
       targets.push_back(1942);
     const std::string name = path.substr(path.find_last_of('/') + 1);
     for (int target : targets)
@@ -99,7 +100,7 @@ int main(int argc, char** argv)
       {
         if (method == 1 && !srmesh::peers::cgal_available())
         {
-          std::printf("| %s | %d | cgal_isotropic | %d | absent | | | | | |\n", name.c_str(), nv,
+          std::printf("| %s | %d | cgal_isotropic | %d | absent | | | | | | |\n", name.c_str(), nv,
             target);
           continue;
         }
@@ -109,11 +110,11 @@ int main(int argc, char** argv)
                                : srmesh::peers::run_cgal_isotropic(in, target, 5, &info);
         const double sec =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("| %s | %d | %s | %d | %d | %+.2f | %d | %.5g | %.3f | %.2f |\n",
+        std::printf("| %s | %d | %s | %d | %d | %+.2f | %d | %.5g | %.3f | %.2f | %.2f |\n",
           name.c_str(), nv, method == 0 ? "qem" : "cgal_isotropic", target,
           static_cast<int>(out->GetNumberOfPoints()),
           100.0 * (out->GetNumberOfPoints() - target) / target, info.passes, info.parameter,
-          average_quality(out), sec);
+          average_quality(out), sec, info.last_run_seconds);
         std::fflush(stdout);
       }
     }
