@@ -14,7 +14,7 @@ set_property(TARGET srmesh PROPERTY SOURCES ${_srmesh_sources})
 add_library(srmesh_peers STATIC
   "${CMAKE_CURRENT_SOURCE_DIR}/peers.cxx" "${CMAKE_CURRENT_SOURCE_DIR}/peers_cgal.cxx")
 target_include_directories(srmesh_peers PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(srmesh_peers PUBLIC ${VTK_LIBRARIES})
+target_link_libraries(srmesh_peers PUBLIC ${VTK_LIBRARIES} PRIVATE srmesh_core)
 find_package(CGAL QUIET)
 if(CGAL_FOUND)
   message(STATUS "CGAL ${CGAL_VERSION} found: the cgal_isotropic peer is built")

@@ -32,9 +32,11 @@ bool cgal_available();
 
 /// CGAL::Polygon_mesh_processing::isotropic_remeshing (Botsch & Kobbelt 2004) with a uniform
 /// target edge length L calibrated to `target_vertices`: L0 from the area, A ~ V sqrt(3)/2 L^2
-/// (equilateral triangles, F ~ 2V), then corrections L <- L sqrt(V(L) / V), each a new run from
-/// the input, while the count is more than 1% off (at most 3 runs; the closest is returned). `iterations` remeshing iterations per run; border edges are split to L and
-/// then protected. The input is read as a polygon soup (repaired, oriented) first. Throws
+/// (equilateral triangles, F ~ 2V), then corrections, each a new run from the input, while the
+/// count is more than 1% off: first L <- L sqrt(V(L) / V), then secant steps on log V(log L)
+/// (at most 5 runs; the closest is returned). `iterations` remeshing iterations per run. Border
+/// edges are constrained (resampled to L like the rest, never flipped or smoothed off the
+/// border). The input goes through srmesh's cleaning stage first (clean_mesh, no component dropped). Throws
 /// std::runtime_error when CGAL is not available or cannot build a mesh from `in`, and
 /// std::invalid_argument for a target below 4.
 vtkSmartPointer<vtkPolyData> run_cgal_isotropic(

@@ -3,12 +3,12 @@
 
 #include "peers.h"
 
+#include "clean/clean.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <vtkCellArray.h>
@@ -16,6 +16,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -32,18 +33,21 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-// The input as a polygon soup, repaired and oriented, then turned into a halfedge mesh (CGAL
-// duplicates non-manifold vertices on the way).
+// The input cleaned by srmesh's own cleaning stage (clean/clean.h: welded, degenerate and
+// duplicated faces removed, non-manifold parts split, oriented; no component dropped), then
+// made a CGAL halfedge mesh. CGAL's soup repair (repair_polygon_soup + orient_polygon_soup +
+// remove_degenerate_faces) was not enough: isotropic_remeshing crashed in its tangential
+// relaxation on dragon_vrip_res3 with constrained borders.
 Mesh to_cgal(vtkPolyData* in)
 {
-  std::vector<Kernel::Point_3> points(in->GetNumberOfPoints());
+  TriMesh tri;
+  tri.points.resize(in->GetNumberOfPoints());
   for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)
   {
     double p[3];
     in->GetPoint(i, p);
-    points[i] = Kernel::Point_3(p[0], p[1], p[2]);
+    tri.points[i] = Vec3(p[0], p[1], p[2]);
   }
-  std::vector<std::vector<std::size_t>> polygons;
   auto it = vtk::TakeSmartPointer(in->GetPolys()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
@@ -52,35 +56,62 @@ Mesh to_cgal(vtkPolyData* in)
     it->GetCurrentCell(n, ids);
     for (vtkIdType k = 1; k + 1 < n; ++k)
     {
-      polygons.push_back({ static_cast<std::size_t>(ids[0]), static_cast<std::size_t>(ids[k]),
-        static_cast<std::size_t>(ids[k + 1]) });
+      tri.faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[k]),
+        static_cast<int>(ids[k + 1]) });
     }
   }
-  PMP::repair_polygon_soup(points, polygons);
-  PMP::orient_polygon_soup(points, polygons);
+  CleanOptions options;
+  options.min_component_faces = 1;
+  CleanResult clean;
+  try
+  {
+    clean = clean_mesh(tri, options);
+  }
+  catch (const Error& e)
+  {
+    throw std::runtime_error(std::string("cgal_isotropic: ") + e.what());
+  }
+  std::vector<Kernel::Point_3> points;
+  points.reserve(clean.mesh.points.size());
+  for (const Vec3& p : clean.mesh.points)
+  {
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  std::vector<std::array<std::size_t, 3>> polygons;
+  polygons.reserve(clean.mesh.faces.size());
+  for (const Face& f : clean.mesh.faces)
+  {
+    polygons.push_back({ static_cast<std::size_t>(f[0]), static_cast<std::size_t>(f[1]),
+      static_cast<std::size_t>(f[2]) });
+  }
+  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+  {
+    throw std::runtime_error("cgal_isotropic: the cleaned input is not a polygon mesh");
+  }
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if (mesh.number_of_faces() == 0)
+  if (mesh.number_of_faces() == 0 || !mesh.is_valid(false))
   {
     throw std::runtime_error("cgal_isotropic: CGAL could not build a mesh from the input");
   }
   return mesh;
 }
 
+// Border edges are constrained: they may be split and collapsed (so the border is resampled to
+// the target length too) but never flipped, and their vertices are not smoothed off the border.
 Mesh remesh(const Mesh& input, double length, int iterations)
 {
   Mesh mesh = input;
-  std::vector<Mesh::Edge_index> border;
-  for (Mesh::Halfedge_index h : mesh.halfedges())
+  auto constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:srmesh_border", false).first;
+  for (Mesh::Edge_index e : mesh.edges())
   {
-    if (mesh.is_border(h))
-    {
-      border.push_back(mesh.edge(h));
-    }
+    constrained[e] = mesh.is_border(e);
   }
-  PMP::split_long_edges(border, length, mesh);
   PMP::isotropic_remeshing(mesh.faces(), length, mesh,
-    CGAL::parameters::number_of_iterations(iterations).protect_constraints(true));
+    CGAL::parameters::number_of_iterations(iterations)
+      .edge_is_constrained_map(constrained)
+      .protect_constraints(false));
+  mesh.remove_property_map(constrained);
   mesh.collect_garbage();
   return mesh;
 }
@@ -138,8 +169,9 @@ vtkSmartPointer<vtkPolyData> run_cgal_isotropic(
   double length = std::sqrt(2.0 * area / (std::sqrt(3.0) * target_vertices));
   Mesh best;
   double best_length = length, best_err = -1.0, best_seconds = 0.0;
+  double prev_log_l = 0.0, prev_log_v = 0.0;
   int passes = 0;
-  while (passes < 3)
+  while (passes < 5)
   {
     const auto t0 = std::chrono::steady_clock::now();
     Mesh out = remesh(input, length, iterations);
@@ -159,7 +191,17 @@ vtkSmartPointer<vtkPolyData> run_cgal_isotropic(
     {
       break;
     }
-    length *= std::sqrt(v / target_vertices);
+    // V ~ L^s with s = -2 for a closed surface; borders and small components make |s| smaller:
+    // from the second run on, s is the secant slope in log-log (clamped to [-4, -0.25]).
+    double slope = -2.0;
+    const double log_l = std::log(length), log_v = std::log(v);
+    if (passes > 1 && std::abs(log_l - prev_log_l) > 1e-9)
+    {
+      slope = std::clamp((log_v - prev_log_v) / (log_l - prev_log_l), -4.0, -0.25);
+    }
+    prev_log_l = log_l;
+    prev_log_v = log_v;
+    length = std::exp(log_l + (std::log(static_cast<double>(target_vertices)) - log_v) / slope);
   }
   if (info)
   {
