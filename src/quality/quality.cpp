@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <thread>
 
 namespace srmesh
@@ -253,10 +254,30 @@ DistanceResult compute_distance(const TriMesh& mesh, const TriMesh& reference,
   }
   DistanceResult r;
   r.reference_diagonal = bounding_box_diagonal(reference.points);
-  const ClosestPointQuery to_ref(reference), to_mesh(mesh);
-  report_progress(options.progress, 0.05);
+  // Build the two trees and the two sample sets on two threads.
+  std::unique_ptr<ClosestPointQuery> to_mesh_ptr;
+  std::vector<Vec3> from_ref;
+  auto second = [&]() {
+    to_mesh_ptr = std::make_unique<ClosestPointQuery>(mesh);
+    from_ref = sample_surface(reference, samples);
+  };
+  std::thread helper;
+  if (threads > 1)
+  {
+    helper = std::thread(second);
+  }
+  const ClosestPointQuery to_ref(reference);
   const std::vector<Vec3> from_mesh = sample_surface(mesh, samples);
-  const std::vector<Vec3> from_ref = sample_surface(reference, samples);
+  if (helper.joinable())
+  {
+    helper.join();
+  }
+  else
+  {
+    second();
+  }
+  const ClosestPointQuery& to_mesh = *to_mesh_ptr;
+  report_progress(options.progress, 0.05);
   r.samples_mesh = static_cast<int>(from_mesh.size());
   r.samples_ref = static_cast<int>(from_ref.size());
   const OneSided a = measure(from_mesh, to_ref, threads, options.progress, 0.05, 0.5);
