@@ -9,6 +9,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -47,12 +48,15 @@ int main(int argc, char** argv)
   q->SetReferenceData(mesh);
   q->SetNumberOfSamples(samples);
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   q->Update();
+  const std::clock_t c1 = std::clock();
   const auto t1 = std::chrono::steady_clock::now();
   std::cout << "mesh " << dec->GetOutput()->GetNumberOfPolys() << " triangles, reference "
             << mesh->GetNumberOfPolys() << " triangles, samples " << samples << "\n"
             << "Qavg " << q->GetQavg() << " hausdorff_pct_diag " << q->GetHausdorffPctDiag()
             << " rms_pct_diag " << q->GetRmsPctDiag() << "\n"
-            << "time " << std::chrono::duration<double>(t1 - t0).count() << " s\n";
+            << "time " << std::chrono::duration<double>(t1 - t0).count() << " s wall, "
+            << double(c1 - c0) / CLOCKS_PER_SEC << " s CPU (all threads)\n";
   return 0;
 }
