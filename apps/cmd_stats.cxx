@@ -1,6 +1,7 @@
 // srmesh stats MESH [--ref REF] [--json]
 #include "cli.h"
 
+#include "stats_report.h"
 #include "vtkSRMeshQuality.h"
 
 #include <vtkPolyData.h>
@@ -13,13 +14,6 @@
 
 namespace
 {
-std::string number(double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.10g", v);
-  return buf;
-}
-
 int stats_main(int argc, char** argv)
 {
   srmesh::cli::Args args("stats", argc, argv, { "json" });
@@ -84,43 +78,8 @@ int stats_main(int argc, char** argv)
     srmesh::cli::write_mesh(filter->GetOutput(), out);
   }
 
-  std::vector<std::pair<std::string, std::string>> rows = {
-    { "vertices", std::to_string(filter->GetNumberOfUsedVertices()) },
-    { "triangles", std::to_string(filter->GetNumberOfTriangles()) },
-    { "Qmin", number(filter->GetQmin()) },
-    { "Qavg", number(filter->GetQavg()) },
-    { "theta_min", number(filter->GetThetaMin()) },
-    { "theta_min_avg", number(filter->GetThetaMinAvg()) },
-    { "pct_theta_lt_30", number(filter->GetPctThetaLt30()) },
-    { "regular_vertex_pct", number(filter->GetRegularVertexPct()) },
-    { "irregular_vertices", std::to_string(filter->GetIrregularVertices()) },
-    { "boundary_loops", std::to_string(filter->GetBoundaryLoops()) },
-    { "nonmanifold_edges", std::to_string(filter->GetNonmanifoldEdges()) },
-    { "euler", std::to_string(filter->GetEuler()) },
-    { "degenerate_triangles", std::to_string(filter->GetDegenerateTriangles()) },
-  };
-  if (filter->GetHasDistance())
-  {
-    rows.emplace_back("hausdorff_pct_diag", number(filter->GetHausdorffPctDiag()));
-    rows.emplace_back("rms_pct_diag", number(filter->GetRmsPctDiag()));
-  }
-  if (json)
-  {
-    std::cout << "{\n";
-    for (std::size_t i = 0; i < rows.size(); ++i)
-    {
-      std::cout << "  \"" << rows[i].first << "\": " << rows[i].second
-                << (i + 1 < rows.size() ? ",\n" : "\n");
-    }
-    std::cout << "}\n";
-  }
-  else
-  {
-    for (const auto& r : rows)
-    {
-      std::cout << r.first << std::string(22 - r.first.size(), ' ') << r.second << "\n";
-    }
-  }
+  const srmesh::cli::StatRows rows = srmesh::cli::stats_rows(filter);
+  std::cout << (json ? srmesh::cli::stats_json(rows) + "\n" : srmesh::cli::stats_table(rows));
   return 0;
 }
 } // namespace

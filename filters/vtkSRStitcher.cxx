@@ -1,0 +1,92 @@
+#include "vtkSRStitcher.h"
+
+#include "vtkSRLayoutInternal.h"
+#include "vtkSRMeshConvertInternal.h"
+
+#include "stitch/stitch.h"
+
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkSRStitcher);
+
+vtkSRStitcher::vtkSRStitcher()
+{
+  this->SetNumberOfInputPorts(3);
+}
+
+int vtkSRStitcher::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port > 2)
+  {
+    return 0;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "StitchMode: "
+     << (this->StitchMode == MERGE_MID_CURVE ? "MergeMidCurve" : "PaperStrips") << "\n";
+  os << indent << "ProjectOntoSurface: " << (this->ProjectOntoSurface ? "On" : "Off") << "\n";
+  os << indent << "RelaxationIterations: " << this->RelaxationIterations << "\n";
+  os << indent << "RelaxationStep: " << this->RelaxationStep << "\n";
+}
+
+namespace
+{
+void add_count(vtkFieldData* fd, const char* name, int value)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+} // namespace
+
+int vtkSRStitcher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* subs = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* patches = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[2], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!subs || !patches || !surface)
+  {
+    vtkErrorMacro(<< "vtkSRStitcher needs the submeshes (port 0), the patch layout (port 1) and "
+                     "the input surface (port 2)");
+    return 0;
+  }
+  try
+  {
+    const srmesh::TriMesh input = srmesh::bridge::to_trimesh(surface);
+    const srmesh::PatchLayout layout = srmesh::bridge::layout_from_polydata(patches);
+    const std::vector<srmesh::Submesh> submeshes = srmesh::bridge::submeshes_from_polydata(subs);
+    srmesh::StitchOptions options;
+    options.mode = this->StitchMode == PAPER_STRIPS ? srmesh::StitchMode::PaperStrips
+                                                    : srmesh::StitchMode::MergeMidCurve;
+    options.project = this->ProjectOntoSurface != 0;
+    options.relax.iterations = this->RelaxationIterations;
+    options.relax.step = this->RelaxationStep;
+    options.progress = srmesh::bridge::progress_for(this);
+    const srmesh::StitchResult r = srmesh::stitch_submeshes(input, layout, submeshes, options);
+    output->ShallowCopy(srmesh::bridge::to_polydata(r.mesh));
+    output->GetCellData()->AddArray(srmesh::bridge::make_int_array("SegmentId", r.face_segment));
+    add_count(output->GetFieldData(), "MergedVertices", r.merged_vertices);
+    add_count(output->GetFieldData(), "StripFaces", r.strip_faces);
+    add_count(output->GetFieldData(), "CornerFaces", r.corner_faces);
+  }
+  catch (const srmesh::Error& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}

@@ -1,0 +1,90 @@
+/**
+ * @class   vtkSRStitcher
+ * @brief   stitches fitted submeshes into one watertight semi-regular mesh (paper section 4)
+ *
+ * Stage 5 of srmesh. Inputs:
+ * - port 0: the fitted submeshes (output of vtkSRSubdivisionFit);
+ * - port 1: the patch layout (output of vtkSRPatchBuilder);
+ * - port 2: the input surface (the segmented mesh, output of vtkSRSegmentation).
+ *
+ * In the default mode (MergeMidCurve) both submesh boundaries of every shared patch side are
+ * brought onto their mid-curve and merged vertex by vertex: the layout is conforming, so every
+ * strip S1S2S3S4 has L1 == L2 and the paper's Q/R rule reduces to merging. The mode
+ * PaperStrips keeps the boundaries apart and triangulates each strip by the Q/R rule (direct,
+ * between and remained faces) and each corner hole by corner faces, as in the paper; it is
+ * kept for comparison (it makes slivers). Every vertex is then projected onto the input surface
+ * (boundary vertices onto its boundary) and a tangential relaxation that keeps the
+ * connectivity improves the triangle shapes (RelaxationIterations sweeps).
+ *
+ * Output: one manifold triangle mesh with the input's Euler characteristic and boundary loops,
+ * cell array `SegmentId` (-1 for strip and corner faces), field arrays `MergedVertices`,
+ * `StripFaces`, `CornerFaces`.
+ */
+#ifndef vtkSRStitcher_h
+#define vtkSRStitcher_h
+
+#include "SRMeshFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class SRMESHFILTERS_EXPORT vtkSRStitcher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSRStitcher* New();
+  vtkTypeMacro(vtkSRStitcher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum StitchModes
+  {
+    MERGE_MID_CURVE = 0,
+    PAPER_STRIPS = 1
+  };
+
+  ///@{
+  /// How neighbouring submeshes are joined. Default MERGE_MID_CURVE.
+  vtkSetClampMacro(StitchMode, int, MERGE_MID_CURVE, PAPER_STRIPS);
+  vtkGetMacro(StitchMode, int);
+  void SetStitchModeToMergeMidCurve() { this->SetStitchMode(MERGE_MID_CURVE); }
+  void SetStitchModeToPaperStrips() { this->SetStitchMode(PAPER_STRIPS); }
+  ///@}
+
+  ///@{
+  /// Project every vertex onto the input surface before relaxing. Default on.
+  vtkSetMacro(ProjectOntoSurface, vtkTypeBool);
+  vtkGetMacro(ProjectOntoSurface, vtkTypeBool);
+  vtkBooleanMacro(ProjectOntoSurface, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Sweeps of tangential relaxation (0 = none). Default 10.
+  vtkSetClampMacro(RelaxationIterations, int, 0, 1000);
+  vtkGetMacro(RelaxationIterations, int);
+  ///@}
+
+  ///@{
+  /// Fraction of the way to the tangential target moved per sweep. Default 0.5.
+  vtkSetClampMacro(RelaxationStep, double, 0.01, 1.0);
+  vtkGetMacro(RelaxationStep, double);
+  ///@}
+
+  /// Convenience: set the layout (port 1) and the input surface (port 2).
+  void SetLayoutConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+
+protected:
+  vtkSRStitcher();
+  ~vtkSRStitcher() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int StitchMode = MERGE_MID_CURVE;
+  vtkTypeBool ProjectOntoSurface = 1;
+  int RelaxationIterations = 10;
+  double RelaxationStep = 0.5;
+
+private:
+  vtkSRStitcher(const vtkSRStitcher&) = delete;
+  void operator=(const vtkSRStitcher&) = delete;
+};
+
+#endif
