@@ -81,6 +81,9 @@ void print_help()
        "  --levels L           Loop levels per patch, 0..5 (default 1, the paper's)\n"
        "  --lloyd-iterations K Lloyd iterations (default 15, the paper's)\n"
        "  --seed S             seed of the initial sites (default 1); same seed, same output\n"
+"  --density-floor F    CVT density rho = (F + min(D / mean D, C))^G (see srmesh segment)\n"
+       "  --density-exponent G\n"
+       "  --density-clamp C\n"
        "  --stitch MODE        merge (default: shared sides merged on their mid-curve) or paper\n"
        "                       (the paper's Q/R strips and corner faces; makes slivers)\n"
        "  --relax-iterations R tangential relaxation sweeps after stitching (default 10)\n"
@@ -119,6 +122,9 @@ int remesh_main(int argc, char** argv)
     throw srmesh::cli::usage_error("--stitch must be 'merge' or 'paper', got '" + stitch + "'");
   }
   const int relax = static_cast<int>(args.get_int("relax-iterations", 10, 0, 1000));
+  const double density_floor = args.get_double("density-floor", -1.0, 0.0, 1e6);
+  const double density_exponent = args.get_double("density-exponent", -1.0, 0.001, 100.0);
+  const double density_clamp = args.get_double("density-clamp", -1.0, 0.001, 1e6);
   const std::string stats_path = args.get("stats", "");
   const std::string render_path = args.get("render", "");
   const std::string stages = args.get("keep-stages", "");
@@ -156,6 +162,18 @@ int remesh_main(int argc, char** argv)
   segmentation->SetInputConnection(curvature->GetOutputPort());
   segmentation->SetLloydIterations(lloyd);
   segmentation->SetSeed(seed);
+  if (density_floor >= 0)
+  {
+    segmentation->SetDensityFloor(density_floor);
+  }
+  if (density_exponent > 0)
+  {
+    segmentation->SetDensityExponent(density_exponent);
+  }
+  if (density_clamp > 0)
+  {
+    segmentation->SetDensityClamp(density_clamp);
+  }
   auto patches = vtkSmartPointer<vtkSRPatchBuilder>::New();
   patches->SetInputConnection(segmentation->GetOutputPort());
   auto fit = vtkSmartPointer<vtkSRSubdivisionFit>::New();

@@ -3,6 +3,8 @@
 #include "mesh/topology.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <unordered_map>
 #include <cmath>
 
 namespace srmesh
@@ -141,19 +143,41 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
         d -= d.dot(here.normal) * here.normal;
         moved = surface.onto_surface(old + options.step * d).point;
       }
-      // Keep every incident triangle facing the way it did.
-      std::vector<Vec3> before;
+      // Never turn a triangle against the surface: a move is kept when every incident
+      // triangle either faces the surface's way (cosine above 0.2) afterwards or faces it
+      // no worse than before, so folded or sliver triangles can still be repaired.
+      const Vec3 n_surface = topo.is_boundary_vertex(v) ? Vec3::Zero()
+                                                         : surface.onto_surface(moved).normal;
+      std::vector<double> before;
+      auto facing = [&](int f) {
+        const Vec3 n = face_normal(mesh, mesh.faces[f]);
+        const double len = n.norm();
+        return len > 0 ? n.dot(n_surface) / len : -1.0;
+      };
+      std::vector<Vec3> before_n;
       for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
       {
-        before.push_back(face_normal(mesh, mesh.faces[*f]));
+        before.push_back(facing(*f));
+        before_n.push_back(face_normal(mesh, mesh.faces[*f]));
       }
       mesh.points[v] = moved;
       bool ok = true;
       int k = 0;
       for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f, ++k)
       {
-        const Vec3 after = face_normal(mesh, mesh.faces[*f]);
-        if (after.dot(before[k]) <= 0.25 * before[k].norm() * after.norm())
+        if (topo.is_boundary_vertex(v))
+        {
+          // Boundary vertices slide along the boundary: keep the triangle's own orientation.
+          const Vec3 after = face_normal(mesh, mesh.faces[*f]);
+          if (after.dot(before_n[k]) <= 0.25 * before_n[k].norm() * after.norm())
+          {
+            ok = false;
+            break;
+          }
+          continue;
+        }
+        const double after = facing(*f);
+        if (after < 0.2 && after < before[k])
         {
           ok = false;
           break;
@@ -168,6 +192,134 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
     report_progress(options.progress, double(it + 1) / options.iterations);
   }
   return result;
+}
+
+namespace
+{
+double min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  auto angle = [](const Vec3& p, const Vec3& q, const Vec3& r) {
+    const Vec3 u = q - p, v = r - p;
+    return std::atan2(u.cross(v).norm(), u.dot(v));
+  };
+  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) }) * 180.0 / 3.14159265358979323846;
+}
+
+std::uint64_t edge_key(int a, int b)
+{
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (hi << 32) | lo;
+}
+} // namespace
+
+int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
+{
+  const int nf = mesh.num_faces();
+  // Edge -> faces (two for interior edges), and vertex valences, kept up to date.
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;
+  edge_faces.reserve(3 * static_cast<std::size_t>(nf));
+  std::vector<int> valence(mesh.points.size(), 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+      auto it = edge_faces.find(edge_key(a, b));
+      if (it == edge_faces.end())
+      {
+        edge_faces.emplace(edge_key(a, b), std::array<int, 2>{ f, -1 });
+        ++valence[a];
+        ++valence[b];
+      }
+      else
+      {
+        it->second[1] = it->second[1] < 0 ? f : -2; // -2: non-manifold, never flipped
+      }
+    }
+  }
+  auto third = [&](int f, int a, int b) {
+    for (int v : mesh.faces[f])
+    {
+      if (v != a && v != b)
+      {
+        return v;
+      }
+    }
+    return -1;
+  };
+  auto replace_face = [&](int f, int a, int b, int from, int to) {
+    auto& slot = edge_faces[edge_key(a, b)];
+    for (int& x : slot)
+    {
+      if (x == from)
+      {
+        x = to;
+      }
+    }
+    (void)f;
+  };
+  int flips = 0;
+  for (int pass = 0; pass < options.passes; ++pass)
+  {
+    int pass_flips = 0;
+    for (int f = 0; f < nf; ++f)
+    {
+      const Face t = mesh.faces[f];
+      const Vec3 &p0 = mesh.points[t[0]], &p1 = mesh.points[t[1]], &p2 = mesh.points[t[2]];
+      if (min_angle_deg(p0, p1, p2) >= options.max_min_angle)
+      {
+        continue;
+      }
+      // The edge opposite the largest angle is the longest edge.
+      const double l[3] = { (p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm() };
+      const int k = static_cast<int>(std::max_element(l, l + 3) - l);
+      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      auto it = edge_faces.find(edge_key(a, b));
+      if (it == edge_faces.end() || it->second[1] < 0)
+      {
+        continue; // boundary or non-manifold edge
+      }
+      const int g = it->second[0] == f ? it->second[1] : it->second[0];
+      const int d = third(g, a, b);
+      if (d < 0 || d == c || edge_faces.count(edge_key(c, d)) || valence[a] <= 4 || valence[b] <= 4)
+      {
+        continue;
+      }
+      const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
+      const double before = std::min(min_angle_deg(pa, pb, pc), min_angle_deg(pb, pa, pd));
+      const double after = std::min(min_angle_deg(pa, pd, pc), min_angle_deg(pd, pb, pc));
+      if (after < before + options.min_gain)
+      {
+        continue;
+      }
+      // No fold: the new triangles face the way the old pair did.
+      const Vec3 n_old = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
+      const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
+      if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 || n1.dot(n2) <= 0)
+      {
+        continue;
+      }
+      // f = (a, b, c) -> (a, d, c); g = (b, a, d) -> (d, b, c).
+      edge_faces.erase(edge_key(a, b));
+      edge_faces.emplace(edge_key(c, d), std::array<int, 2>{ f, g });
+      replace_face(f, b, c, f, g);
+      replace_face(g, a, d, g, f);
+      mesh.faces[f] = { a, d, c };
+      mesh.faces[g] = { d, b, c };
+      --valence[a];
+      --valence[b];
+      ++valence[c];
+      ++valence[d];
+      ++pass_flips;
+    }
+    flips += pass_flips;
+    if (pass_flips == 0)
+    {
+      break;
+    }
+  }
+  return flips;
 }
 
 } // namespace srmesh

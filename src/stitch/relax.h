@@ -58,6 +58,23 @@ struct RelaxResult
   int moves_rejected = 0; ///< moves undone because they would have flipped a triangle
 };
 
+struct FlipOptions
+{
+  /// Only triangles whose smallest angle is below this (degrees) are looked at. Default 25.
+  double max_min_angle = 25.0;
+  /// A flip must raise the smaller of the two triangles' smallest angles by this (degrees).
+  double min_gain = 1.0;
+  /// Passes over the bad triangles (default 3).
+  int passes = 3;
+};
+
+/// Flips interior edges of badly shaped triangles when the flip raises the smallest angle of
+/// the pair (a local Delaunay improvement): the edge opposite the triangle's largest angle,
+/// never creating a vertex of valence < 4, a duplicate edge, or a fold (the new triangles
+/// must face the way the old ones did). Changes the connectivity only where triangles are bad,
+/// so regularity is kept almost everywhere. Returns the number of flips.
+int flip_bad_edges(TriMesh& mesh, const FlipOptions& options = {});
+
 /// Relaxes `mesh` in place against `surface`. Boundary vertices of `mesh` slide along the
 /// input's boundary. Deterministic (Gauss-Seidel order = vertex order).
 RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,

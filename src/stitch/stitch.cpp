@@ -391,9 +391,22 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   RelaxOptions relax = options.relax;
   if (options.progress)
   {
-    relax.progress = [&](double f) { return options.progress(0.3 + 0.7 * f); };
+    relax.progress = [&](double f) { return options.progress(0.3 + 0.5 * f); };
   }
   result.relax_rejected_moves = relax_on_surface(out, projector, relax).moves_rejected;
+  if (options.flip && relax.iterations > 0)
+  {
+    result.flips = flip_bad_edges(out, options.flips);
+    if (result.flips > 0)
+    {
+      relax.iterations = std::max(1, relax.iterations / 2);
+      if (options.progress)
+      {
+        relax.progress = [&](double f) { return options.progress(0.8 + 0.2 * f); };
+      }
+      result.relax_rejected_moves += relax_on_surface(out, projector, relax).moves_rejected;
+    }
+  }
   report_progress(options.progress, 1.0);
   return result;
 }

@@ -29,6 +29,10 @@ struct StitchOptions
   bool project = true;
   /// Final tangential relaxation (connectivity kept). Default: 10 sweeps, step 0.5.
   RelaxOptions relax;
+  /// After relaxing, flip the edges of badly shaped triangles (see flip_bad_edges) and relax
+  /// again with `relax.iterations / 2` sweeps. Default on.
+  bool flip = true;
+  FlipOptions flips;
   ProgressCallback progress;
 };
 
@@ -40,6 +44,7 @@ struct StitchResult
   int strip_faces = 0;            ///< faces made by the Q/R rule
   int corner_faces = 0;           ///< faces closing the holes at corners
   int relax_rejected_moves = 0;
+  int flips = 0;                  ///< edges flipped to improve bad triangles
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`
