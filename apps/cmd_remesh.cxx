@@ -195,6 +195,7 @@ int remesh_main(int argc, char** argv)
   // the output size from the patch layout (exact: V' = V + E per Loop level), correct once.
   int sites = has_sites ? static_cast<int>(sites_arg)
                         : srmesh::initial_sites_for_target(target, levels);
+  int retries = 0;
   for (int run = 0; run < (has_sites ? 1 : 2); ++run)
   {
     sites = static_cast<int>(std::min<long>(sites, used));
@@ -203,9 +204,24 @@ int remesh_main(int argc, char** argv)
       srmesh::cli::ProgressBar bar(segmentation, "segmentation", bars);
       srmesh::cli::run(segmentation);
     }
+    try
     {
       srmesh::cli::ProgressBar bar(patches, "patches", bars);
       srmesh::cli::run(patches);
+    }
+    catch (const srmesh::cli::Failure& f)
+    {
+      // A segmentation the patch builder cannot turn into a valid layout (rare: e.g. a corner
+      // visited twice) is redrawn from the next seed, at most three times, and said so.
+      if (++retries > 3)
+      {
+        throw;
+      }
+      std::cerr << "remesh: warning: " << f.what() << "; segmenting again with seed "
+                << seed + retries << "\n";
+      segmentation->SetSeed(seed + retries);
+      --run;
+      continue;
     }
     if (has_sites)
     {

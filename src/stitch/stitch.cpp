@@ -407,6 +407,15 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
       result.relax_rejected_moves += relax_on_surface(out, projector, relax).moves_rejected;
     }
   }
+  result.snap = snap_to_missed_points(out, input, options.snap);
+  if (result.snap.snapped > 0 && options.relax.iterations > 0)
+  {
+    // Re-shape the triangles around the snapped vertices, which stay where they are.
+    RelaxOptions after = options.relax;
+    after.iterations = std::max(1, options.relax.iterations / 2);
+    after.fixed = result.snap.moved;
+    result.relax_rejected_moves += relax_on_surface(out, projector, after).moves_rejected;
+  }
   report_progress(options.progress, 1.0);
   return result;
 }

@@ -3,6 +3,7 @@
 
 #include "patch/patch_layout.h"
 #include "stitch/relax.h"
+#include "stitch/snap.h"
 
 #include <vector>
 
@@ -33,6 +34,8 @@ struct StitchOptions
   /// again with `relax.iterations / 2` sweeps. Default on.
   bool flip = true;
   FlipOptions flips;
+  /// Last: snap vertices onto input points the surface misses (see snap_to_missed_points).
+  SnapOptions snap;
   ProgressCallback progress;
 };
 
@@ -45,6 +48,7 @@ struct StitchResult
   int corner_faces = 0;           ///< faces closing the holes at corners
   int relax_rejected_moves = 0;
   int flips = 0;                  ///< edges flipped to improve bad triangles
+  SnapResult snap;
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`

@@ -1,0 +1,169 @@
+#include "stitch/snap.h"
+
+#include "mesh/closest_point.h"
+#include "mesh/topology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <thread>
+
+namespace srmesh
+{
+namespace
+{
+double min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  auto angle = [](const Vec3& p, const Vec3& q, const Vec3& r) {
+    const Vec3 u = q - p, v = r - p;
+    return std::atan2(u.cross(v).norm(), u.dot(v));
+  };
+  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) }) * 180.0 /
+    3.14159265358979323846;
+}
+
+// Unit normal of every input vertex (area-weighted face normals).
+std::vector<Vec3> vertex_normals(const TriMesh& m)
+{
+  std::vector<Vec3> n(m.points.size(), Vec3::Zero());
+  for (const Face& f : m.faces)
+  {
+    const Vec3 fn = (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
+    for (int v : f)
+    {
+      n[v] += fn;
+    }
+  }
+  for (Vec3& x : n)
+  {
+    const double l = x.norm();
+    x = l > 0 ? Vec3(x / l) : Vec3::Zero();
+  }
+  return n;
+}
+} // namespace
+
+SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options)
+{
+  SnapResult result;
+  if (options.threshold <= 0 || options.passes <= 0 || mesh.faces.empty())
+  {
+    return result;
+  }
+  const double tau = options.threshold * bounding_box_diagonal(input.points);
+  const Topology topo(mesh);
+  const Topology in_topo(input);
+  const std::vector<Vec3> in_normals = vertex_normals(input);
+  const int n_in = input.num_vertices();
+  std::vector<char> moved(mesh.points.size(), 0);
+  for (int pass = 0; pass < options.passes; ++pass)
+  {
+    const ClosestPointQuery query(mesh);
+    std::vector<double> dist(n_in, 0.0);
+    std::vector<int> face(n_in, -1);
+    const int threads = std::max(1, options.threads);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+    {
+      pool.emplace_back([&, t] {
+        for (int v = t; v < n_in; v += threads)
+        {
+          if (!in_topo.is_used(v))
+          {
+            continue;
+          }
+          const ClosestPointQuery::Hit hit = query.closest(input.points[v]);
+          dist[v] = std::sqrt(hit.distance2);
+          face[v] = hit.face;
+        }
+      });
+    }
+    for (auto& th : pool)
+    {
+      th.join();
+    }
+    const double worst = *std::max_element(dist.begin(), dist.end());
+    if (pass == 0)
+    {
+      result.max_distance_before = worst;
+    }
+    result.max_distance_after = worst;
+    std::vector<int> order;
+    for (int v = 0; v < n_in; ++v)
+    {
+      if (dist[v] > tau)
+      {
+        order.push_back(v);
+      }
+    }
+    if (order.empty())
+    {
+      break;
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return dist[a] > dist[b]; });
+    int pass_snaps = 0;
+    for (int p : order)
+    {
+      const Vec3& target = input.points[p];
+      // The nearest vertex of the face the input point projects to.
+      const Face& hf = mesh.faces[face[p]];
+      int best = -1;
+      double best_d = 0;
+      for (int v : hf)
+      {
+        const double d = (mesh.points[v] - target).squaredNorm();
+        if (!moved[v] && !topo.is_boundary_vertex(v) && (best < 0 || d < best_d))
+        {
+          best = v;
+          best_d = d;
+        }
+      }
+      if (best < 0)
+      {
+        continue;
+      }
+      const Vec3 old = mesh.points[best];
+      std::vector<double> before;
+      for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
+      {
+        const Face& t = mesh.faces[*f];
+        before.push_back(min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+      }
+      mesh.points[best] = target;
+      bool ok = true;
+      int k = 0;
+      for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f, ++k)
+      {
+        const Face& t = mesh.faces[*f];
+        const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+        const double a = min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+        const double len = n.norm();
+        const double facing = len > 0 ? n.dot(in_normals[p]) / len : -1.0;
+        if ((a < options.min_angle && a < before[k]) || facing < 0.0)
+        {
+          ok = false;
+          break;
+        }
+      }
+      if (ok)
+      {
+        moved[best] = 1;
+        ++pass_snaps;
+      }
+      else
+      {
+        mesh.points[best] = old;
+        ++result.rejected;
+      }
+    }
+    result.snapped += pass_snaps;
+    result.moved = moved;
+    if (pass_snaps == 0)
+    {
+      break;
+    }
+  }
+  return result;
+}
+
+} // namespace srmesh

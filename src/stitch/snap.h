@@ -1,0 +1,40 @@
+// Error-driven snapping: the last step of stitching. Input points that the remeshed surface
+// misses by more than a threshold (narrow grooves, creases, tips smaller than the output's
+// edges) pull the nearest output vertex onto themselves, when that keeps every incident
+// triangle well shaped and facing the surface. Connectivity is kept.
+#pragma once
+
+#include "mesh/tri_mesh.h"
+
+#include <vector>
+
+namespace srmesh
+{
+
+struct SnapOptions
+{
+  /// Input vertices farther than this from the output (fraction of the input's bounding-box
+  /// diagonal) are candidates. Default 0.005 (0.5 %). 0 disables snapping.
+  double threshold = 0.005;
+  /// A snap must leave every incident triangle with a smallest angle of at least this
+  /// (degrees) or no worse than before. Default 25.
+  double min_angle = 25.0;
+  /// Passes (distances are measured again after each). Default 3.
+  int passes = 3;
+  /// Worker threads for the distance queries.
+  int threads = 2;
+};
+
+struct SnapResult
+{
+  int snapped = 0;           ///< vertices moved onto an input point
+  int rejected = 0;          ///< candidates whose snap would have made bad triangles
+  double max_distance_before = 0; ///< largest input-vertex distance to the output, before
+  double max_distance_after = 0;  ///< and after (absolute units)
+  std::vector<char> moved;        ///< per output vertex: snapped
+};
+
+/// Moves vertices of `mesh` (which must be oriented like `input`) onto far input vertices.
+SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options = {});
+
+} // namespace srmesh
