@@ -103,7 +103,8 @@ int main(int argc, char** argv)
     long long tris = 0;
     bool counts_ok = true, monotone = true;
     double sum = 0.0, worst = 0.0, first = 0.0, last = 0.0;
-    long long nv = 0;
+    long long nv = 0, inv = 0;
+    double isum = 0.0;
     double iters = 0;
     for (size_t s = 0; s < subs.size(); ++s)
     {
@@ -126,20 +127,27 @@ int main(int argc, char** argv)
       first += sm.fit_error.front();
       last += sm.fit_error.back();
       iters += sm.fit_error.size() - 1;
-      for (const Vec3& p : sm.mesh.points)
+      for (int v = 0; v < sm.mesh.num_vertices(); ++v)
       {
+        const Vec3& p = sm.mesh.points[v];
         const double d2 = query.closest(p).distance2;
+        if (sm.corner[v] < 0 && sm.arc[v] < 0)
+        {
+          isum += d2;
+          ++inv;
+        }
         sum += d2;
         worst = std::max(worst, std::sqrt(d2));
         ++nv;
       }
     }
     std::printf("L=%d: %lld triangles (counts %s), FitError %s, mean FitError %.3g%% -> %.3g%%, "
-                "%.1f iterations/patch, RMS distance to input %.4f%% of diagonal (max %.3f%%), "
-                "fit %.2f s\n",
+                "%.1f iterations/patch, RMS distance to input %.4f%% of diagonal (interior vertices "
+                "%.4f%%, max %.3f%%), fit %.2f s\n",
       L, tris, counts_ok ? "ok" : "WRONG", monotone ? "monotone" : "NOT MONOTONE",
       100.0 * first / subs.size(), 100.0 * last / subs.size(), iters / subs.size(),
-      100.0 * std::sqrt(sum / nv) / diag, 100.0 * worst / diag,
+      100.0 * std::sqrt(sum / nv) / diag, 100.0 * std::sqrt(isum / std::max(1LL, inv)) / diag,
+      100.0 * worst / diag,
       std::chrono::duration<double>(t4 - t3).count());
   }
   return 0;

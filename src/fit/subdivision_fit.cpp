@@ -126,32 +126,6 @@ Point3 to_point(const Vec3& v)
 
 Vec3 to_vec(const Point3& p) { return Vec3(p.p[0], p.p[1], p.p[2]); }
 
-// Closest point on a polyline.
-Vec3 closest_on_polyline(const std::vector<Vec3>& line, const Vec3& p)
-{
-  Vec3 best = line.front();
-  double bd = (p - best).squaredNorm();
-  for (size_t i = 0; i + 1 < line.size(); ++i)
-  {
-    const Vec3 d = line[i + 1] - line[i];
-    const double l2 = d.squaredNorm();
-    double t = l2 > 0.0 ? (p - line[i]).dot(d) / l2 : 0.0;
-    t = std::min(1.0, std::max(0.0, t));
-    const Vec3 q = line[i] + t * d;
-    const double qd = (p - q).squaredNorm();
-    if (qd < bd)
-    {
-      bd = qd;
-      best = q;
-    }
-  }
-  return best;
-}
-
-struct PatchFit
-{
-  Submesh sub;
-};
 
 class PatchFitter
 {
@@ -159,7 +133,7 @@ public:
   PatchFitter(const TriMesh& mesh, const Segmentation& seg, const PatchLayout& layout,
     const FitOptions& options, const std::vector<std::vector<Vec3>>& arc_controls,
     const std::vector<std::vector<Vec3>>& arc_limits, const std::vector<std::vector<int>>& faces,
-    double diagonal)
+    const ClosestPointQuery& surface, double diagonal)
     : mesh_(mesh)
     , seg_(seg)
     , layout_(layout)
@@ -167,6 +141,7 @@ public:
     , arc_controls_(arc_controls)
     , arc_limits_(arc_limits)
     , segment_faces_(faces)
+    , surface_(surface)
     , diagonal_(diagonal)
   {
   }
@@ -351,14 +326,16 @@ public:
       return x;
     };
     // RMS distance of the limit points to the segment (world units / diagonal).
+    // RMS distance of the limit points to the input surface (world units / diagonal). The
+    // whole input is used: corners moved by contraction may sit just outside the segment.
     auto error_of = [&](const std::vector<Vec3>& x) {
       double sum = 0.0;
       for (int v = 0; v < nv; ++v)
       {
-        const Vec3 p = fixed[v] ? normalise(fixed_world[v]) : x[v];
-        sum += query.closest(p).distance2;
+        const Vec3 p = fixed[v] ? fixed_world[v] : denormalise(x[v]);
+        sum += surface_.closest(p).distance2;
       }
-      return std::sqrt(sum / nv) * scale / diagonal_;
+      return std::sqrt(sum / nv) / diagonal_;
     };
 
     std::vector<Vec3> X = limit_points(P);
@@ -540,13 +517,14 @@ private:
   const std::vector<std::vector<Vec3>>& arc_controls_;
   const std::vector<std::vector<Vec3>>& arc_limits_;
   const std::vector<std::vector<int>>& segment_faces_;
+  const ClosestPointQuery& surface_;
   double diagonal_;
 };
 
 } // namespace
 
 std::vector<Vec3> fit_arc_controls(const std::vector<Vec3>& polyline, int levels,
-  std::vector<Vec3>* limits)
+  std::vector<Vec3>* limits, const std::function<Vec3(const Vec3&)>& project)
 {
   const int m = 1 << levels;
   // Targets at uniform arc length.
@@ -570,6 +548,10 @@ std::vector<Vec3> fit_arc_controls(const std::vector<Vec3>& polyline, int levels
     const double len = cum[seg + 1] - cum[seg];
     const double u = len > 0.0 ? std::min(1.0, std::max(0.0, (target - cum[seg]) / len)) : 0.0;
     t[k] = polyline[seg] + u * (polyline[seg + 1] - polyline[seg]);
+    if (project)
+    {
+      t[k] = project(t[k]);
+    }
   }
   // Solve (Q_{k-1} + 4 Q_k + Q_{k+1}) / 6 = t_k, k = 1..m-1, Q_0 = t_0, Q_m = t_m (Thomas).
   std::vector<Vec3> q(m + 1);
@@ -740,13 +722,15 @@ std::vector<Submesh> fit_submeshes(const TriMesh& mesh, const Segmentation& seg,
     }
   }
   // Boundary control points, once per arc in the arc's own direction.
+  const ClosestPointQuery surface(mesh);
   std::vector<std::vector<Vec3>> controls(layout.arcs.size()), limits(layout.arcs.size());
   for (size_t a = 0; a < layout.arcs.size(); ++a)
   {
-    controls[a] = fit_arc_controls(layout.arcs[a].polyline, options.levels, &limits[a]);
+    controls[a] = fit_arc_controls(layout.arcs[a].polyline, options.levels, &limits[a],
+      [&](const Vec3& p) { return surface.closest(p).point; });
   }
   const double diagonal = std::max(bounding_box_diagonal(mesh.points), 1e-300);
-  PatchFitter fitter(mesh, seg, layout, options, controls, limits, faces, diagonal);
+  PatchFitter fitter(mesh, seg, layout, options, controls, limits, faces, surface, diagonal);
 
   std::vector<Submesh> out(ns);
   std::atomic<int> next(0);

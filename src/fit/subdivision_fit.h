@@ -21,6 +21,7 @@
 #include "patch/patch_layout.h"
 #include "segment/segmentation.h"
 
+#include <functional>
 #include <vector>
 
 namespace srmesh
@@ -58,8 +59,10 @@ TriMesh loop_refine(const TriMesh& mesh, int levels);
 
 /// The boundary control points of an arc at level L: Q_0 .. Q_{2^L} (Q_0 = first polyline point,
 /// Q_{2^L} = last) such that the B-spline limit points (Q_{k-1} + 4 Q_k + Q_{k+1}) / 6 sit on
-/// the polyline at uniform arc length k / 2^L. `limits` receives those limit points.
+/// the polyline at uniform arc length k / 2^L, each moved by `project` when given (the fit
+/// projects them onto the input surface: a polyline chord near a moved corner may cut through
+/// it). `limits` receives those limit points.
 std::vector<Vec3> fit_arc_controls(const std::vector<Vec3>& polyline, int levels,
-  std::vector<Vec3>* limits = nullptr);
+  std::vector<Vec3>* limits = nullptr, const std::function<Vec3(const Vec3&)>& project = {});
 
 } // namespace srmesh
