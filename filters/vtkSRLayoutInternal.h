@@ -37,7 +37,7 @@ namespace bridge
 {
 
 /// Segmentation from a segmented polydata: point array SegmentId, field array SiteVertexId,
-/// optional point array Distance. Throws InvalidInput when an array is missing.
+/// optional point array GeodesicDistance. Throws InvalidInput when an array is missing.
 Segmentation segmentation_from_polydata(vtkPolyData* input);
 
 vtkSmartPointer<vtkPolyData> layout_to_polydata(const PatchLayout& layout);

@@ -49,7 +49,7 @@ Segmentation segmentation_from_polydata(vtkPolyData* input)
   {
     seg.sites.push_back(static_cast<int>(sites->GetTuple1(i)));
   }
-  vtkDataArray* distance = input->GetPointData()->GetArray("Distance");
+  vtkDataArray* distance = input->GetPointData()->GetArray("GeodesicDistance");
   if (distance && distance->GetNumberOfTuples() == input->GetNumberOfPoints())
   {
     for (vtkIdType i = 0; i < distance->GetNumberOfTuples(); ++i)

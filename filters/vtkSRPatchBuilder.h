@@ -4,7 +4,7 @@
  *
  * Stage 3 of srmesh. Input: a segmented triangle mesh (manifold, consistently oriented) with the
  * point array `SegmentId` (segment of every vertex) and the field array `SiteVertexId` (site
- * vertex of every segment); an optional point array `Distance` (geodesic distance of each vertex
+ * vertex of every segment); an optional point array `GeodesicDistance` (geodesic distance of each vertex
  * to its own site) places the boundary points where the two distance fields balance.
  *
  * The boundary of every segment is traced as the contour of its label; corners sit where the
