@@ -65,6 +65,14 @@ public:
     extend_mesh();
     report_progress(options_.progress, 0.1);
     trace_contours();
+    for (int s = 0; s < num_segments_; ++s)
+    {
+      if (patch_has_corner_twice(s))
+      {
+        throw ProcessingError("build_patches: the boundary of segment " + std::to_string(s) +
+          " meets the same corner twice (the segment touches a junction at two places)");
+      }
+    }
     report_progress(options_.progress, 0.4);
     merge_short_arcs();
     fix_multi_arcs();
@@ -162,7 +170,7 @@ private:
       for (int k = 0; k < 3; ++k)
       {
         const int g = ext_topo_->opposite_face(f, k);
-        if (g >= 0 && type3_[g])
+        if (g >= 0 && type3_[g] && options_.cluster_corners)
         {
           parent[find_root(parent, f)] = find_root(parent, g);
         }
@@ -428,12 +436,7 @@ private:
         arc.c0 = c0;
         arc.c1 = c1;
         arc.left = s;
-        if (b >= n)
-        {
-          throw ProcessingError("build_patches: corner clusters of segment " +
-            std::to_string(s) + " touch");
-        }
-        const int nb = labels_[seq[b].y];
+        const int nb = labels_[seq[b % n].y];
         arc.right = nb < num_segments_ ? nb : -1;
         // Points: the entry edges of steps b .. e (e taken cyclically: the first face of the
         // next run).

@@ -28,6 +28,11 @@ struct PatchOptions
   /// Median rule: among the sides of a patch, prefer arcs whose neighbour also lacks corners (or
   /// the mesh boundary) before the largest gap; false = the paper's largest-gap order only.
   bool prefer_deficient_neighbors = true;
+  /// Merge type III faces that share an edge into one corner before anything else (paper 2.3's
+  /// "corner face" clusters). Off (default): every type III face is its own corner and adjacent
+  /// ones are joined by one-point arcs, which the short-arc contraction then merges only where
+  /// the layout stays valid (clustering can make a segment meet the same corner twice).
+  bool cluster_corners = false;
   ProgressCallback progress;
 };
 
