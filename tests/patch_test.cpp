@@ -9,7 +9,9 @@
 #include "vtkSRPatchBuilder.h"
 #include "vtkSRSubdivisionFit.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
 
@@ -303,9 +305,31 @@ TEST(Filters, PatchBuilderAndFitPipeline)
   {
     EXPECT_EQ(subs[s].mesh.num_faces(), 4 * static_cast<int>(layout.patches[s].sides.size()));
   }
-  // Missing arrays: an error and no output.
+  // Missing arrays: the exact error, and no output.
   vtkNew<vtkSRPatchBuilder> bad;
+  std::string message;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&message);
+  auto capture = [](vtkObject*, unsigned long, void* client, void* call) {
+    *static_cast<std::string*>(client) = static_cast<const char*>(call);
+  };
+  observer->SetCallback(capture);
+  bad->AddObserver(vtkCommand::ErrorEvent, observer);
   bad->SetInputData(bridge::to_polydata(m));
   bad->Update();
   EXPECT_EQ(bad->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_NE(message.find("the input has no point array SegmentId (run vtkSRSegmentation first)"),
+    std::string::npos)
+    << message;
+  vtkNew<vtkSRSubdivisionFit> unconnected;
+  std::string message2;
+  vtkNew<vtkCallbackCommand> observer2;
+  observer2->SetClientData(&message2);
+  observer2->SetCallback(capture);
+  unconnected->AddObserver(vtkCommand::ErrorEvent, observer2);
+  unconnected->SetInputConnection(0, patches->GetOutputPort());
+  unconnected->SetInputData(1, bridge::to_polydata(m));
+  unconnected->Update();
+  EXPECT_NE(message2.find("the input has no point array SegmentId"), std::string::npos)
+    << message2;
 }
