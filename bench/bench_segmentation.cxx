@@ -150,6 +150,8 @@ int main(int argc, char** argv)
   std::printf("%-26s %7s %5s %5s %6s %6s %6s %6s %6s %5s %4s %5s %7s %6s %6s\n", "mesh", "verts",
     "sites", "segs", "read", "curv", "lloyd", "invar", "total", "iters", "spl", "disks", "rank",
     "nbmed", "nb90");
+  std::printf("(strict = segments whose type-I faces form one manifold disk with one boundary loop "
+              "covering all the segment's vertices)\n");
   for (const std::string& file : files)
   {
     using Clock = std::chrono::steady_clock;
@@ -205,17 +207,73 @@ int main(int argc, char** argv)
       const double hi = std::max(seg_area[p.first], seg_area[p.second]);
       ratio.push_back(lo > 0 ? hi / lo : 1e9);
     }
+    // Strict disks: the segment's type-I faces are one edge-connected manifold disk with one
+    // boundary loop and every vertex of the segment is on one of them.
+    std::vector<std::vector<srmesh::Face>> seg_faces(m);
+    for (const srmesh::Face& f : mesh.faces)
+    {
+      if (seg.label[f[0]] == seg.label[f[1]] && seg.label[f[1]] == seg.label[f[2]])
+      {
+        seg_faces[seg.label[f[0]]].push_back(f);
+      }
+    }
+    std::vector<int> seg_nv(m, 0);
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+    {
+      if (seg.label[v] >= 0)
+      {
+        ++seg_nv[seg.label[v]];
+      }
+    }
+    int strict = 0;
+    for (int i = 0; i < m; ++i)
+    {
+      if (seg_faces[i].empty())
+      {
+        continue;
+      }
+      std::map<int, int> remap;
+      srmesh::TriMesh sub;
+      for (srmesh::Face f : seg_faces[i])
+      {
+        for (int& v : f)
+        {
+          auto it = remap.find(v);
+          if (it == remap.end())
+          {
+            it = remap.emplace(v, static_cast<int>(sub.points.size())).first;
+            sub.points.push_back(mesh.points[v]);
+          }
+          v = it->second;
+        }
+        sub.faces.push_back(f);
+      }
+      const srmesh::Topology t(sub);
+      std::vector<int> fc;
+      const bool covers = static_cast<int>(sub.points.size()) == seg_nv[i];
+      const bool manifold = t.face_components(fc) == 1 && t.is_manifold();
+      const bool disk = t.euler_characteristic() == 1 && t.boundary_loops().size() == 1;
+      if (covers && manifold && disk)
+      {
+        ++strict;
+      }
+      else if (std::getenv("SRMESH_BENCH_WHY"))
+      {
+        std::fprintf(stderr, "segment %d: covers %d (%zu of %d vertices) manifold %d disk %d\n", i,
+          int(covers), sub.points.size(), seg_nv[i], int(manifold), int(disk));
+      }
+    }
     bool monotone = true;
     for (std::size_t i = 1; i < seg.lloyd_energy.size(); ++i)
     {
       monotone = monotone && seg.lloyd_energy[i] <= seg.lloyd_energy[i - 1];
     }
     std::string name = file.substr(file.find_last_of('/') + 1);
-    std::printf("%-26s %7d %5d %5d %6.2f %6.2f %6.2f %6.2f %6.2f %5d %4d %5s %7.3f %6.2f %6.2f%s\n",
+    std::printf("%-26s %7d %5d %5d %6.2f %6.2f %6.2f %6.2f %6.2f %5d %4d %5s %7.3f %6.2f %6.2f strict %d/%d%s\n",
       name.c_str(), mesh.num_vertices(), options.sites, m, t_read, seg.seconds_curvature,
       seg.seconds_lloyd, seg.seconds_invariants, t_total, seg.lloyd_iterations_done,
       seg.split_rounds, disks == m ? "all" : std::to_string(disks).c_str(),
-      spearman(seg_area, seg_d), quantile(ratio, 0.5), quantile(ratio, 0.9),
+      spearman(seg_area, seg_d), quantile(ratio, 0.5), quantile(ratio, 0.9), strict, m,
       monotone ? "" : " ENERGY-INCREASED");
     std::fflush(stdout);
   }

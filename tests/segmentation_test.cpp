@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <set>
 #include <string>
@@ -159,6 +160,59 @@ void expect_invariants(const TriMesh& mesh, const Segmentation& s, const std::st
   {
     EXPECT_LE(s.lloyd_energy[i], s.lloyd_energy[i - 1]) << what << " iteration " << i;
   }
+}
+
+/// Fraction of segments whose type-I faces form one edge-connected manifold disk with one
+/// boundary loop that covers every vertex of the segment (stricter than the invariant).
+double strict_disk_fraction(const TriMesh& mesh, const Segmentation& s)
+{
+  const int m = static_cast<int>(s.sites.size());
+  std::vector<std::vector<Face>> faces(m);
+  std::vector<int> nv(m, 0);
+  for (const Face& f : mesh.faces)
+  {
+    if (s.label[f[0]] == s.label[f[1]] && s.label[f[1]] == s.label[f[2]])
+    {
+      faces[s.label[f[0]]].push_back(f);
+    }
+  }
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+  {
+    if (s.label[v] >= 0)
+    {
+      ++nv[s.label[v]];
+    }
+  }
+  int strict = 0;
+  for (int i = 0; i < m; ++i)
+  {
+    if (faces[i].empty())
+    {
+      continue;
+    }
+    std::map<int, int> remap;
+    TriMesh sub;
+    for (Face f : faces[i])
+    {
+      for (int& v : f)
+      {
+        auto it = remap.emplace(v, static_cast<int>(sub.points.size())).first;
+        if (it->second == static_cast<int>(sub.points.size()))
+        {
+          sub.points.push_back(mesh.points[v]);
+        }
+        v = it->second;
+      }
+      sub.faces.push_back(f);
+    }
+    const Topology t(sub);
+    std::vector<int> fc;
+    strict += (sub.num_vertices() == nv[i] && t.face_components(fc) == 1 && t.is_manifold() &&
+                t.euler_characteristic() == 1 && t.boundary_loops().size() == 1)
+      ? 1
+      : 0;
+  }
+  return static_cast<double>(strict) / m;
 }
 
 double great_circle(const Vec3& a, const Vec3& b)
@@ -336,6 +390,12 @@ TEST_P(RealMeshDisks, EverySegmentIsAConnectedDisk)
     const Segmentation s = segment_mesh(mesh, o);
     expect_invariants(mesh, s, GetParam() + " " + std::to_string(sites));
     EXPECT_GE(static_cast<int>(s.sites.size()), sites);
+    // Dangling-vertex cleaning makes nearly all segments proper manifold disks (eight.ply has
+    // about one vertex per segment at 300 sites; the elephant's touching holes pinch some).
+    if (GetParam() != "eight.ply" && GetParam() != "elephant_with_holes.ply")
+    {
+      EXPECT_GE(strict_disk_fraction(mesh, s), 0.9) << GetParam() << " " << sites;
+    }
   }
 }
 

@@ -429,6 +429,106 @@ void reassign_islands(const TriMesh& mesh, const Topology& topo, const std::vect
   }
 }
 
+/// Moves "dangling" vertices (not on any face of their own segment) to a neighbouring segment
+/// when that keeps both segments' subcomplexes exactly as connected and with the same Euler
+/// characteristic: the vertex must be a leaf of its segment (one edge into it, no face) and
+/// its neighbours in the new segment must form one arc of its one-ring with at least one face
+/// (the vertex then lies on a face of the new segment). Among admissible segments the nearest
+/// (neighbour distance + edge length) wins. Returns the number of moved vertices.
+int clean_dangling(const TriMesh& mesh, const Topology& topo, const std::vector<int>& sites,
+  std::vector<int>& label, std::vector<double>& distance)
+{
+  const int n = mesh.num_vertices();
+  std::vector<char> is_site(n, 0);
+  for (int s : sites)
+  {
+    is_site[s] = 1;
+  }
+  int moved_total = 0;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    int moved = 0;
+    for (int v = 0; v < n; ++v)
+    {
+      if (is_site[v] || label[v] < 0)
+      {
+        continue;
+      }
+      const int s = label[v];
+      bool on_own_face = false;
+      for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+      {
+        const Face& t = mesh.faces[*f];
+        if (label[t[0]] == s && label[t[1]] == s && label[t[2]] == s)
+        {
+          on_own_face = true;
+          break;
+        }
+      }
+      if (on_own_face)
+      {
+        continue;
+      }
+      int own_edges = 0;
+      for (const int* u = topo.neighbors_begin(v); u != topo.neighbors_end(v); ++u)
+      {
+        own_edges += label[*u] == s ? 1 : 0;
+      }
+      if (own_edges != 1)
+      {
+        continue;
+      }
+      int best = -1;
+      double best_d = kInf;
+      for (const int* u = topo.neighbors_begin(v); u != topo.neighbors_end(v); ++u)
+      {
+        const int t = label[*u];
+        if (t == s || t < 0)
+        {
+          continue;
+        }
+        int nt = 0, faces = 0;
+        double d = kInf;
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+        {
+          if (label[*w] == t)
+          {
+            ++nt;
+            d = std::min(d, distance[*w] + (mesh.points[*w] - mesh.points[v]).norm());
+          }
+        }
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+        {
+          const Face& tri = mesh.faces[*f];
+          int count = 0;
+          for (int c : tri)
+          {
+            count += (c != v && label[c] == t) ? 1 : 0;
+          }
+          faces += count == 2 ? 1 : 0;
+        }
+        if (faces >= 1 && nt - faces == 1 && d < best_d)
+        {
+          best = t;
+          best_d = d;
+        }
+      }
+      if (best >= 0)
+      {
+        label[v] = best;
+        distance[v] = best_d;
+        ++moved;
+      }
+    }
+    moved_total += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  return moved_total;
+}
+
 struct SegmentStats
 {
   std::vector<int> v, e, f;
@@ -704,6 +804,10 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
   for (int round = 0; round < options.max_split_rounds; ++round)
   {
     reassign_islands(mesh, topo, sites, label, distance);
+    if (options.clean_dangling)
+    {
+      clean_dangling(mesh, topo, sites, label, distance);
+    }
     const int m = static_cast<int>(sites.size());
     const SegmentStats s = segment_counts(mesh, topo, label, m);
     std::vector<int> bad;
