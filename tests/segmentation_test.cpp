@@ -505,6 +505,25 @@ TEST(Segmentation, PrecomputedDensityIsUsed)
     "segmentation: the curvature density has 4999 values for 5000 vertices");
 }
 
+TEST(Segmentation, ProgressAndAbort)
+{
+  const TriMesh mesh = test::icosphere(3);
+  SegmentationOptions o;
+  o.sites = 10;
+  std::vector<double> seen;
+  o.progress = [&](double f) {
+    seen.push_back(f);
+    return true;
+  };
+  segment_mesh(mesh, o);
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_EQ(seen.front(), 0.0);
+  EXPECT_EQ(seen.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  o.progress = [](double f) { return f < 0.5; };
+  EXPECT_THROW(segment_mesh(mesh, o), Aborted);
+}
+
 TEST(Segmentation, BadParameters)
 {
   const TriMesh mesh = test::icosahedron();
