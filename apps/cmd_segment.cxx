@@ -33,7 +33,8 @@ int segment_main(int argc, char** argv)
          "  --density-exponent G    exponent (default 1)\n"
          "  --density-clamp C       clamp of D/mean(D) (default 20)\n"
          "  --paper-density         rho = D exactly (paper eq. 5)\n"
-         "  --max-split-rounds R    rounds of site insertion for the disk invariant (default 64)\n\n"
+         "  --max-split-rounds R    rounds of site insertion for the disk invariant (default "
+         "64)\n\n"
          "Output arrays: point SegmentId, GeodesicDistance, VertexType (0 interior, 1 strip,\n"
          "2 corner), Curvature_Density; cell FaceType (1, 2, 3); field SiteVertexId,\n"
          "LloydEnergy. OUT should be .vtp to keep them.\n";
@@ -73,7 +74,8 @@ int segment_main(int argc, char** argv)
   // so its error message becomes the command's error. With the observer attached nothing is
   // printed by VTK itself.
   // The executive's own "returned failure" report is swallowed by an empty observer.
-  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, vtkSmartPointer<vtkCallbackCommand>::New());
+  filter->GetExecutive()->AddObserver(
+    vtkCommand::ErrorEvent, vtkSmartPointer<vtkCallbackCommand>::New());
   const bool display = vtkObject::GetGlobalWarningDisplay() != 0;
   vtkObject::GlobalWarningDisplayOn();
   try
@@ -91,5 +93,5 @@ int segment_main(int argc, char** argv)
 }
 } // namespace
 
-SRMESH_COMMAND(30, "segment", "curvature-adapted CVT segmentation with geodesic labelling",
-  segment_main);
+SRMESH_COMMAND(
+  30, "segment", "curvature-adapted CVT segmentation with geodesic labelling", segment_main);

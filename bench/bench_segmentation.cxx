@@ -38,9 +38,8 @@ namespace
 
 vtkSmartPointer<vtkPolyData> read(const std::string& path)
 {
-  auto ends = [&](const std::string& e) {
-    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
-  };
+  auto ends = [&](const std::string& e)
+  { return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0; };
   vtkSmartPointer<vtkPolyDataAlgorithm> reader;
   if (ends(".ply"))
   {
@@ -269,7 +268,8 @@ int main(int argc, char** argv)
       monotone = monotone && seg.lloyd_energy[i] <= seg.lloyd_energy[i - 1];
     }
     std::string name = file.substr(file.find_last_of('/') + 1);
-    std::printf("%-26s %7d %5d %5d %6.2f %6.2f %6.2f %6.2f %6.2f %5d %4d %5s %7.3f %6.2f %6.2f strict %d/%d%s\n",
+    std::printf("%-26s %7d %5d %5d %6.2f %6.2f %6.2f %6.2f %6.2f %5d %4d %5s %7.3f %6.2f %6.2f "
+                "strict %d/%d%s\n",
       name.c_str(), mesh.num_vertices(), options.sites, m, t_read, seg.seconds_curvature,
       seg.seconds_lloyd, seg.seconds_invariants, t_total, seg.lloyd_iterations_done,
       seg.split_rounds, disks == m ? "all" : std::to_string(disks).c_str(),

@@ -45,7 +45,7 @@ int vtkSRSegmentation::RequestData(
     options.lloyd_iterations = this->LloydIterations;
     options.seed = static_cast<std::uint64_t>(this->Seed);
     options.density_mode = this->DensityMode == DENSITY_PAPER ? srmesh::DensityMode::Paper
-                                                               : srmesh::DensityMode::Adapted;
+                                                              : srmesh::DensityMode::Adapted;
     options.density_floor = this->DensityFloor;
     options.density_exponent = this->DensityExponent;
     options.density_clamp = this->DensityClamp;
@@ -95,7 +95,8 @@ int vtkSRSegmentation::RequestData(
       sites->SetValue(static_cast<vtkIdType>(i), seg.sites[i]);
     }
     output->GetFieldData()->AddArray(sites);
-    vtkSmartPointer<vtkDataArray> energy = srmesh::bridge::make_array("LloydEnergy", seg.lloyd_energy);
+    vtkSmartPointer<vtkDataArray> energy =
+      srmesh::bridge::make_array("LloydEnergy", seg.lloyd_energy);
     output->GetFieldData()->AddArray(energy);
   }
   catch (const srmesh::Error& e)

@@ -85,7 +85,8 @@ void expect_invariants(const TriMesh& mesh, const Segmentation& s, const std::st
   // Disk property, computed here independently: union-find connectivity and V - E + F.
   std::vector<int> parent(mesh.num_vertices());
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  std::function<int(int)> find = [&](int x)
+  { return parent[x] == x ? x : parent[x] = find(parent[x]); };
   std::vector<int> V(m, 0), E(m, 0), F(m, 0);
   for (int v = 0; v < mesh.num_vertices(); ++v)
   {
@@ -222,7 +223,8 @@ double great_circle(const Vec3& a, const Vec3& b)
 
 double spearman(const std::vector<double>& a, const std::vector<double>& b)
 {
-  auto ranks = [](const std::vector<double>& x) {
+  auto ranks = [](const std::vector<double>& x)
+  {
     std::vector<int> idx(x.size());
     std::iota(idx.begin(), idx.end(), 0);
     std::sort(idx.begin(), idx.end(), [&](int i, int j) { return x[i] < x[j]; });
@@ -400,9 +402,10 @@ TEST_P(RealMeshDisks, EverySegmentIsAConnectedDisk)
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshDisks,
-  ::testing::Values("fandisk.obj", "kitten.ply", "camelhead.ply", "eight.ply",
-    "elephant_with_holes.ply"),
-  [](const ::testing::TestParamInfo<std::string>& info) {
+  ::testing::Values(
+    "fandisk.obj", "kitten.ply", "camelhead.ply", "eight.ply", "elephant_with_holes.ply"),
+  [](const ::testing::TestParamInfo<std::string>& info)
+  {
     std::string n = info.param.substr(0, info.param.find('.'));
     return n;
   });
@@ -501,8 +504,8 @@ TEST(Segmentation, PrecomputedDensityIsUsed)
   EXPECT_EQ(a.label, b.label);
   EXPECT_EQ(a.density, b.density);
   o.curvature_density.pop_back();
-  EXPECT_EQ(error_of(mesh, o),
-    "segmentation: the curvature density has 4999 values for 5000 vertices");
+  EXPECT_EQ(
+    error_of(mesh, o), "segmentation: the curvature density has 4999 values for 5000 vertices");
 }
 
 TEST(Segmentation, ProgressAndAbort)
@@ -511,7 +514,8 @@ TEST(Segmentation, ProgressAndAbort)
   SegmentationOptions o;
   o.sites = 10;
   std::vector<double> seen;
-  o.progress = [&](double f) {
+  o.progress = [&](double f)
+  {
     seen.push_back(f);
     return true;
   };
@@ -531,12 +535,12 @@ TEST(Segmentation, BadParameters)
   o.sites = 0;
   EXPECT_EQ(error_of(mesh, o), "segmentation: the number of sites must be at least 1 (got 0)");
   o.sites = 13;
-  EXPECT_EQ(error_of(mesh, o),
-    "segmentation: 13 sites requested but the mesh has only 12 used vertices");
+  EXPECT_EQ(
+    error_of(mesh, o), "segmentation: 13 sites requested but the mesh has only 12 used vertices");
   o.sites = 3;
   o.lloyd_iterations = -1;
-  EXPECT_EQ(error_of(mesh, o),
-    "segmentation: the number of Lloyd iterations must be at least 0 (got -1)");
+  EXPECT_EQ(
+    error_of(mesh, o), "segmentation: the number of Lloyd iterations must be at least 0 (got -1)");
   o.lloyd_iterations = 15;
   o.density_floor = -1.0;
   EXPECT_EQ(error_of(mesh, o), "segmentation: the density floor must be finite and >= 0");

@@ -77,10 +77,10 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
     for (int k = 0; k < 3; ++k)
     {
       const double lc = edge_length_[f][k];           // |AB|, opposite C
-      const double la = edge_length_[f][(k + 1) % 3]; // |CB|... see below
-      const double lb = edge_length_[f][(k + 2) % 3];
-      // edge_length_[f][j] is the edge opposite corner j: opposite A=(k+1) is |CB|, opposite
-      // B=(k+2) is |CA|.
+      // edge_length_[f][j] is the edge opposite corner j: opposite A = corner k+1 is |CB|,
+      // opposite B = corner k+2 is |CA|.
+      const double la = edge_length_[f][(k + 1) % 3]; // |CB|
+      const double lb = edge_length_[f][(k + 2) % 3]; // |CA|
       if (!(lc * lc > (la * la + lb * lb) * (1.0 + 1e-9)) || la <= 0.0 || lb <= 0.0)
       {
         continue;
@@ -223,7 +223,8 @@ double FastMarching::update(int f, int k, const std::vector<double>& dist,
   const double lca = edge_length_[f][(k + 2) % 3];
   double best = kInf;
   label = -1;
-  auto consider = [&](double value, int l) {
+  auto consider = [&](double value, int l)
+  {
     if (value < best)
     {
       best = value;
@@ -281,8 +282,8 @@ FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
     }
     if (r.source[v] >= 0)
     {
-      throw InvalidParameter("fast marching: vertex " + std::to_string(v) +
-        " is given twice as a source");
+      throw InvalidParameter(
+        "fast marching: vertex " + std::to_string(v) + " is given twice as a source");
     }
     r.distance[v] = 0.0;
     r.source[v] = i;
@@ -297,8 +298,7 @@ FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
       continue;
     }
     done[v] = 1;
-    for (const int* it = topology_.vertex_faces_begin(v); it != topology_.vertex_faces_end(v);
-         ++it)
+    for (const int* it = topology_.vertex_faces_begin(v); it != topology_.vertex_faces_end(v); ++it)
     {
       const int f = *it;
       const Face& t = mesh_.faces[f];

@@ -48,10 +48,10 @@ public:
 private:
   struct Split
   {
-    int vertex = -1;          ///< D, or -1 when the corner is not split
-    double to_c = 0.0;        ///< |C D'| in the unfolded plane
-    double to_a = 0.0;        ///< |A D'|
-    double to_b = 0.0;        ///< |B D'|
+    int vertex = -1;   ///< D, or -1 when the corner is not split
+    double to_c = 0.0; ///< |C D'| in the unfolded plane
+    double to_a = 0.0; ///< |A D'|
+    double to_b = 0.0; ///< |B D'|
   };
   double update(int f, int k, const std::vector<double>& dist, const std::vector<int>& src,
     const std::vector<char>& done, int& label) const;

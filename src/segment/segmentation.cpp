@@ -67,7 +67,8 @@ int vertex_components(const TriMesh& mesh, std::vector<int>& comp)
   const int n = mesh.num_vertices();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) {
+  std::function<int(int)> find = [&](int x)
+  {
     while (parent[x] != x)
     {
       parent[x] = parent[parent[x]];
@@ -143,10 +144,12 @@ std::vector<int> initial_sites(const std::vector<Vec3>& mesh_points_,
   // Largest remainders for what is left.
   std::vector<int> order(num_comp);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const double ra = share[a] - k[a], rb = share[b] - k[b];
-    return ra != rb ? ra > rb : a < b;
-  });
+  std::sort(order.begin(), order.end(),
+    [&](int a, int b)
+    {
+      const double ra = share[a] - k[a], rb = share[b] - k[b];
+      return ra != rb ? ra > rb : a < b;
+    });
   while (assigned < m)
   {
     bool any = false;
@@ -224,12 +227,15 @@ std::vector<int> initial_sites(const std::vector<Vec3>& mesh_points_,
       // Uniform grid hash of the accepted sites for this pass.
       const double h = std::max(factor * r_max, 1e-300);
       std::unordered_map<std::int64_t, std::vector<int>> grid;
-      auto key_of = [&](long x, long y, long z) {
-        return (static_cast<std::int64_t>(x) * 73856093) ^ (static_cast<std::int64_t>(y) * 19349663) ^
-          (static_cast<std::int64_t>(z) * 83492791);
+      auto key_of = [&](long x, long y, long z)
+      {
+        return (static_cast<std::int64_t>(x) * 73856093) ^
+          (static_cast<std::int64_t>(y) * 19349663) ^ (static_cast<std::int64_t>(z) * 83492791);
       };
-      auto cell = [&](const Vec3& p, int axis) { return static_cast<long>(std::floor(p[axis] / h)); };
-      auto insert = [&](int index) {
+      auto cell = [&](const Vec3& p, int axis)
+      { return static_cast<long>(std::floor(p[axis] / h)); };
+      auto insert = [&](int index)
+      {
         const Vec3& p = accepted[index].first;
         grid[key_of(cell(p, 0), cell(p, 1), cell(p, 2))].push_back(index);
       };
@@ -384,7 +390,8 @@ void reassign_islands(const TriMesh& mesh, const Topology& topo, const std::vect
   }
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  auto relax_from = [&](int v) {
+  auto relax_from = [&](int v)
+  {
     for (const int* it = topo.neighbors_begin(v); it != topo.neighbors_end(v); ++it)
     {
       const int u = *it;
@@ -568,8 +575,8 @@ SegmentStats segment_counts(
 
 } // namespace
 
-std::vector<double> cvt_density(const std::vector<double>& d, const std::vector<double>& area,
-  const SegmentationOptions& options)
+std::vector<double> cvt_density(
+  const std::vector<double>& d, const std::vector<double>& area, const SegmentationOptions& options)
 {
   const std::size_t n = d.size();
   std::vector<double> rho(n, 0.0);
@@ -642,7 +649,8 @@ std::vector<bool> segment_is_disk(const TriMesh& mesh, const std::vector<int>& l
   const int n = mesh.num_vertices();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
+  auto find = [&](int x)
+  {
     while (parent[x] != x)
     {
       parent[x] = parent[parent[x]];
@@ -693,9 +701,8 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
   report_progress(progress, 0.0);
 
   using Clock = std::chrono::steady_clock;
-  auto seconds_since = [](Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
+  auto seconds_since = [](Clock::time_point t0)
+  { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   auto t0 = Clock::now();
   Segmentation result;
   std::vector<double> area;
@@ -728,7 +735,8 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
 
   std::vector<int> comp;
   const int num_comp = vertex_components(mesh, comp);
-  std::vector<int> sites = initial_sites(mesh.points, weight, area, comp, num_comp, options.sites, options.seed);
+  std::vector<int> sites =
+    initial_sites(mesh.points, weight, area, comp, num_comp, options.sites, options.seed);
 
   const FastMarching marching(mesh, topo);
   FastMarchingResult fm = marching.run(sites);

@@ -66,15 +66,15 @@ struct SegmentationOptions
 ///   a type-2 face, else 0.
 struct Segmentation
 {
-  std::vector<int> sites;            ///< site vertex of each segment
-  std::vector<int> label;            ///< segment of each vertex (-1 for unused vertices)
-  std::vector<double> distance;      ///< geodesic distance of each vertex to its own site
-  std::vector<int> face_type;        ///< per face: 1, 2 or 3
-  std::vector<int> vertex_type;      ///< per vertex: 0 interior, 1 strip, 2 corner
-  std::vector<double> density;       ///< per vertex: Curvature_Density D = |K| + |H|
-  std::vector<double> lloyd_energy;  ///< CVT energy (eq. 3) after each Lloyd iteration
-  int lloyd_iterations_done = 0;     ///< iterations that moved sites (the rest were at a fixed point)
-  int split_rounds = 0;              ///< rounds of site insertion needed for the disk invariant
+  std::vector<int> sites;           ///< site vertex of each segment
+  std::vector<int> label;           ///< segment of each vertex (-1 for unused vertices)
+  std::vector<double> distance;     ///< geodesic distance of each vertex to its own site
+  std::vector<int> face_type;       ///< per face: 1, 2 or 3
+  std::vector<int> vertex_type;     ///< per vertex: 0 interior, 1 strip, 2 corner
+  std::vector<double> density;      ///< per vertex: Curvature_Density D = |K| + |H|
+  std::vector<double> lloyd_energy; ///< CVT energy (eq. 3) after each Lloyd iteration
+  int lloyd_iterations_done = 0; ///< iterations that moved sites (the rest were at a fixed point)
+  int split_rounds = 0;          ///< rounds of site insertion needed for the disk invariant
   /// Wall-clock seconds of the stages (diagnostics for the benchmark).
   double seconds_curvature = 0.0, seconds_lloyd = 0.0, seconds_invariants = 0.0;
 };
@@ -101,7 +101,7 @@ void classify_faces_and_vertices(const TriMesh& mesh, const std::vector<int>& la
 
 /// Checks the per-segment invariant: returns, for each segment, whether its vertex-induced
 /// subcomplex is connected with Euler characteristic 1.
-std::vector<bool> segment_is_disk(const TriMesh& mesh, const std::vector<int>& label,
-  int num_segments);
+std::vector<bool> segment_is_disk(
+  const TriMesh& mesh, const std::vector<int>& label, int num_segments);
 
 } // namespace srmesh
