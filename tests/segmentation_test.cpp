@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <set>
 #include <string>
@@ -84,7 +85,8 @@ void expect_invariants(const TriMesh& mesh, const Segmentation& s, const std::st
   // Disk property, computed here independently: union-find connectivity and V - E + F.
   std::vector<int> parent(mesh.num_vertices());
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  std::function<int(int)> find = [&](int x)
+  { return parent[x] == x ? x : parent[x] = find(parent[x]); };
   std::vector<int> V(m, 0), E(m, 0), F(m, 0);
   for (int v = 0; v < mesh.num_vertices(); ++v)
   {
@@ -161,6 +163,59 @@ void expect_invariants(const TriMesh& mesh, const Segmentation& s, const std::st
   }
 }
 
+/// Fraction of segments whose type-I faces form one edge-connected manifold disk with one
+/// boundary loop that covers every vertex of the segment (stricter than the invariant).
+double strict_disk_fraction(const TriMesh& mesh, const Segmentation& s)
+{
+  const int m = static_cast<int>(s.sites.size());
+  std::vector<std::vector<Face>> faces(m);
+  std::vector<int> nv(m, 0);
+  for (const Face& f : mesh.faces)
+  {
+    if (s.label[f[0]] == s.label[f[1]] && s.label[f[1]] == s.label[f[2]])
+    {
+      faces[s.label[f[0]]].push_back(f);
+    }
+  }
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+  {
+    if (s.label[v] >= 0)
+    {
+      ++nv[s.label[v]];
+    }
+  }
+  int strict = 0;
+  for (int i = 0; i < m; ++i)
+  {
+    if (faces[i].empty())
+    {
+      continue;
+    }
+    std::map<int, int> remap;
+    TriMesh sub;
+    for (Face f : faces[i])
+    {
+      for (int& v : f)
+      {
+        auto it = remap.emplace(v, static_cast<int>(sub.points.size())).first;
+        if (it->second == static_cast<int>(sub.points.size()))
+        {
+          sub.points.push_back(mesh.points[v]);
+        }
+        v = it->second;
+      }
+      sub.faces.push_back(f);
+    }
+    const Topology t(sub);
+    std::vector<int> fc;
+    strict += (sub.num_vertices() == nv[i] && t.face_components(fc) == 1 && t.is_manifold() &&
+                t.euler_characteristic() == 1 && t.boundary_loops().size() == 1)
+      ? 1
+      : 0;
+  }
+  return static_cast<double>(strict) / m;
+}
+
 double great_circle(const Vec3& a, const Vec3& b)
 {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
@@ -168,7 +223,8 @@ double great_circle(const Vec3& a, const Vec3& b)
 
 double spearman(const std::vector<double>& a, const std::vector<double>& b)
 {
-  auto ranks = [](const std::vector<double>& x) {
+  auto ranks = [](const std::vector<double>& x)
+  {
     std::vector<int> idx(x.size());
     std::iota(idx.begin(), idx.end(), 0);
     std::sort(idx.begin(), idx.end(), [&](int i, int j) { return x[i] < x[j]; });
@@ -336,13 +392,20 @@ TEST_P(RealMeshDisks, EverySegmentIsAConnectedDisk)
     const Segmentation s = segment_mesh(mesh, o);
     expect_invariants(mesh, s, GetParam() + " " + std::to_string(sites));
     EXPECT_GE(static_cast<int>(s.sites.size()), sites);
+    // Dangling-vertex cleaning makes nearly all segments proper manifold disks (eight.ply has
+    // about one vertex per segment at 300 sites; the elephant's touching holes pinch some).
+    if (GetParam() != "eight.ply" && GetParam() != "elephant_with_holes.ply")
+    {
+      EXPECT_GE(strict_disk_fraction(mesh, s), 0.9) << GetParam() << " " << sites;
+    }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, RealMeshDisks,
-  ::testing::Values("fandisk.obj", "kitten.ply", "camelhead.ply", "eight.ply",
-    "elephant_with_holes.ply"),
-  [](const ::testing::TestParamInfo<std::string>& info) {
+  ::testing::Values(
+    "fandisk.obj", "kitten.ply", "camelhead.ply", "eight.ply", "elephant_with_holes.ply"),
+  [](const ::testing::TestParamInfo<std::string>& info)
+  {
     std::string n = info.param.substr(0, info.param.find('.'));
     return n;
   });
@@ -441,8 +504,28 @@ TEST(Segmentation, PrecomputedDensityIsUsed)
   EXPECT_EQ(a.label, b.label);
   EXPECT_EQ(a.density, b.density);
   o.curvature_density.pop_back();
-  EXPECT_EQ(error_of(mesh, o),
-    "segmentation: the curvature density has 4999 values for 5000 vertices");
+  EXPECT_EQ(
+    error_of(mesh, o), "segmentation: the curvature density has 4999 values for 5000 vertices");
+}
+
+TEST(Segmentation, ProgressAndAbort)
+{
+  const TriMesh mesh = test::icosphere(3);
+  SegmentationOptions o;
+  o.sites = 10;
+  std::vector<double> seen;
+  o.progress = [&](double f)
+  {
+    seen.push_back(f);
+    return true;
+  };
+  segment_mesh(mesh, o);
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_EQ(seen.front(), 0.0);
+  EXPECT_EQ(seen.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  o.progress = [](double f) { return f < 0.5; };
+  EXPECT_THROW(segment_mesh(mesh, o), Aborted);
 }
 
 TEST(Segmentation, BadParameters)
@@ -452,12 +535,12 @@ TEST(Segmentation, BadParameters)
   o.sites = 0;
   EXPECT_EQ(error_of(mesh, o), "segmentation: the number of sites must be at least 1 (got 0)");
   o.sites = 13;
-  EXPECT_EQ(error_of(mesh, o),
-    "segmentation: 13 sites requested but the mesh has only 12 used vertices");
+  EXPECT_EQ(
+    error_of(mesh, o), "segmentation: 13 sites requested but the mesh has only 12 used vertices");
   o.sites = 3;
   o.lloyd_iterations = -1;
-  EXPECT_EQ(error_of(mesh, o),
-    "segmentation: the number of Lloyd iterations must be at least 0 (got -1)");
+  EXPECT_EQ(
+    error_of(mesh, o), "segmentation: the number of Lloyd iterations must be at least 0 (got -1)");
   o.lloyd_iterations = 15;
   o.density_floor = -1.0;
   EXPECT_EQ(error_of(mesh, o), "segmentation: the density floor must be finite and >= 0");

@@ -67,7 +67,8 @@ int vertex_components(const TriMesh& mesh, std::vector<int>& comp)
   const int n = mesh.num_vertices();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) {
+  std::function<int(int)> find = [&](int x)
+  {
     while (parent[x] != x)
     {
       parent[x] = parent[parent[x]];
@@ -143,10 +144,12 @@ std::vector<int> initial_sites(const std::vector<Vec3>& mesh_points_,
   // Largest remainders for what is left.
   std::vector<int> order(num_comp);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const double ra = share[a] - k[a], rb = share[b] - k[b];
-    return ra != rb ? ra > rb : a < b;
-  });
+  std::sort(order.begin(), order.end(),
+    [&](int a, int b)
+    {
+      const double ra = share[a] - k[a], rb = share[b] - k[b];
+      return ra != rb ? ra > rb : a < b;
+    });
   while (assigned < m)
   {
     bool any = false;
@@ -224,12 +227,15 @@ std::vector<int> initial_sites(const std::vector<Vec3>& mesh_points_,
       // Uniform grid hash of the accepted sites for this pass.
       const double h = std::max(factor * r_max, 1e-300);
       std::unordered_map<std::int64_t, std::vector<int>> grid;
-      auto key_of = [&](long x, long y, long z) {
-        return (static_cast<std::int64_t>(x) * 73856093) ^ (static_cast<std::int64_t>(y) * 19349663) ^
-          (static_cast<std::int64_t>(z) * 83492791);
+      auto key_of = [&](long x, long y, long z)
+      {
+        return (static_cast<std::int64_t>(x) * 73856093) ^
+          (static_cast<std::int64_t>(y) * 19349663) ^ (static_cast<std::int64_t>(z) * 83492791);
       };
-      auto cell = [&](const Vec3& p, int axis) { return static_cast<long>(std::floor(p[axis] / h)); };
-      auto insert = [&](int index) {
+      auto cell = [&](const Vec3& p, int axis)
+      { return static_cast<long>(std::floor(p[axis] / h)); };
+      auto insert = [&](int index)
+      {
         const Vec3& p = accepted[index].first;
         grid[key_of(cell(p, 0), cell(p, 1), cell(p, 2))].push_back(index);
       };
@@ -384,7 +390,8 @@ void reassign_islands(const TriMesh& mesh, const Topology& topo, const std::vect
   }
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  auto relax_from = [&](int v) {
+  auto relax_from = [&](int v)
+  {
     for (const int* it = topo.neighbors_begin(v); it != topo.neighbors_end(v); ++it)
     {
       const int u = *it;
@@ -429,6 +436,106 @@ void reassign_islands(const TriMesh& mesh, const Topology& topo, const std::vect
   }
 }
 
+/// Moves "dangling" vertices (not on any face of their own segment) to a neighbouring segment
+/// when that keeps both segments' subcomplexes exactly as connected and with the same Euler
+/// characteristic: the vertex must be a leaf of its segment (one edge into it, no face) and
+/// its neighbours in the new segment must form one arc of its one-ring with at least one face
+/// (the vertex then lies on a face of the new segment). Among admissible segments the nearest
+/// (neighbour distance + edge length) wins. Returns the number of moved vertices.
+int clean_dangling(const TriMesh& mesh, const Topology& topo, const std::vector<int>& sites,
+  std::vector<int>& label, std::vector<double>& distance)
+{
+  const int n = mesh.num_vertices();
+  std::vector<char> is_site(n, 0);
+  for (int s : sites)
+  {
+    is_site[s] = 1;
+  }
+  int moved_total = 0;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    int moved = 0;
+    for (int v = 0; v < n; ++v)
+    {
+      if (is_site[v] || label[v] < 0)
+      {
+        continue;
+      }
+      const int s = label[v];
+      bool on_own_face = false;
+      for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+      {
+        const Face& t = mesh.faces[*f];
+        if (label[t[0]] == s && label[t[1]] == s && label[t[2]] == s)
+        {
+          on_own_face = true;
+          break;
+        }
+      }
+      if (on_own_face)
+      {
+        continue;
+      }
+      int own_edges = 0;
+      for (const int* u = topo.neighbors_begin(v); u != topo.neighbors_end(v); ++u)
+      {
+        own_edges += label[*u] == s ? 1 : 0;
+      }
+      if (own_edges != 1)
+      {
+        continue;
+      }
+      int best = -1;
+      double best_d = kInf;
+      for (const int* u = topo.neighbors_begin(v); u != topo.neighbors_end(v); ++u)
+      {
+        const int t = label[*u];
+        if (t == s || t < 0)
+        {
+          continue;
+        }
+        int nt = 0, faces = 0;
+        double d = kInf;
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+        {
+          if (label[*w] == t)
+          {
+            ++nt;
+            d = std::min(d, distance[*w] + (mesh.points[*w] - mesh.points[v]).norm());
+          }
+        }
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+        {
+          const Face& tri = mesh.faces[*f];
+          int count = 0;
+          for (int c : tri)
+          {
+            count += (c != v && label[c] == t) ? 1 : 0;
+          }
+          faces += count == 2 ? 1 : 0;
+        }
+        if (faces >= 1 && nt - faces == 1 && d < best_d)
+        {
+          best = t;
+          best_d = d;
+        }
+      }
+      if (best >= 0)
+      {
+        label[v] = best;
+        distance[v] = best_d;
+        ++moved;
+      }
+    }
+    moved_total += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  return moved_total;
+}
+
 struct SegmentStats
 {
   std::vector<int> v, e, f;
@@ -468,8 +575,8 @@ SegmentStats segment_counts(
 
 } // namespace
 
-std::vector<double> cvt_density(const std::vector<double>& d, const std::vector<double>& area,
-  const SegmentationOptions& options)
+std::vector<double> cvt_density(
+  const std::vector<double>& d, const std::vector<double>& area, const SegmentationOptions& options)
 {
   const std::size_t n = d.size();
   std::vector<double> rho(n, 0.0);
@@ -542,7 +649,8 @@ std::vector<bool> segment_is_disk(const TriMesh& mesh, const std::vector<int>& l
   const int n = mesh.num_vertices();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
+  auto find = [&](int x)
+  {
     while (parent[x] != x)
     {
       parent[x] = parent[parent[x]];
@@ -593,9 +701,8 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
   report_progress(progress, 0.0);
 
   using Clock = std::chrono::steady_clock;
-  auto seconds_since = [](Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
+  auto seconds_since = [](Clock::time_point t0)
+  { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   auto t0 = Clock::now();
   Segmentation result;
   std::vector<double> area;
@@ -628,7 +735,8 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
 
   std::vector<int> comp;
   const int num_comp = vertex_components(mesh, comp);
-  std::vector<int> sites = initial_sites(mesh.points, weight, area, comp, num_comp, options.sites, options.seed);
+  std::vector<int> sites =
+    initial_sites(mesh.points, weight, area, comp, num_comp, options.sites, options.seed);
 
   const FastMarching marching(mesh, topo);
   FastMarchingResult fm = marching.run(sites);
@@ -704,6 +812,10 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
   for (int round = 0; round < options.max_split_rounds; ++round)
   {
     reassign_islands(mesh, topo, sites, label, distance);
+    if (options.clean_dangling)
+    {
+      clean_dangling(mesh, topo, sites, label, distance);
+    }
     const int m = static_cast<int>(sites.size());
     const SegmentStats s = segment_counts(mesh, topo, label, m);
     std::vector<int> bad;
