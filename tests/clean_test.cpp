@@ -439,3 +439,105 @@ TEST(CleanReal, ElephantCracksWelded)
   const CleanResult r = clean_mesh(read_vtk("elephant_with_holes.ply"));
   EXPECT_EQ(r.welded_vertices, 65);
 }
+
+// ---- the VTK filter ----------------------------------------------------------------------------
+#include "vtkSRClean.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> to_vtk(const TriMesh& m)
+{
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  for (const Vec3& p : m.points)
+  {
+    pts->InsertNextPoint(p[0], p[1], p[2]);
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  for (const Face& f : m.faces)
+  {
+    const vtkIdType ids[3] = { f[0], f[1], f[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+struct ErrorText
+{
+  std::string text;
+  static void cb(vtkObject*, unsigned long, void* self, void* call)
+  {
+    static_cast<ErrorText*>(self)->text = static_cast<const char*>(call);
+  }
+};
+} // namespace
+
+TEST(Clean, FilterCountsArraysAndPointData)
+{
+  // cubes_complex_edge with a point scalar equal to the point id.
+  const TriMesh m = read_vtk("cubes_complex_edge.obj");
+  auto pd = to_vtk(m);
+  auto ids = vtkSmartPointer<vtkDoubleArray>::New();
+  ids->SetName("Id");
+  for (int i = 0; i < m.num_vertices(); ++i)
+  {
+    ids->InsertNextValue(i);
+  }
+  pd->GetPointData()->AddArray(ids);
+  auto f = vtkSmartPointer<vtkSRClean>::New();
+  f->SetInputData(pd);
+  f->Update();
+  vtkPolyData* out = f->GetOutput();
+  EXPECT_EQ(f->GetNumberOfNonManifoldEdges(), 1);
+  EXPECT_EQ(f->GetNumberOfSplitVertices(), 2);
+  EXPECT_EQ(f->GetNumberOfComponents(), 2);
+  EXPECT_EQ(f->GetComponentSize(0), 12);
+  EXPECT_EQ(f->GetComponentSize(2), -1);
+  EXPECT_EQ(f->GetNumberOfInputTriangles(), 24);
+  EXPECT_EQ(out->GetNumberOfPoints(), 16);
+  EXPECT_EQ(out->GetNumberOfPolys(), 24);
+  vtkDataArray* nm = out->GetFieldData()->GetArray("Clean_NonManifold_Edges");
+  ASSERT_NE(nm, nullptr);
+  EXPECT_EQ(nm->GetTuple1(0), 1.0);
+  ASSERT_NE(out->GetFieldData()->GetArray("Clean_Components"), nullptr);
+  vtkDataArray* orig = out->GetPointData()->GetArray("Original_Point_Id");
+  vtkDataArray* id = out->GetPointData()->GetArray("Id");
+  ASSERT_NE(orig, nullptr);
+  ASSERT_NE(id, nullptr);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    EXPECT_EQ(id->GetTuple1(i), orig->GetTuple1(i)) << "point data follow the copies";
+  }
+  ASSERT_NE(out->GetCellData()->GetArray("Original_Triangle_Id"), nullptr);
+}
+
+TEST(Clean, FilterErrorReturnsNothing)
+{
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } };
+  m.faces = { { 0, 1, 2 } };
+  auto f = vtkSmartPointer<vtkSRClean>::New();
+  f->SetInputData(to_vtk(m));
+  ErrorText err;
+  auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
+  cb->SetCallback(&ErrorText::cb);
+  cb->SetClientData(&err);
+  f->AddObserver(vtkCommand::ErrorEvent, cb);
+  f->Update();
+  EXPECT_NE(err.text.find("nothing left after cleaning: all 1 triangles are degenerate or "
+                          "duplicated (0 with a repeated corner, 1 of zero area, 0 duplicated)"),
+    std::string::npos)
+    << err.text;
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPolys(), 0);
+}
