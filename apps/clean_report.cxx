@@ -31,6 +31,9 @@ void print_clean_report(vtkSRClean* c, std::ostream& os)
     "removed " + s(degenerate) + " degenerate triangles (" +
       s(c->GetNumberOfRepeatedIndexFaces()) + " with a repeated corner, " +
       s(c->GetNumberOfZeroAreaFaces()) + " of zero area)");
+  line(c->GetNumberOfCrackEdgesSplit(),
+    "split " + s(c->GetNumberOfCrackEdgesSplit()) +
+      " edges to close the cracks left by zero-area triangles");
   line(c->GetNumberOfDuplicateFaces(),
     "removed " + s(c->GetNumberOfDuplicateFaces()) + " duplicated triangles");
   line(c->GetNumberOfNonManifoldEdges() + c->GetNumberOfNonManifoldVertices(),

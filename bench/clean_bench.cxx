@@ -77,10 +77,10 @@ int main(int argc, char** argv)
     "boeing.ply", "spot_uv.obj", "cubes_complex_edge.obj", "cubes_complex_vertex.obj",
     "degtri_sliding.ply", "elephant_with_holes.ply", "stanford_bunny.obj" };
   std::cout << "| mesh | points in | triangles in | unused | welded | degenerate removed "
-               "(repeated / zero area) | duplicates removed | non-manifold edges / vertices "
+               "(repeated / zero area) | crack edges split | duplicates removed | non-manifold edges / vertices "
                "split (copies) | orientation cuts | flipped | components kept (dropped) | "
                "points out | triangles out | manifold + oriented after | seconds |\n"
-               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+               "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
   for (const char* name : names)
   {
     const TriMesh m = read(dir + "/" + name);
@@ -95,7 +95,8 @@ int main(int argc, char** argv)
     std::cout << "| " << name << " | " << r.input_vertices << " | " << r.input_faces << " | "
               << r.unused_vertices_removed << " | " << r.welded_vertices << " | "
               << r.degenerate_faces_removed() << " (" << r.repeated_index_faces_removed << " / "
-              << r.zero_area_faces_removed << ") | " << r.duplicate_faces_removed << " | "
+              << r.zero_area_faces_removed << ") | " << r.crack_edges_split << " | "
+              << r.duplicate_faces_removed << " | "
               << r.nonmanifold_edges << " / " << r.nonmanifold_vertices << " ("
               << r.vertices_added_by_splitting << ") | " << r.edges_cut_for_orientation << " | "
               << r.flipped_faces << " | " << r.num_components() << " ("

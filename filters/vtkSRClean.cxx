@@ -52,6 +52,7 @@ void vtkSRClean::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfUnusedVertices: " << this->NumberOfUnusedVertices << "\n";
   os << indent << "NumberOfRepeatedIndexFaces: " << this->NumberOfRepeatedIndexFaces << "\n";
   os << indent << "NumberOfZeroAreaFaces: " << this->NumberOfZeroAreaFaces << "\n";
+  os << indent << "NumberOfCrackEdgesSplit: " << this->NumberOfCrackEdgesSplit << "\n";
   os << indent << "NumberOfDuplicateFaces: " << this->NumberOfDuplicateFaces << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
   os << indent << "NumberOfNonManifoldVertices: " << this->NumberOfNonManifoldVertices << "\n";
@@ -101,6 +102,7 @@ int vtkSRClean::RequestData(
     this->NumberOfUnusedVertices = r.unused_vertices_removed;
     this->NumberOfRepeatedIndexFaces = r.repeated_index_faces_removed;
     this->NumberOfZeroAreaFaces = r.zero_area_faces_removed;
+    this->NumberOfCrackEdgesSplit = r.crack_edges_split;
     this->NumberOfDuplicateFaces = r.duplicate_faces_removed;
     this->NumberOfNonManifoldEdges = r.nonmanifold_edges;
     this->NumberOfNonManifoldVertices = r.nonmanifold_vertices;
@@ -130,6 +132,7 @@ int vtkSRClean::RequestData(
     add_count(fd, "Clean_Unused_Vertices", r.unused_vertices_removed);
     add_count(fd, "Clean_Repeated_Index_Faces", r.repeated_index_faces_removed);
     add_count(fd, "Clean_Zero_Area_Faces", r.zero_area_faces_removed);
+    add_count(fd, "Clean_Crack_Edges_Split", r.crack_edges_split);
     add_count(fd, "Clean_Duplicate_Faces", r.duplicate_faces_removed);
     add_count(fd, "Clean_NonManifold_Edges", r.nonmanifold_edges);
     add_count(fd, "Clean_NonManifold_Vertices", r.nonmanifold_vertices);

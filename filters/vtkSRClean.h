@@ -8,7 +8,8 @@
  * 2. points with exactly equal coordinates are welded (or closer than WeldTolerance times the
  *    bounding-box diagonal; the lowest point id keeps its position);
  * 3. triangles with a repeated corner and zero-area triangles
- *    (|(b-a)x(c-a)| <= AreaTolerance * diag^2) are removed;
+ *    (|(b-a)x(c-a)| <= AreaTolerance * diag^2) are removed; the crack a removed sliver leaves is
+ *    closed by splitting the boundary edges its corners lie on;
  * 4. triangles with the same three points as an earlier one (either orientation) are removed;
  * 5. non-manifold edges are split: the faces around the edge are sorted by angle and glued in
  *    consistently oriented pairs (two cubes sharing an edge become two closed cubes); an odd
@@ -23,7 +24,7 @@
  * of its original). Arrays added: point `Original_Point_Id`, cell `Original_Triangle_Id` (index
  * of the input triangle after triangulation), and one 1-tuple int field-data array per count
  * (`Clean_Welded_Vertices`, `Clean_Unused_Vertices`, `Clean_Repeated_Index_Faces`,
- * `Clean_Zero_Area_Faces`, `Clean_Duplicate_Faces`, `Clean_NonManifold_Edges`,
+ * `Clean_Zero_Area_Faces`, `Clean_Crack_Edges_Split`, `Clean_Duplicate_Faces`, `Clean_NonManifold_Edges`,
  * `Clean_NonManifold_Vertices`, `Clean_Split_Vertices`, `Clean_Orientation_Cuts`,
  * `Clean_Flipped_Faces`, `Clean_Components`, `Clean_Small_Components_Removed`,
  * `Clean_Small_Component_Faces_Removed`) also available through the getters after Update().
@@ -79,6 +80,7 @@ public:
   vtkGetMacro(NumberOfUnusedVertices, int);
   vtkGetMacro(NumberOfRepeatedIndexFaces, int);
   vtkGetMacro(NumberOfZeroAreaFaces, int);
+  vtkGetMacro(NumberOfCrackEdgesSplit, int);
   vtkGetMacro(NumberOfDuplicateFaces, int);
   vtkGetMacro(NumberOfNonManifoldEdges, int);
   vtkGetMacro(NumberOfNonManifoldVertices, int);
@@ -109,6 +111,7 @@ protected:
   int NumberOfUnusedVertices = 0;
   int NumberOfRepeatedIndexFaces = 0;
   int NumberOfZeroAreaFaces = 0;
+  int NumberOfCrackEdgesSplit = 0;
   int NumberOfDuplicateFaces = 0;
   int NumberOfNonManifoldEdges = 0;
   int NumberOfNonManifoldVertices = 0;

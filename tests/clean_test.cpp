@@ -422,8 +422,18 @@ INSTANTIATE_TEST_SUITE_P(Nasty, CleanReal,
 
 TEST(CleanReal, DegenerateSliding)
 {
+  // Two fans meeting a line in different vertices, joined by 4 zero-area triangles: removing
+  // them and splitting the 4 crack edges at the corners on them gives one sheet again.
   const CleanResult r = clean_mesh(read_vtk("degtri_sliding.ply"));
   EXPECT_EQ(r.zero_area_faces_removed, 4);
+  EXPECT_EQ(r.crack_edges_split, 4);
+  EXPECT_EQ(r.mesh.num_faces(), 8);
+  EXPECT_EQ(r.mesh.num_vertices(), 8);
+  EXPECT_EQ(r.component_sizes, std::vector<int>{ 8 });
+  const Topology t(r.mesh);
+  EXPECT_EQ(t.boundary_loops().size(), 1u);
+  EXPECT_EQ(t.euler_characteristic(), 1);
+  expect_clean(r);
 }
 
 TEST(CleanReal, CowPinchedVertex)

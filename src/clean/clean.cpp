@@ -224,6 +224,105 @@ void pair_around_edge(const TriMesh& m, int a, int b, const std::vector<int>& fa
   }
 }
 
+// A zero-area triangle whose corner lies inside its opposite edge leaves a crack when removed:
+// the faces on either side meet the line in different vertices (T-junctions). Such a crack is
+// closed by splitting every boundary edge between corners of removed triangles at the corners
+// lying on it (|(b - a) x (p - a)| <= area_limit, strictly between a and b), repeated until no
+// edge changes (the CGAL test mesh degtri_sliding becomes one sheet again).
+void close_sliver_cracks(TriMesh& m, std::vector<int>& fmap, std::vector<int> corners,
+  double area_limit, CleanResult& r)
+{
+  if (corners.empty())
+  {
+    return;
+  }
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  auto is_corner = [&](int v) { return std::binary_search(corners.begin(), corners.end(), v); };
+  auto key = [](int a, int b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+      static_cast<std::uint32_t>(std::max(a, b));
+  };
+  // Corners sorted by x: the candidates for an edge are found by binary search on its x range.
+  std::vector<int> by_x = corners;
+  std::sort(by_x.begin(), by_x.end(), [&](int u, int w) { return m.points[u][0] < m.points[w][0]; });
+  std::vector<double> xs(by_x.size());
+  for (std::size_t i = 0; i < by_x.size(); ++i)
+  {
+    xs[i] = m.points[by_x[i]][0];
+  }
+  const double slack = std::sqrt(area_limit) + 1e-300;
+  std::unordered_map<std::uint64_t, int> count;
+  for (const Face& f : m.faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (is_corner(f[k]) && is_corner(f[(k + 1) % 3]))
+      {
+        ++count[key(f[k], f[(k + 1) % 3])];
+      }
+    }
+  }
+  auto add = [&](int u, int w, int d) {
+    if (is_corner(u) && is_corner(w))
+    {
+      count[key(u, w)] += d;
+    }
+  };
+  // Faces appended by a split are visited too; a split face is checked again on the same edge.
+  for (std::size_t fi = 0; fi < m.faces.size(); ++fi)
+  {
+    for (int k = 0; k < 3;)
+    {
+      const int a = m.faces[fi][k], b = m.faces[fi][(k + 1) % 3], c = m.faces[fi][(k + 2) % 3];
+      if (!is_corner(a) || !is_corner(b) || count[key(a, b)] != 1)
+      {
+        ++k;
+        continue;
+      }
+      const Vec3 ab = m.points[b] - m.points[a];
+      const double x0 = std::min(m.points[a][0], m.points[b][0]) - slack;
+      const double x1 = std::max(m.points[a][0], m.points[b][0]) + slack;
+      int best = -1;
+      double best_t = 2.0;
+      for (std::size_t i = std::lower_bound(xs.begin(), xs.end(), x0) - xs.begin();
+           i < xs.size() && xs[i] <= x1; ++i)
+      {
+        const int p = by_x[i];
+        if (p == a || p == b || p == c)
+        {
+          continue;
+        }
+        const Vec3 ap = m.points[p] - m.points[a];
+        const double t = ap.dot(ab) / ab.squaredNorm();
+        if (t > 0.0 && t < 1.0 && ab.cross(ap).norm() <= area_limit && t < best_t)
+        {
+          best = p;
+          best_t = t;
+        }
+      }
+      const Vec3 n1 = best < 0 ? Vec3::Zero()
+                               : Vec3((m.points[best] - m.points[a]).cross(m.points[c] - m.points[a]));
+      const Vec3 n2 = best < 0 ? Vec3::Zero()
+                               : Vec3((m.points[b] - m.points[best]).cross(m.points[c] - m.points[best]));
+      if (best < 0 || !(n1.norm() > area_limit && n2.norm() > area_limit))
+      {
+        ++k;
+        continue;
+      }
+      add(a, b, -1);
+      add(a, best, 1);
+      add(best, b, 1);
+      add(best, c, 2);
+      m.faces[fi] = { a, best, c };
+      m.faces.push_back({ best, b, c });
+      fmap.push_back(fmap[fi]);
+      ++r.crack_edges_split;
+      // edge k of face fi is now (a, best): look at it again
+    }
+  }
+}
+
 } // namespace
 
 CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
@@ -268,6 +367,7 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
   TriMesh m;
   m.points = in.points;
   std::vector<int> fmap;
+  std::vector<int> sliver_vertex; // corners of the zero-area triangles removed
   const double area_limit = options.area_tolerance * diag * diag;
   for (int fi = 0; fi < in.num_faces(); ++fi)
   {
@@ -281,6 +381,10 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
     if (!(n.norm() > area_limit))
     {
       ++r.zero_area_faces_removed;
+      for (int v : f)
+      {
+        sliver_vertex.push_back(v);
+      }
       continue;
     }
     m.faces.push_back(f);
@@ -318,6 +422,7 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
     m.faces.resize(w);
     fmap.resize(w);
   }
+  close_sliver_cracks(m, fmap, sliver_vertex, area_limit, r);
   if (m.faces.empty())
   {
     throw InvalidInput("nothing left after cleaning: all " + std::to_string(r.input_faces) +

@@ -48,6 +48,9 @@ struct CleanResult
   int repeated_index_faces_removed = 0;
   /// Triangles of (relative) zero area removed.
   int zero_area_faces_removed = 0;
+  /// Boundary edges split at a corner of a removed zero-area triangle lying on them, to close
+  /// the crack the removal leaves (each split adds one triangle).
+  int crack_edges_split = 0;
   /// Triangles with the same three vertices as an earlier one (either orientation) removed.
   int duplicate_faces_removed = 0;
   /// Edges with more than two triangles found (after the steps above); each was split.
@@ -76,7 +79,8 @@ struct CleanResult
 };
 
 /// Cleans `in`. Steps, in this order: drop unused points; weld duplicated positions; drop
-/// triangles with a repeated corner and zero-area triangles; drop duplicated triangles; split
+/// triangles with a repeated corner and zero-area triangles (closing the crack a removed sliver
+/// leaves by splitting the edges its corners lie on); drop duplicated triangles; split
 /// non-manifold edges (faces around such an edge are sorted by angle and glued in consistently
 /// oriented pairs, the others become boundary) and non-manifold vertices (one copy per fan);
 /// orient each component by BFS to the majority orientation; drop small components; compact.
