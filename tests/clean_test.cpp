@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 #include <set>
 
 using namespace srmesh;
@@ -550,4 +551,79 @@ TEST(Clean, FilterErrorReturnsNothing)
     std::string::npos)
     << err.text;
   EXPECT_EQ(f->GetOutput()->GetNumberOfPolys(), 0);
+}
+
+// Randomised abuse: faces deleted, duplicated (either orientation) and flipped, vertices
+// duplicated, random fins (non-manifold edges), zero-area and repeated-corner triangles, bow
+// ties. Every run must give a manifold, oriented, clean mesh or the documented error.
+TEST(Clean, RandomisedDirtyMeshes)
+{
+  std::mt19937 rng(12345);
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    TriMesh m = trial % 2 ? test::icosphere(2) : test::torus(16, 8, 2.0, 0.6);
+    auto uni = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+    const int nf0 = m.num_faces(), nv0 = m.num_vertices();
+    for (int i = 0; i < 1 + uni(12); ++i) // delete faces
+      m.faces.erase(m.faces.begin() + uni(m.num_faces()));
+    for (int i = 0; i < uni(10); ++i) // duplicate faces
+    {
+      Face f = m.faces[uni(m.num_faces())];
+      if (uni(2))
+        std::swap(f[1], f[2]);
+      m.faces.push_back(f);
+    }
+    for (int i = 0; i < uni(10); ++i) // flip faces
+    {
+      Face& f = m.faces[uni(m.num_faces())];
+      std::swap(f[0], f[1]);
+    }
+    for (int i = 0; i < uni(20); ++i) // duplicate a vertex position, rewire one corner to it
+    {
+      const int v = uni(nv0);
+      m.points.push_back(m.points[v]);
+      for (Face& f : m.faces)
+      {
+        if (f[0] == v && uni(3) == 0)
+          f[0] = m.num_vertices() - 1;
+      }
+    }
+    for (int i = 0; i < uni(6); ++i) // fins on existing edges
+    {
+      const Face f = m.faces[uni(m.num_faces())];
+      m.points.push_back(m.points[f[2]] * 1.5 + Vec3(0.01 * uni(7), 0.0, 0.0));
+      m.faces.push_back({ f[0], f[1], m.num_vertices() - 1 });
+    }
+    for (int i = 0; i < uni(4); ++i) // random triangles between existing vertices
+      m.faces.push_back({ uni(nv0), uni(nv0), uni(nv0) });
+    for (int i = 0; i < uni(4); ++i) // zero-area slivers on an edge
+    {
+      const Face f = m.faces[uni(m.num_faces())];
+      m.points.push_back(0.5 * (m.points[f[0]] + m.points[f[1]]));
+      m.faces.push_back({ f[0], m.num_vertices() - 1, f[1] });
+    }
+    (void)nf0;
+    CleanOptions o;
+    o.min_component_faces = 1 + uni(12);
+    o.orient = trial % 5 != 0;
+    o.weld_tolerance = trial % 7 == 0 ? 1e-3 : 0.0;
+    CleanResult r;
+    try
+    {
+      r = clean_mesh(m, o);
+    }
+    catch (const InvalidInput& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("nothing left after cleaning"), std::string::npos);
+      continue;
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const Topology t(r.mesh);
+    EXPECT_TRUE(t.is_manifold());
+    if (o.orient)
+    {
+      expect_clean(r, o);
+    }
+    EXPECT_TRUE(t.is_consistently_oriented(r.mesh));
+  }
 }
