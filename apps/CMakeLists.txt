@@ -15,6 +15,11 @@ add_library(srmesh_peers STATIC
   "${CMAKE_CURRENT_SOURCE_DIR}/peers.cxx" "${CMAKE_CURRENT_SOURCE_DIR}/peers_cgal.cxx")
 target_include_directories(srmesh_peers PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(srmesh_peers PUBLIC ${VTK_LIBRARIES} PRIVATE srmesh_core)
+# CGAL's config declares option(BUILD_TESTING ... OFF), which would switch the tests off on a
+# fresh configure (include(CTest) runs later): declare CTest's default first.
+if(NOT DEFINED BUILD_TESTING)
+  set(BUILD_TESTING ON CACHE BOOL "Build the testing tree.")
+endif()
 find_package(CGAL QUIET)
 if(CGAL_FOUND)
   message(STATUS "CGAL ${CGAL_VERSION} found: the cgal_isotropic peer is built")
