@@ -607,6 +607,7 @@ TEST(Clean, RandomisedDirtyMeshes)
     o.min_component_faces = 1 + uni(12);
     o.orient = trial % 5 != 0;
     o.weld_tolerance = trial % 7 == 0 ? 1e-3 : 0.0;
+    o.area_tolerance = trial % 11 == 0 ? 0.0 : 1e-12;
     CleanResult r;
     try
     {

@@ -190,12 +190,13 @@ void pair_around_edge(const TriMesh& m, int a, int b, const std::vector<int>& fa
     dir[i] = f[slot[i]] == a ? 1 : -1;
     Vec3 w = m.points[f[(slot[i] + 2) % 3]] - pa;
     w -= d * d.dot(w);
-    if (i == 0)
+    if (u0.squaredNorm() == 0.0 && w.squaredNorm() > 0.0)
     {
       u0 = w.normalized();
       v0 = d.cross(u0);
     }
-    angle[i] = std::atan2(w.dot(v0), w.dot(u0));
+    const double t = std::atan2(w.dot(v0), w.dot(u0));
+    angle[i] = std::isfinite(t) ? t : 0.0; // a sliver along the edge (area tolerance 0)
   }
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
