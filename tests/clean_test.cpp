@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 #include <set>
 
 using namespace srmesh;
@@ -422,8 +423,18 @@ INSTANTIATE_TEST_SUITE_P(Nasty, CleanReal,
 
 TEST(CleanReal, DegenerateSliding)
 {
+  // Two fans meeting a line in different vertices, joined by 4 zero-area triangles: removing
+  // them and splitting the 4 crack edges at the corners on them gives one sheet again.
   const CleanResult r = clean_mesh(read_vtk("degtri_sliding.ply"));
   EXPECT_EQ(r.zero_area_faces_removed, 4);
+  EXPECT_EQ(r.crack_edges_split, 4);
+  EXPECT_EQ(r.mesh.num_faces(), 8);
+  EXPECT_EQ(r.mesh.num_vertices(), 8);
+  EXPECT_EQ(r.component_sizes, std::vector<int>{ 8 });
+  const Topology t(r.mesh);
+  EXPECT_EQ(t.boundary_loops().size(), 1u);
+  EXPECT_EQ(t.euler_characteristic(), 1);
+  expect_clean(r);
 }
 
 TEST(CleanReal, CowPinchedVertex)
@@ -438,4 +449,182 @@ TEST(CleanReal, ElephantCracksWelded)
 {
   const CleanResult r = clean_mesh(read_vtk("elephant_with_holes.ply"));
   EXPECT_EQ(r.welded_vertices, 65);
+}
+
+// ---- the VTK filter ----------------------------------------------------------------------------
+#include "vtkSRClean.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> to_vtk(const TriMesh& m)
+{
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  for (const Vec3& p : m.points)
+  {
+    pts->InsertNextPoint(p[0], p[1], p[2]);
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  for (const Face& f : m.faces)
+  {
+    const vtkIdType ids[3] = { f[0], f[1], f[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+struct ErrorText
+{
+  std::string text;
+  static void cb(vtkObject*, unsigned long, void* self, void* call)
+  {
+    static_cast<ErrorText*>(self)->text = static_cast<const char*>(call);
+  }
+};
+} // namespace
+
+TEST(Clean, FilterCountsArraysAndPointData)
+{
+  // cubes_complex_edge with a point scalar equal to the point id.
+  const TriMesh m = read_vtk("cubes_complex_edge.obj");
+  auto pd = to_vtk(m);
+  auto ids = vtkSmartPointer<vtkDoubleArray>::New();
+  ids->SetName("Id");
+  for (int i = 0; i < m.num_vertices(); ++i)
+  {
+    ids->InsertNextValue(i);
+  }
+  pd->GetPointData()->AddArray(ids);
+  auto f = vtkSmartPointer<vtkSRClean>::New();
+  f->SetInputData(pd);
+  f->Update();
+  vtkPolyData* out = f->GetOutput();
+  EXPECT_EQ(f->GetNumberOfNonManifoldEdges(), 1);
+  EXPECT_EQ(f->GetNumberOfSplitVertices(), 2);
+  EXPECT_EQ(f->GetNumberOfComponents(), 2);
+  EXPECT_EQ(f->GetComponentSize(0), 12);
+  EXPECT_EQ(f->GetComponentSize(2), -1);
+  EXPECT_EQ(f->GetNumberOfInputTriangles(), 24);
+  EXPECT_EQ(out->GetNumberOfPoints(), 16);
+  EXPECT_EQ(out->GetNumberOfPolys(), 24);
+  vtkDataArray* nm = out->GetFieldData()->GetArray("Clean_NonManifold_Edges");
+  ASSERT_NE(nm, nullptr);
+  EXPECT_EQ(nm->GetTuple1(0), 1.0);
+  ASSERT_NE(out->GetFieldData()->GetArray("Clean_Components"), nullptr);
+  vtkDataArray* orig = out->GetPointData()->GetArray("Original_Point_Id");
+  vtkDataArray* id = out->GetPointData()->GetArray("Id");
+  ASSERT_NE(orig, nullptr);
+  ASSERT_NE(id, nullptr);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    EXPECT_EQ(id->GetTuple1(i), orig->GetTuple1(i)) << "point data follow the copies";
+  }
+  ASSERT_NE(out->GetCellData()->GetArray("Original_Triangle_Id"), nullptr);
+}
+
+TEST(Clean, FilterErrorReturnsNothing)
+{
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } };
+  m.faces = { { 0, 1, 2 } };
+  auto f = vtkSmartPointer<vtkSRClean>::New();
+  f->SetInputData(to_vtk(m));
+  ErrorText err;
+  auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
+  cb->SetCallback(&ErrorText::cb);
+  cb->SetClientData(&err);
+  f->AddObserver(vtkCommand::ErrorEvent, cb);
+  f->Update();
+  EXPECT_NE(err.text.find("nothing left after cleaning: all 1 triangles are degenerate or "
+                          "duplicated (0 with a repeated corner, 1 of zero area, 0 duplicated)"),
+    std::string::npos)
+    << err.text;
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPolys(), 0);
+}
+
+// Randomised abuse: faces deleted, duplicated (either orientation) and flipped, vertices
+// duplicated, random fins (non-manifold edges), zero-area and repeated-corner triangles, bow
+// ties. Every run must give a manifold, oriented, clean mesh or the documented error.
+TEST(Clean, RandomisedDirtyMeshes)
+{
+  std::mt19937 rng(12345);
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    TriMesh m = trial % 2 ? test::icosphere(2) : test::torus(16, 8, 2.0, 0.6);
+    auto uni = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+    const int nf0 = m.num_faces(), nv0 = m.num_vertices();
+    for (int i = 0; i < 1 + uni(12); ++i) // delete faces
+      m.faces.erase(m.faces.begin() + uni(m.num_faces()));
+    for (int i = 0; i < uni(10); ++i) // duplicate faces
+    {
+      Face f = m.faces[uni(m.num_faces())];
+      if (uni(2))
+        std::swap(f[1], f[2]);
+      m.faces.push_back(f);
+    }
+    for (int i = 0; i < uni(10); ++i) // flip faces
+    {
+      Face& f = m.faces[uni(m.num_faces())];
+      std::swap(f[0], f[1]);
+    }
+    for (int i = 0; i < uni(20); ++i) // duplicate a vertex position, rewire one corner to it
+    {
+      const int v = uni(nv0);
+      m.points.push_back(m.points[v]);
+      for (Face& f : m.faces)
+      {
+        if (f[0] == v && uni(3) == 0)
+          f[0] = m.num_vertices() - 1;
+      }
+    }
+    for (int i = 0; i < uni(6); ++i) // fins on existing edges
+    {
+      const Face f = m.faces[uni(m.num_faces())];
+      m.points.push_back(m.points[f[2]] * 1.5 + Vec3(0.01 * uni(7), 0.0, 0.0));
+      m.faces.push_back({ f[0], f[1], m.num_vertices() - 1 });
+    }
+    for (int i = 0; i < uni(4); ++i) // random triangles between existing vertices
+      m.faces.push_back({ uni(nv0), uni(nv0), uni(nv0) });
+    for (int i = 0; i < uni(4); ++i) // zero-area slivers on an edge
+    {
+      const Face f = m.faces[uni(m.num_faces())];
+      m.points.push_back(0.5 * (m.points[f[0]] + m.points[f[1]]));
+      m.faces.push_back({ f[0], m.num_vertices() - 1, f[1] });
+    }
+    (void)nf0;
+    CleanOptions o;
+    o.min_component_faces = 1 + uni(12);
+    o.orient = trial % 5 != 0;
+    o.weld_tolerance = trial % 7 == 0 ? 1e-3 : 0.0;
+    o.area_tolerance = trial % 11 == 0 ? 0.0 : 1e-12;
+    CleanResult r;
+    try
+    {
+      r = clean_mesh(m, o);
+    }
+    catch (const InvalidInput& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("nothing left after cleaning"), std::string::npos);
+      continue;
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const Topology t(r.mesh);
+    EXPECT_TRUE(t.is_manifold());
+    if (o.orient)
+    {
+      expect_clean(r, o);
+    }
+    EXPECT_TRUE(t.is_consistently_oriented(r.mesh));
+  }
 }
