@@ -1,28 +1,16 @@
 // srmesh remesh IN -o OUT [--target-vertices N | --sites M] [--levels L] ...
 #include "cli.h"
-#include "clean_report.h"
 #include "progress.h"
+#include "remesh_pipeline.h"
 #include "render.h"
 #include "stats_report.h"
 
-#include "remesh/remesh.h"
-
-#include "vtkSRClean.h"
-#include "vtkSRCurvature.h"
 #include "vtkSRMeshQuality.h"
-#include "vtkSRPatchBuilder.h"
-#include "vtkSRSegmentation.h"
-#include "vtkSRStitcher.h"
-#include "vtkSRSubdivisionFit.h"
 
-#include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkPolyData.h>
 
-#include <sys/stat.h>
-
 #include <cerrno>
-#include <chrono>
+#include <cstdlib>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -32,39 +20,6 @@
 namespace
 {
 using srmesh::cli::Failure;
-
-// The control mesh a patch builder produced, as a core mesh (for the vertex-count prediction).
-srmesh::TriMesh control_of(vtkPolyData* patches)
-{
-  srmesh::TriMesh m;
-  m.points.resize(patches->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < patches->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    patches->GetPoint(i, p);
-    m.points[i] = srmesh::Vec3(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(patches->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    if (n == 3)
-    {
-      m.faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-    }
-  }
-  return m;
-}
-
-void make_directory(const std::string& dir)
-{
-  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
-  {
-    throw srmesh::cli::processing_error("cannot create '" + dir + "': " + std::strerror(errno));
-  }
-}
 
 void print_help()
 {
@@ -131,140 +86,32 @@ int remesh_main(int argc, char** argv)
   const bool bars = srmesh::cli::progress_wanted(args.flag("quiet"));
   args.finish();
 
+  if (!render_path.empty() && !std::getenv("DISPLAY"))
+  {
+    throw srmesh::cli::processing_error("--render needs an X display (DISPLAY is not set): run "
+                                        "under 'xvfb-run -a' (Debian's VTK has no OSMesa/EGL)");
+  }
   auto input = srmesh::cli::read_mesh(in_path);
-  const auto t_start = std::chrono::steady_clock::now();
-
-  auto clean = vtkSmartPointer<vtkSRClean>::New();
-  clean->SetInputData(input);
-  srmesh::cli::run(clean, srmesh::cli::kInput);
-  srmesh::cli::print_clean_report(clean, std::cerr);
-  const long used = clean->GetOutput()->GetNumberOfPoints();
-  const long target = has_target ? target_arg : std::max(4L, std::lround(0.3 * used));
-  if (has_target && target > 4L * used * (1L << (2 * levels)))
-  {
-    throw srmesh::cli::usage_error("--target-vertices " + std::to_string(target) +
-      " is far above what " + std::to_string(levels) + " level(s) can give from " +
-      std::to_string(used) + " input vertices");
-  }
-  // Memory guard: the output has about 3 * 4^L vertices per site.
-  const double per_site = 3.0 * std::pow(4.0, levels);
-  const double expected = has_sites ? per_site * sites_arg : double(target);
-  if (expected > 5e7)
-  {
-    throw srmesh::cli::usage_error("the output would have about " +
-      std::to_string(static_cast<long long>(expected)) +
-      " vertices (over 50 million, several GB): lower --levels or the target");
-  }
-
-  auto curvature = vtkSmartPointer<vtkSRCurvature>::New();
-  curvature->SetInputConnection(clean->GetOutputPort());
-  auto segmentation = vtkSmartPointer<vtkSRSegmentation>::New();
-  segmentation->SetInputConnection(curvature->GetOutputPort());
-  segmentation->SetLloydIterations(lloyd);
-  segmentation->SetSeed(seed);
-  if (density_floor >= 0)
-  {
-    segmentation->SetDensityFloor(density_floor);
-  }
-  if (density_exponent > 0)
-  {
-    segmentation->SetDensityExponent(density_exponent);
-  }
-  if (density_clamp > 0)
-  {
-    segmentation->SetDensityClamp(density_clamp);
-  }
-  auto patches = vtkSmartPointer<vtkSRPatchBuilder>::New();
-  patches->SetInputConnection(segmentation->GetOutputPort());
-  auto fit = vtkSmartPointer<vtkSRSubdivisionFit>::New();
-  fit->SetInputConnection(0, patches->GetOutputPort());
-  fit->SetInputConnection(1, segmentation->GetOutputPort());
-  fit->SetLevels(levels);
-  auto stitcher = vtkSmartPointer<vtkSRStitcher>::New();
-  stitcher->SetInputConnection(0, fit->GetOutputPort());
-  stitcher->SetInputConnection(1, patches->GetOutputPort());
-  stitcher->SetInputConnection(2, segmentation->GetOutputPort());
-  stitcher->SetStitchMode(stitch == "paper" ? vtkSRStitcher::PAPER_STRIPS : vtkSRStitcher::MERGE_MID_CURVE);
-  stitcher->SetRelaxationIterations(relax);
-
-  {
-    srmesh::cli::ProgressBar bar(curvature, "curvature", bars);
-    srmesh::cli::run(curvature);
-  }
-  // Sites: exactly --sites, or calibrated to the target: segment with the first guess, predict
-  // the output size from the patch layout (exact: V' = V + E per Loop level), correct once.
-  int sites = has_sites ? static_cast<int>(sites_arg)
-                        : srmesh::initial_sites_for_target(target, levels);
-  int retries = 0;
-  for (int run = 0; run < (has_sites ? 1 : 2); ++run)
-  {
-    sites = static_cast<int>(std::min<long>(sites, used));
-    segmentation->SetNumberOfSites(sites);
-    {
-      srmesh::cli::ProgressBar bar(segmentation, "segmentation", bars);
-      srmesh::cli::run(segmentation);
-    }
-    try
-    {
-      srmesh::cli::ProgressBar bar(patches, "patches", bars);
-      srmesh::cli::run(patches);
-    }
-    catch (const srmesh::cli::Failure& f)
-    {
-      // A segmentation the patch builder cannot turn into a valid layout (rare: e.g. a corner
-      // visited twice) is redrawn from the next seed, at most three times, and said so.
-      if (++retries > 3)
-      {
-        throw;
-      }
-      std::cerr << "remesh: warning: " << f.what() << "; segmenting again with seed "
-                << seed + retries << "\n";
-      segmentation->SetSeed(seed + retries);
-      --run;
-      continue;
-    }
-    if (has_sites)
-    {
-      break;
-    }
-    const long predicted =
-      srmesh::predicted_refined_vertices(control_of(patches->GetOutput()), levels);
-    const double ratio = double(target) / double(std::max(1L, predicted));
-    if (std::abs(ratio - 1.0) <= 0.04)
-    {
-      break;
-    }
-    const int next = static_cast<int>(std::lround(sites * ratio));
-    if (next == sites || next < 1)
-    {
-      break;
-    }
-    sites = next;
-  }
-  {
-    srmesh::cli::ProgressBar bar(fit, "fitting", bars);
-    srmesh::cli::run(fit);
-  }
-  {
-    srmesh::cli::ProgressBar bar(stitcher, "stitching", bars);
-    srmesh::cli::run(stitcher);
-  }
-  vtkPolyData* result = stitcher->GetOutput();
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  srmesh::cli::RemeshSettings settings;
+  settings.target_vertices = has_target ? target_arg : 0;
+  settings.sites = has_sites ? sites_arg : 0;
+  settings.levels = levels;
+  settings.lloyd_iterations = lloyd;
+  settings.seed = seed;
+  settings.paper_strips = stitch == "paper";
+  settings.relax_iterations = relax;
+  settings.density_floor = density_floor;
+  settings.density_exponent = density_exponent;
+  settings.density_clamp = density_clamp;
+  settings.progress_bars = bars;
+  const srmesh::cli::RemeshPipeline pipeline = srmesh::cli::run_remesh(input, settings);
+  vtkPolyData* result = pipeline.result();
   std::cerr << "remesh: " << result->GetNumberOfPoints() << " vertices, "
-            << result->GetNumberOfPolys() << " triangles from " << sites << " sites in "
-            << seconds << " s\n";
-
+            << result->GetNumberOfPolys() << " triangles from " << pipeline.sites
+            << " sites in " << pipeline.seconds << " s\n";
   if (!stages.empty())
   {
-    make_directory(stages);
-    srmesh::cli::write_mesh(clean->GetOutput(), stages + "/clean.vtp");
-    srmesh::cli::write_mesh(curvature->GetOutput(), stages + "/curvature.vtp");
-    srmesh::cli::write_mesh(segmentation->GetOutput(), stages + "/segments.vtp");
-    srmesh::cli::write_mesh(patches->GetOutput(), stages + "/patches.vtp");
-    srmesh::cli::write_mesh(fit->GetOutput(), stages + "/submeshes.vtp");
-    srmesh::cli::write_mesh(result, stages + "/remeshed.vtp");
+    srmesh::cli::write_stages(pipeline, stages);
   }
   if (!stats_path.empty())
   {

@@ -1,0 +1,61 @@
+// The remesher as a VTK pipeline (clean -> curvature -> segmentation -> patches -> fit ->
+// stitch), shared by `srmesh remesh`, `srmesh compare` and the benchmarks.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkPolyData;
+class vtkSRClean;
+class vtkSRCurvature;
+class vtkSRPatchBuilder;
+class vtkSRSegmentation;
+class vtkSRStitcher;
+class vtkSRSubdivisionFit;
+
+namespace srmesh
+{
+namespace cli
+{
+
+struct RemeshSettings
+{
+  long target_vertices = 0; ///< 0: 30% of the cleaned input's vertices (unless sites > 0)
+  long sites = 0;           ///< > 0: exactly this many sites, no calibration
+  int levels = 1;
+  int lloyd_iterations = 15;
+  int seed = 1;
+  bool paper_strips = false;
+  int relax_iterations = 10;
+  double density_floor = -1, density_exponent = -1, density_clamp = -1; ///< < 0: default
+  bool clean = true;          ///< run vtkSRClean first (report printed when `report` is set)
+  bool progress_bars = false; ///< per-stage bars on stderr
+  bool report = true;         ///< cleaning report and warnings on stderr
+};
+
+/// The filters of one run, kept so every stage's output can be inspected or written.
+struct RemeshPipeline
+{
+  vtkSmartPointer<vtkSRClean> clean;
+  vtkSmartPointer<vtkSRCurvature> curvature;
+  vtkSmartPointer<vtkSRSegmentation> segmentation;
+  vtkSmartPointer<vtkSRPatchBuilder> patches;
+  vtkSmartPointer<vtkSRSubdivisionFit> fit;
+  vtkSmartPointer<vtkSRStitcher> stitcher;
+  int sites = 0;          ///< sites of the final segmentation request
+  double seconds = 0;     ///< wall time of the whole run
+  double stage_seconds[6] = { 0, 0, 0, 0, 0, 0 }; ///< clean, curvature, segmentation (all
+                                                  ///< runs), patches, fit, stitch
+  vtkPolyData* result() const;
+};
+
+/// Runs the whole remesher on `input`. Throws Failure (usage errors for impossible settings,
+/// processing errors with the failing filter's message).
+RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& settings);
+
+/// Writes clean.vtp, curvature.vtp, segments.vtp, patches.vtp, submeshes.vtp, remeshed.vtp.
+void write_stages(const RemeshPipeline& p, const std::string& directory);
+
+} // namespace cli
+} // namespace srmesh
