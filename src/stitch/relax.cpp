@@ -213,6 +213,88 @@ std::uint64_t edge_key(int a, int b)
 }
 } // namespace
 
+int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  double max_min_angle, int passes)
+{
+  const Topology topo(mesh);
+  const int nv = mesh.num_vertices();
+  int moved_total = 0;
+  auto tri_min = [&](int f) {
+    const Face& t = mesh.faces[f];
+    return min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+  };
+  // Smallest angle of v's triangles, or -1 when one of them faces against `n`.
+  auto ring_quality = [&](int v, const Vec3& n) {
+    double q = 180.0;
+    for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+    {
+      const Face& t = mesh.faces[*f];
+      const Vec3 fn = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+      const double len = fn.norm();
+      if (!(len > 0) || fn.dot(n) / len < 0.2)
+      {
+        return -1.0;
+      }
+      q = std::min(q, tri_min(*f));
+    }
+    return q;
+  };
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    std::vector<char> bad(nv, 0);
+    for (int f = 0; f < mesh.num_faces(); ++f)
+    {
+      if (tri_min(f) < max_min_angle)
+      {
+        for (int v : mesh.faces[f])
+        {
+          bad[v] = 1;
+        }
+      }
+    }
+    int moved = 0;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (!bad[v] || topo.is_boundary_vertex(v) || !topo.is_used(v))
+      {
+        continue;
+      }
+      const Vec3 old = mesh.points[v];
+      const Vec3 n = surface.onto_surface(old).normal;
+      Vec3 c = Vec3::Zero();
+      int k = 0;
+      for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w, ++k)
+      {
+        c += mesh.points[*w];
+      }
+      c /= std::max(1, k);
+      double best_q = ring_quality(v, n);
+      Vec3 best = old;
+      for (double t : { 0.25, 0.5, 0.75, 1.0, 1.25 })
+      {
+        mesh.points[v] = surface.onto_surface(old + t * (c - old)).point;
+        const double q = ring_quality(v, n);
+        if (q > best_q + 1e-6)
+        {
+          best_q = q;
+          best = mesh.points[v];
+        }
+      }
+      mesh.points[v] = best;
+      if (best != old)
+      {
+        ++moved;
+      }
+    }
+    moved_total += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  return moved_total;
+}
+
 int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
 {
   const int nf = mesh.num_faces();

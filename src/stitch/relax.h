@@ -75,6 +75,13 @@ struct FlipOptions
 /// so regularity is kept almost everywhere. Returns the number of flips.
 int flip_bad_edges(TriMesh& mesh, const FlipOptions& options = {});
 
+/// Moves the vertices of triangles whose smallest angle is below `max_min_angle` (degrees) to
+/// the position, among candidates between the vertex and the centroid of its neighbours
+/// (projected onto the surface), that maximises the smallest angle of its triangles; keeps the
+/// connectivity. Boundary vertices are left alone. Returns the number of vertices moved.
+int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  double max_min_angle = 20.0, int passes = 4);
+
 /// Relaxes `mesh` in place against `surface`. Boundary vertices of `mesh` slide along the
 /// input's boundary. Deterministic (Gauss-Seidel order = vertex order).
 RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,

@@ -416,6 +416,13 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     after.fixed = result.snap.moved;
     result.relax_rejected_moves += relax_on_surface(out, projector, after).moves_rejected;
   }
+  if (options.flip)
+  {
+    // Last repairs of the few triangles still badly shaped: flips, then vertex moves that
+    // maximise the smallest angle around them.
+    result.flips += flip_bad_edges(out, options.flips);
+    optimize_bad_triangles(out, projector, 20.0, 4);
+  }
   report_progress(options.progress, 1.0);
   return result;
 }
