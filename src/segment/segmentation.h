@@ -44,12 +44,11 @@ struct SegmentationOptions
   /// Optional precomputed curvature density D per vertex (size num_vertices, e.g. the
   /// Curvature_Density array); empty: computed with compute_curvature().
   std::vector<double> curvature_density;
-  /// Move vertices that hang off their segment (on no face of it, one edge into it) to the
-  /// neighbouring segment they complete a face of, when that provably keeps both segments'
-  /// connectivity and Euler characteristic (default true). Such vertices otherwise make the
-  /// segment's faces miss some of its vertices; moving them departs from the pure nearest-site
-  /// labelling of eq. 6 at the segment borders only.
-  bool clean_dangling = true;
+  /// Border clean-up (default true): relabel single vertices where a segment's faces do not
+  /// form one fan around a vertex of it (a vertex hanging off the segment, or a pinch), when
+  /// the move provably keeps both segments' connectivity and Euler characteristic. Departs from
+  /// the pure nearest-site labelling of eq. 6 at segment borders only.
+  bool clean_borders = true;
   /// Cap on the rounds of site insertion that make every segment a disk (>= 1; default 64).
   int max_split_rounds = 64;
   ProgressCallback progress;
