@@ -396,7 +396,7 @@ TEST_P(RealMeshDisks, EverySegmentIsAConnectedDisk)
     // about one vertex per segment at 300 sites; the elephant's touching holes pinch some).
     if (GetParam() != "eight.ply" && GetParam() != "elephant_with_holes.ply")
     {
-      EXPECT_GE(strict_disk_fraction(mesh, s), 0.9) << GetParam() << " " << sites;
+      EXPECT_GE(strict_disk_fraction(mesh, s), 0.95) << GetParam() << " " << sites;
     }
   }
 }
