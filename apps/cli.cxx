@@ -3,6 +3,7 @@
 #include "io/off.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkLogger.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
@@ -480,6 +481,8 @@ void quiet_vtk_output()
 {
   auto w = vtkSmartPointer<QuietOutputWindow>::New();
   vtkOutputWindow::SetInstance(w);
+  // VTK's executives also log through vtkLogger ("... returned failure for request").
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 }
 
 void run(vtkAlgorithm* algorithm, ExitCode code)

@@ -3,9 +3,6 @@
 
 #include "vtkSRSegmentation.h"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
-#include <vtkExecutive.h>
 #include <vtkPolyData.h>
 
 #include <climits>
@@ -69,25 +66,7 @@ int segment_main(int argc, char** argv)
   {
     filter->SetDensityModeToPaper();
   }
-  // main() turns VTK's global warning display off, and in VTK 9.1 that silences vtkErrorMacro
-  // completely (no ErrorEvent reaches cli::run's observer): re-enable it while the filter runs
-  // so its error message becomes the command's error. With the observer attached nothing is
-  // printed by VTK itself.
-  // The executive's own "returned failure" report is swallowed by an empty observer.
-  filter->GetExecutive()->AddObserver(
-    vtkCommand::ErrorEvent, vtkSmartPointer<vtkCallbackCommand>::New());
-  const bool display = vtkObject::GetGlobalWarningDisplay() != 0;
-  vtkObject::GlobalWarningDisplayOn();
-  try
-  {
-    srmesh::cli::run(filter);
-  }
-  catch (...)
-  {
-    vtkObject::SetGlobalWarningDisplay(display);
-    throw;
-  }
-  vtkObject::SetGlobalWarningDisplay(display);
+  srmesh::cli::run(filter);
   srmesh::cli::write_mesh(filter->GetOutput(), out);
   return 0;
 }

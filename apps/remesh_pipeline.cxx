@@ -64,11 +64,12 @@ double since(clock::time_point t)
   return std::chrono::duration<double>(clock::now() - t).count();
 }
 
-void timed_run(vtkAlgorithm* a, const char* label, bool bars, double& seconds)
+void timed_run(vtkAlgorithm* a, const char* label, bool bars, double& seconds,
+  ExitCode code = kProcessing)
 {
   const auto t = clock::now();
   ProgressBar bar(a, label, bars);
-  run(a);
+  run(a, code);
   seconds += since(t);
 }
 } // namespace
@@ -88,7 +89,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   {
     p.clean->OrientOff();
   }
-  timed_run(p.clean, "clean", false, p.stage_seconds[0]);
+  // Nothing usable left after cleaning is an input error.
+  timed_run(p.clean, "clean", false, p.stage_seconds[0], kInput);
   if (s.report)
   {
     print_clean_report(p.clean, std::cerr);
