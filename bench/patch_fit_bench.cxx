@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -91,19 +92,55 @@ int main(int argc, char** argv)
     std::printf(" %d:%d", kv.first, kv.second);
   }
   std::printf("\n");
+  {
+    std::vector<double> len;
+    for (const PatchArc& a : layout.arcs)
+    {
+      double l = 0.0;
+      for (size_t i = 1; i < a.polyline.size(); ++i)
+      {
+        l += (a.polyline[i] - a.polyline[i - 1]).norm();
+      }
+      len.push_back(l);
+    }
+    std::vector<double> sorted = len;
+    std::sort(sorted.begin(), sorted.end());
+    const double med = sorted[sorted.size() / 2];
+    int below10 = 0, below35 = 0;
+    for (double l : len)
+    {
+      below10 += l < 0.1 * med;
+      below35 += l < 0.35 * med;
+    }
+    std::printf("  arcs shorter than 0.1 / 0.35 x median: %d / %d of %zu; shortest %.3f x median\n",
+      below10, below35, len.size(), sorted.front() / med);
+  }
   const double diag = bounding_box_diagonal(mesh.points);
   ClosestPointQuery query(mesh);
   for (int L : levels)
   {
     FitOptions fo;
     fo.levels = L;
+    if (getenv("SR_TANGENT_WEIGHT"))
+    {
+      fo.tangent_weight = std::atof(getenv("SR_TANGENT_WEIGHT"));
+    }
+    if (getenv("SR_FAIRNESS"))
+    {
+      fo.fairness = std::atof(getenv("SR_FAIRNESS"));
+    }
+    if (getenv("SR_ITERATIONS"))
+    {
+      fo.max_iterations = std::atoi(getenv("SR_ITERATIONS"));
+    }
     auto t3 = clock::now();
     const auto subs = fit_submeshes(mesh, seg, layout, fo);
     auto t4 = clock::now();
     long long tris = 0;
     bool counts_ok = true, monotone = true;
     double sum = 0.0, worst = 0.0, first = 0.0, last = 0.0;
-    long long nv = 0, inv = 0;
+    long long nv = 0, inv = 0, small_angles = 0, small_boundary = 0, small_corner = 0;
+    double min_angle = 180.0;
     double isum = 0.0;
     double iters = 0;
     for (size_t s = 0; s < subs.size(); ++s)
@@ -123,6 +160,22 @@ int main(int argc, char** argv)
         std::printf("patch 0: fit_error %g, measured %g, nv %d\n", sm.fit_error.back(), std::sqrt(q / sm.mesh.num_vertices()) / diag, sm.mesh.num_vertices());
         for (double e : sm.fit_error) std::printf(" %g", e);
         std::printf("\n");
+      }
+      for (const Face& f : sm.mesh.faces)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const Vec3 a = sm.mesh.points[f[(k + 1) % 3]] - sm.mesh.points[f[k]];
+          const Vec3 b = sm.mesh.points[f[(k + 2) % 3]] - sm.mesh.points[f[k]];
+          const double ang = std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+          min_angle = std::min(min_angle, ang);
+          small_angles += ang < 10.0;
+          const bool touches = sm.corner[f[0]] >= 0 || sm.arc[f[0]] >= 0 || sm.corner[f[1]] >= 0 ||
+            sm.arc[f[1]] >= 0 || sm.corner[f[2]] >= 0 || sm.arc[f[2]] >= 0;
+          small_boundary += (ang < 10.0 && touches);
+          const bool at_corner = sm.corner[f[0]] >= 0 || sm.corner[f[1]] >= 0 || sm.corner[f[2]] >= 0;
+          small_corner += (ang < 10.0 && at_corner);
+        }
       }
       first += sm.fit_error.front();
       last += sm.fit_error.back();
@@ -149,6 +202,9 @@ int main(int argc, char** argv)
       100.0 * std::sqrt(sum / nv) / diag, 100.0 * std::sqrt(isum / std::max(1LL, inv)) / diag,
       100.0 * worst / diag,
       std::chrono::duration<double>(t4 - t3).count());
+    std::printf("  submesh min angle %.2f deg, %lld angles < 10 deg (%lld in triangles touching the "
+                "boundary, %lld touching a corner)\n",
+      min_angle, small_angles, small_boundary, small_corner);
   }
   return 0;
 }

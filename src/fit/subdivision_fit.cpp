@@ -281,6 +281,80 @@ public:
       P[v] = fixed[v] ? normalise(fixed_control[v]) : to_vec(refined[v]);
     }
 
+    // Interior control points start as the membrane (uniform Laplacian) interpolation of the
+    // fixed boundary control points and the centre: the rows next to the boundary then follow
+    // the arc polylines instead of the chords of the coarse fan (which made slivers and folds
+    // where an arc bulges).
+    if (options_.membrane_start && L > 0)
+    {
+      int centre = 0;
+      for (int l = 0; l < L; ++l)
+      {
+        centre = refiner->GetLevel(l).GetVertexChildVertex(centre);
+      }
+      std::vector<int> index(nv, -1);
+      int nfree = 0;
+      for (int v = 0; v < nv; ++v)
+      {
+        if (!fixed[v] && v != centre)
+        {
+          index[v] = nfree++;
+        }
+      }
+      if (nfree > 0)
+      {
+        std::vector<Eigen::Triplet<double>> trip;
+        Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nfree, 3);
+        for (int e = 0; e < last.GetNumEdges(); ++e)
+        {
+          const auto ev = last.GetEdgeVertices(e);
+          const int a = ev[0], b = ev[1];
+          const int ia = index[a], ib = index[b];
+          if (ia >= 0)
+          {
+            trip.push_back({ ia, ia, 1.0 });
+            if (ib >= 0)
+            {
+              trip.push_back({ ia, ib, -1.0 });
+            }
+            else
+            {
+              rhs.row(ia) += P[b].transpose();
+            }
+          }
+          if (ib >= 0)
+          {
+            trip.push_back({ ib, ib, 1.0 });
+            if (ia >= 0)
+            {
+              trip.push_back({ ib, ia, -1.0 });
+            }
+            else
+            {
+              rhs.row(ib) += P[a].transpose();
+            }
+          }
+        }
+        Eigen::SparseMatrix<double> Lap(nfree, nfree);
+        Lap.setFromTriplets(trip.begin(), trip.end());
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> lap_solver(Lap);
+        if (lap_solver.info() == Eigen::Success)
+        {
+          const Eigen::MatrixXd x = lap_solver.solve(rhs);
+          if (lap_solver.info() == Eigen::Success && x.allFinite())
+          {
+            for (int v = 0; v < nv; ++v)
+            {
+              if (index[v] >= 0)
+              {
+                P[v] = x.row(index[v]).transpose();
+              }
+            }
+          }
+        }
+      }
+    }
+
     // Limit stencils of the level-L vertices in terms of the level-L control points.
     std::vector<Stencil> src(nv), lim(nv);
     for (int v = 0; v < nv; ++v)

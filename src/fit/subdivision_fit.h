@@ -40,6 +40,9 @@ struct FitOptions
   double tangent_weight = 0.2;
   /// Membrane fairness weight (per refined edge, in the normalised cube), >= 0.
   double fairness = 1e-4;
+  /// Start the interior control points from the membrane interpolation of the boundary control
+  /// points and the centre (false: from the refined coarse fan).
+  bool membrane_start = true;
   /// Worker threads (>= 1); the results do not depend on it.
   int threads = 2;
   /// Refuse to run when the submeshes would have more triangles than this.
