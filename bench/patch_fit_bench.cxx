@@ -1,4 +1,6 @@
 // Measures stages 3-4 on real meshes: patch_fit_bench MESH [SITES=300] [LEVELS...]
+// Environment (for parameter studies): SR_TANGENT_WEIGHT, SR_FAIRNESS, SR_ITERATIONS override
+// the FitOptions defaults.
 // The segmentation is the test-only graph-geodesic nearest-site labelling of farthest-point
 // sites (tests/test_labelling.h), not the CVT segmentation of src/segment.
 #include "../tests/test_labelling.h"

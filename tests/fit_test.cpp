@@ -1,6 +1,8 @@
 #include "fit/subdivision_fit.h"
 #include "mesh/topology.h"
+#include "mesh/closest_point.h"
 #include "patch/patch_builder.h"
+#include "segment/segmentation.h"
 #include "test_labelling.h"
 #include "test_meshes.h"
 
@@ -284,4 +286,40 @@ TEST(SubdivisionFit, BadParameters)
   fo.levels = 6;
   fo.max_triangles = 1000;
   EXPECT_THROW(fit_submeshes(m, seg, layout, fo), InvalidParameter);
+}
+
+TEST(SubdivisionFit, OnTheCvtSegmentation)
+{
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(test::data_path("bunny_lowres.ply").c_str());
+  reader->Update();
+  const TriMesh m = bridge::to_trimesh(reader->GetOutput());
+  SegmentationOptions so;
+  so.sites = 120;
+  const Segmentation seg = segment_mesh(m, so);
+  const PatchLayout layout = build_patches(m, seg);
+  int hexagons = 0;
+  for (const Patch& p : layout.patches)
+  {
+    hexagons += p.sides.size() == 6 ? 1 : 0;
+    EXPECT_GE(p.sides.size(), 3u);
+  }
+  EXPECT_GE(hexagons, 0.85 * layout.patches.size());
+  FitOptions fo;
+  fo.levels = 1;
+  const auto subs = fit_submeshes(m, seg, layout, fo);
+  const double diag = bounding_box_diagonal(m.points);
+  ClosestPointQuery q(m);
+  double sum = 0.0;
+  int count = 0;
+  for (size_t s = 0; s < subs.size(); ++s)
+  {
+    check_submesh(subs[s], layout.patches[s], 1);
+    for (const Vec3& p : subs[s].mesh.points)
+    {
+      sum += q.closest(p).distance2;
+      ++count;
+    }
+  }
+  EXPECT_LT(std::sqrt(sum / count) / diag, 0.005);
 }

@@ -78,6 +78,7 @@ public:
     fix_multi_arcs();
     record_original_corners();
     apply_median_rule();
+    fix_multi_arcs(); // safety net: the contractions are checked, the splits cannot make any
     report_progress(options_.progress, 0.8);
     PatchLayout layout = compact();
     verify_layout(mesh_, layout);
@@ -571,12 +572,32 @@ private:
         return false;
       }
     }
-    // Another arc between the same two corners would become a loop.
+    // Another arc between the same two corners would become a loop, and a corner joined to both
+    // would be joined twice to the merged corner (a multi-edge in the control mesh).
+    std::set<int> n0, n1;
     for (size_t b = 0; b < arcs_.size(); ++b)
     {
-      if (static_cast<int>(b) != a && arcs_[b].alive &&
-        ((arcs_[b].c0 == arc.c0 && arcs_[b].c1 == arc.c1) ||
-          (arcs_[b].c0 == arc.c1 && arcs_[b].c1 == arc.c0)))
+      if (static_cast<int>(b) == a || !arcs_[b].alive)
+      {
+        continue;
+      }
+      const ArcB& o = arcs_[b];
+      if ((o.c0 == arc.c0 && o.c1 == arc.c1) || (o.c0 == arc.c1 && o.c1 == arc.c0))
+      {
+        return false;
+      }
+      if (o.c0 == arc.c0 || o.c1 == arc.c0)
+      {
+        n0.insert(o.c0 == arc.c0 ? o.c1 : o.c0);
+      }
+      if (o.c0 == arc.c1 || o.c1 == arc.c1)
+      {
+        n1.insert(o.c0 == arc.c1 ? o.c1 : o.c0);
+      }
+    }
+    for (int x : n0)
+    {
+      if (n1.count(x))
       {
         return false;
       }
