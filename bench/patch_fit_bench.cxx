@@ -2,12 +2,14 @@
 // Environment (for parameter studies): SR_TANGENT_WEIGHT, SR_FAIRNESS, SR_ITERATIONS override
 // the FitOptions defaults.
 // The segmentation is the test-only graph-geodesic nearest-site labelling of farthest-point
-// sites (tests/test_labelling.h), not the CVT segmentation of src/segment.
+// sites (tests/test_labelling.h), or with SR_CVT=1 the CVT segmentation of src/segment
+// (segment_mesh, default options).
 #include "../tests/test_labelling.h"
 
 #include "fit/subdivision_fit.h"
 #include "mesh/closest_point.h"
 #include "patch/patch_builder.h"
+#include "segment/segmentation.h"
 
 #include "vtkSRMeshConvertInternal.h"
 
@@ -62,8 +64,18 @@ int main(int argc, char** argv)
   const TriMesh mesh = bridge::to_trimesh(pd);
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
-  const Segmentation seg = test::dijkstra_segmentation(mesh, sites);
-  const int bad = test::count_non_disks(mesh, seg.label, sites);
+  Segmentation seg;
+  if (getenv("SR_CVT"))
+  {
+    SegmentationOptions so;
+    so.sites = sites;
+    seg = segment_mesh(mesh, so);
+  }
+  else
+  {
+    seg = test::dijkstra_segmentation(mesh, sites);
+  }
+  const int bad = test::count_non_disks(mesh, seg.label, static_cast<int>(seg.sites.size()));
   auto t1 = clock::now();
   std::printf("%s: %d vertices, %d faces, %d sites, %d non-disk segments, labelling %.2f s\n",
     path.c_str(), mesh.num_vertices(), mesh.num_faces(), sites, bad,
