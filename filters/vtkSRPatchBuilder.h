@@ -8,7 +8,7 @@
  * to its own site) places the boundary points where the two distance fields balance.
  *
  * The boundary of every segment is traced as the contour of its label; corners sit where the
- * neighbour changes (type III faces, clustered), arcs between corners are shared by the two
+ * neighbour changes (type III faces), arcs between corners are shared by the two
  * segments they separate (or the mesh boundary: Boundary corners where it enters and leaves a
  * segment). Arcs shorter than MergeRatio x the median arc are contracted; patches with fewer than
  * TargetCorners corners get corners on their sides by the paper's median rule (largest gap first,

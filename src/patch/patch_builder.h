@@ -3,7 +3,7 @@
 // The boundary of every segment is traced as the contour of the indicator of its label (it runs
 // through the faces that carry the label and another one, crossing the edges with exactly one end
 // in the segment). Corners sit where the neighbour along the contour changes (type III faces,
-// clustered when they touch: paper 2.3), arcs are the contour pieces between them and are shared
+// each its own corner by default, see cluster_corners), arcs are the contour pieces between them and are shared
 // by the two segments they separate. Mesh holes are closed by a virtual "outside" label per
 // boundary loop, so segments on an open boundary get Boundary corners and arcs with right = -1.
 // Short arcs are contracted, and patches with fewer than six corners get corners by the paper's
