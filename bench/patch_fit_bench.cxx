@@ -153,7 +153,8 @@ int main(int argc, char** argv)
     long long tris = 0;
     bool counts_ok = true, monotone = true;
     double sum = 0.0, worst = 0.0, first = 0.0, last = 0.0;
-    long long nv = 0, inv = 0, small_angles = 0, small_boundary = 0, small_corner = 0;
+    long long nv = 0, inv = 0, small_angles = 0, small_boundary = 0, small_corner = 0,
+              small_at_corner_vertex = 0;
     double min_angle = 180.0;
     double isum = 0.0;
     double iters = 0;
@@ -189,6 +190,7 @@ int main(int argc, char** argv)
           small_boundary += (ang < 10.0 && touches);
           const bool at_corner = sm.corner[f[0]] >= 0 || sm.corner[f[1]] >= 0 || sm.corner[f[2]] >= 0;
           small_corner += (ang < 10.0 && at_corner);
+          small_at_corner_vertex += (ang < 10.0 && sm.corner[f[k]] >= 0);
         }
       }
       first += sm.fit_error.front();
@@ -217,8 +219,8 @@ int main(int argc, char** argv)
       100.0 * worst / diag,
       std::chrono::duration<double>(t4 - t3).count());
     std::printf("  submesh min angle %.2f deg, %lld angles < 10 deg (%lld in triangles touching the "
-                "boundary, %lld touching a corner)\n",
-      min_angle, small_angles, small_boundary, small_corner);
+                "boundary, %lld touching a corner, %lld of them the angle at the corner)\n",
+      min_angle, small_angles, small_boundary, small_corner, small_at_corner_vertex);
   }
   return 0;
 }
