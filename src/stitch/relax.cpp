@@ -70,6 +70,27 @@ Vec3 SurfaceProjector::onto_boundary(const Vec3& p, bool* ok) const
 
 namespace
 {
+// The two vertices joined to each boundary vertex by boundary edges (-1 where there are none;
+// a vertex with more than two boundary edges keeps the last two seen).
+std::vector<std::array<int, 2>> boundary_neighbors(const Topology& topo)
+{
+  std::vector<std::array<int, 2>> bnb(topo.num_vertices(), { -1, -1 });
+  for (int e = 0; e < topo.num_edges(); ++e)
+  {
+    if (!topo.is_boundary_edge(e))
+    {
+      continue;
+    }
+    const auto& ev = topo.edge_vertices(e);
+    for (int s = 0; s < 2; ++s)
+    {
+      auto& slot = bnb[ev[s]];
+      (slot[0] < 0 ? slot[0] : slot[1]) = ev[1 - s];
+    }
+  }
+  return bnb;
+}
+
 Vec3 face_normal(const TriMesh& m, const Face& f)
 {
   return (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
@@ -94,21 +115,7 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
   }
   const Topology topo(mesh);
   const int nv = mesh.num_vertices();
-  // Boundary neighbours of boundary vertices: the two vertices joined by boundary edges.
-  std::vector<std::array<int, 2>> bnb(nv, { -1, -1 });
-  for (int e = 0; e < topo.num_edges(); ++e)
-  {
-    if (!topo.is_boundary_edge(e))
-    {
-      continue;
-    }
-    const auto& ev = topo.edge_vertices(e);
-    for (int s = 0; s < 2; ++s)
-    {
-      auto& slot = bnb[ev[s]];
-      (slot[0] < 0 ? slot[0] : slot[1]) = ev[1 - s];
-    }
-  }
+  const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
   for (int it = 0; it < options.iterations; ++it)
   {
     for (int v = 0; v < nv; ++v)
@@ -218,6 +225,7 @@ int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
 {
   const Topology topo(mesh);
   const int nv = mesh.num_vertices();
+  const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
   int moved_total = 0;
   auto tri_min = [&](int f) {
     const Face& t = mesh.faces[f];
@@ -255,24 +263,39 @@ int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
     int moved = 0;
     for (int v = 0; v < nv; ++v)
     {
-      if (!bad[v] || topo.is_boundary_vertex(v) || !topo.is_used(v))
+      if (!bad[v] || !topo.is_used(v))
+      {
+        continue;
+      }
+      const bool boundary = topo.is_boundary_vertex(v);
+      if (boundary && (bnb[v][0] < 0 || bnb[v][1] < 0 || !surface.has_boundary()))
       {
         continue;
       }
       const Vec3 old = mesh.points[v];
       const Vec3 n = surface.onto_surface(old).normal;
+      // Target: the centroid of the neighbours, or for a boundary vertex the midpoint of its
+      // two boundary neighbours (it slides along the boundary).
       Vec3 c = Vec3::Zero();
-      int k = 0;
-      for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w, ++k)
+      if (boundary)
       {
-        c += mesh.points[*w];
+        c = 0.5 * (mesh.points[bnb[v][0]] + mesh.points[bnb[v][1]]);
       }
-      c /= std::max(1, k);
+      else
+      {
+        int k = 0;
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w, ++k)
+        {
+          c += mesh.points[*w];
+        }
+        c /= std::max(1, k);
+      }
       double best_q = ring_quality(v, n);
       Vec3 best = old;
       for (double t : { 0.25, 0.5, 0.75, 1.0, 1.25 })
       {
-        mesh.points[v] = surface.onto_surface(old + t * (c - old)).point;
+        const Vec3 x = old + t * (c - old);
+        mesh.points[v] = boundary ? surface.onto_boundary(x) : surface.onto_surface(x).point;
         const double q = ring_quality(v, n);
         if (q > best_q + 1e-6)
         {

@@ -22,25 +22,6 @@ double min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c)
     3.14159265358979323846;
 }
 
-// Unit normal of every input vertex (area-weighted face normals).
-std::vector<Vec3> vertex_normals(const TriMesh& m)
-{
-  std::vector<Vec3> n(m.points.size(), Vec3::Zero());
-  for (const Face& f : m.faces)
-  {
-    const Vec3 fn = (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
-    for (int v : f)
-    {
-      n[v] += fn;
-    }
-  }
-  for (Vec3& x : n)
-  {
-    const double l = x.norm();
-    x = l > 0 ? Vec3(x / l) : Vec3::Zero();
-  }
-  return n;
-}
 } // namespace
 
 SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options)
@@ -53,7 +34,6 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
   const double tau = options.threshold * bounding_box_diagonal(input.points);
   const Topology topo(mesh);
   const Topology in_topo(input);
-  const std::vector<Vec3> in_normals = vertex_normals(input);
   const int n_in = input.num_vertices();
   std::vector<char> moved(mesh.points.size(), 0);
   for (int pass = 0; pass < options.passes; ++pass)
@@ -105,54 +85,69 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
     for (int p : order)
     {
       const Vec3& target = input.points[p];
-      // The nearest vertex of the face the input point projects to.
-      const Face& hf = mesh.faces[face[p]];
-      int best = -1;
-      double best_d = 0;
-      for (int v : hf)
+      // Candidates: the vertices of the face the input point projects to and their
+      // neighbours, nearest first; the first whose move keeps its triangles well shaped wins.
+      std::vector<std::pair<double, int>> cands;
+      for (int v : mesh.faces[face[p]])
       {
-        const double d = (mesh.points[v] - target).squaredNorm();
-        if (!moved[v] && !topo.is_boundary_vertex(v) && (best < 0 || d < best_d))
+        cands.emplace_back((mesh.points[v] - target).squaredNorm(), v);
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
         {
-          best = v;
-          best_d = d;
+          cands.emplace_back((mesh.points[*w] - target).squaredNorm(), *w);
         }
       }
-      if (best < 0)
+      std::sort(cands.begin(), cands.end());
+      cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
+      int tried = 0;
+      bool done = false;
+      for (const auto& cand : cands)
       {
-        continue;
-      }
-      const Vec3 old = mesh.points[best];
-      std::vector<double> before;
-      for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
-      {
-        const Face& t = mesh.faces[*f];
-        before.push_back(min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
-      }
-      mesh.points[best] = target;
-      bool ok = true;
-      int k = 0;
-      for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f, ++k)
-      {
-        const Face& t = mesh.faces[*f];
-        const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
-        const double a = min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
-        const double len = n.norm();
-        const double facing = len > 0 ? n.dot(in_normals[p]) / len : -1.0;
-        if ((a < options.min_angle && a < before[k]) || facing < 0.0)
+        const int best = cand.second;
+        if (moved[best] || topo.is_boundary_vertex(best))
         {
-          ok = false;
+          continue;
+        }
+        if (++tried > options.candidates)
+        {
           break;
         }
-      }
-      if (ok)
-      {
-        moved[best] = 1;
-        ++pass_snaps;
-      }
-      else
-      {
+        const Vec3 old = mesh.points[best];
+        std::vector<double> before;
+        std::vector<Vec3> before_n;
+        for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
+        {
+          const Face& t = mesh.faces[*f];
+          before.push_back(min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+          before_n.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
+        }
+        mesh.points[best] = target;
+        bool ok = true;
+        int k = 0;
+        for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f, ++k)
+        {
+          const Face& t = mesh.faces[*f];
+          const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+          const double a = min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+          // No triangle may turn over (tips and groove bottoms make steep but unfolded ones).
+          const double len = n.norm() * before_n[k].norm();
+          const double turn = len > 0 ? n.dot(before_n[k]) / len : -1.0;
+          if ((a < options.min_angle && a < before[k]) || turn < 0.1)
+          {
+            ok = false;
+            break;
+          }
+        }
+        if (ok)
+        {
+          moved[best] = 1;
+          ++pass_snaps;
+          done = true;
+          break;
+        }
         mesh.points[best] = old;
+      }
+      if (!done)
+      {
         ++result.rejected;
       }
     }

@@ -14,11 +14,14 @@ namespace srmesh
 struct SnapOptions
 {
   /// Input vertices farther than this from the output (fraction of the input's bounding-box
-  /// diagonal) are candidates. Default 0.005 (0.5 %). 0 disables snapping.
-  double threshold = 0.005;
+  /// diagonal) are candidates. Default 0.008 (0.8 %). 0 disables snapping.
+  double threshold = 0.008;
   /// A snap must leave every incident triangle with a smallest angle of at least this
-  /// (degrees) or no worse than before. Default 25.
-  double min_angle = 25.0;
+  /// (degrees) or no worse than before. Default 15.
+  double min_angle = 15.0;
+  /// Output vertices tried per missed point (the hit face's and their neighbours, nearest
+  /// first). Default 6.
+  int candidates = 6;
   /// Passes (distances are measured again after each). Default 3.
   int passes = 3;
   /// Worker threads for the distance queries.
