@@ -42,6 +42,9 @@ void print_help()
        "  --stitch MODE        merge (default: shared sides merged on their mid-curve) or paper\n"
        "                       (the paper's Q/R strips and corner faces; makes slivers)\n"
        "  --relax-iterations R tangential relaxation sweeps after stitching (default 10)\n"
+"  --snap-threshold T   snap vertices onto input points farther than T x bbox diagonal\n"
+       "                       from the result (default 0.008; 0 = off)\n"
+       "  --no-repair          no edge flips / vertex moves for the last bad triangles\n"
        "  --stats FILE.json    write the statistics of `srmesh stats OUT --ref IN --json`\n"
        "  --render FILE.png    write a picture of the result (needs X: run under xvfb-run -a)\n"
        "  --keep-stages DIR    write clean.vtp, curvature.vtp, segments.vtp, patches.vtp,\n"
@@ -51,7 +54,7 @@ void print_help()
 
 int remesh_main(int argc, char** argv)
 {
-  srmesh::cli::Args args("remesh", argc, argv, { "quiet" });
+  srmesh::cli::Args args("remesh", argc, argv, { "quiet", "no-repair" });
   if (args.help())
   {
     print_help();
@@ -77,6 +80,8 @@ int remesh_main(int argc, char** argv)
     throw srmesh::cli::usage_error("--stitch must be 'merge' or 'paper', got '" + stitch + "'");
   }
   const int relax = static_cast<int>(args.get_int("relax-iterations", 10, 0, 1000));
+  const double snap = args.get_double("snap-threshold", 0.008, 0.0, 1.0);
+  const bool no_repair = args.flag("no-repair");
   const double density_floor = args.get_double("density-floor", -1.0, 0.0, 1e6);
   const double density_exponent = args.get_double("density-exponent", -1.0, 0.001, 100.0);
   const double density_clamp = args.get_double("density-clamp", -1.0, 0.001, 1e6);
@@ -100,6 +105,8 @@ int remesh_main(int argc, char** argv)
   settings.seed = seed;
   settings.paper_strips = stitch == "paper";
   settings.relax_iterations = relax;
+  settings.snap_threshold = snap;
+  settings.repair = !no_repair;
   settings.density_floor = density_floor;
   settings.density_exponent = density_exponent;
   settings.density_clamp = density_clamp;

@@ -143,6 +143,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   p.stitcher->SetInputConnection(2, p.segmentation->GetOutputPort());
   p.stitcher->SetStitchMode(s.paper_strips ? vtkSRStitcher::PAPER_STRIPS : vtkSRStitcher::MERGE_MID_CURVE);
   p.stitcher->SetRelaxationIterations(s.relax_iterations);
+  p.stitcher->SetSnapThreshold(s.snap_threshold);
+  p.stitcher->SetRepairBadTriangles(s.repair);
 
   timed_run(p.curvature, "curvature", s.progress_bars, p.stage_seconds[1]);
   // Sites: exactly `sites`, or calibrated to the target: segment with the first guess,

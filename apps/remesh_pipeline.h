@@ -28,6 +28,8 @@ struct RemeshSettings
   int seed = 1;
   bool paper_strips = false;
   int relax_iterations = 10;
+  double snap_threshold = 0.008; ///< fraction of the bbox diagonal; 0 = no snapping
+  bool repair = true;            ///< flips + last repairs of bad triangles
   double density_floor = -1, density_exponent = -1, density_clamp = -1; ///< < 0: default
   bool clean = true;          ///< run vtkSRClean first (report printed when `report` is set)
   bool progress_bars = false; ///< per-stage bars on stderr

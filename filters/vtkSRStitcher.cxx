@@ -38,6 +38,9 @@ void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ProjectOntoSurface: " << (this->ProjectOntoSurface ? "On" : "Off") << "\n";
   os << indent << "RelaxationIterations: " << this->RelaxationIterations << "\n";
   os << indent << "RelaxationStep: " << this->RelaxationStep << "\n";
+  os << indent << "SnapThreshold: " << this->SnapThreshold << "\n";
+  os << indent << "SnapMinAngle: " << this->SnapMinAngle << "\n";
+  os << indent << "RepairBadTriangles: " << (this->RepairBadTriangles ? "On" : "Off") << "\n";
 }
 
 namespace
@@ -75,6 +78,9 @@ int vtkSRStitcher::RequestData(
     options.project = this->ProjectOntoSurface != 0;
     options.relax.iterations = this->RelaxationIterations;
     options.relax.step = this->RelaxationStep;
+    options.snap.threshold = this->SnapThreshold;
+    options.snap.min_angle = this->SnapMinAngle;
+    options.flip = this->RepairBadTriangles != 0;
     options.progress = srmesh::bridge::progress_for(this);
     const srmesh::StitchResult r = srmesh::stitch_submeshes(input, layout, submeshes, options);
     output->ShallowCopy(srmesh::bridge::to_polydata(r.mesh));
@@ -82,6 +88,8 @@ int vtkSRStitcher::RequestData(
     add_count(output->GetFieldData(), "MergedVertices", r.merged_vertices);
     add_count(output->GetFieldData(), "StripFaces", r.strip_faces);
     add_count(output->GetFieldData(), "CornerFaces", r.corner_faces);
+    add_count(output->GetFieldData(), "Flips", r.flips);
+    add_count(output->GetFieldData(), "SnappedVertices", r.snap.snapped);
   }
   catch (const srmesh::Error& e)
   {

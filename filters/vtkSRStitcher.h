@@ -14,11 +14,14 @@
  * between and remained faces) and each corner hole by corner faces, as in the paper; it is
  * kept for comparison (it makes slivers). Every vertex is then projected onto the input surface
  * (boundary vertices onto its boundary) and a tangential relaxation that keeps the
- * connectivity improves the triangle shapes (RelaxationIterations sweeps).
+ * connectivity improves the triangle shapes (RelaxationIterations sweeps); edges of the few
+ * badly shaped triangles are flipped, input points the result misses (narrow grooves, tips,
+ * creases) pull the nearest vertex onto themselves (snapping), and the last bad triangles are
+ * repaired by vertex moves.
  *
  * Output: one manifold triangle mesh with the input's Euler characteristic and boundary loops,
  * cell array `SegmentId` (-1 for strip and corner faces), field arrays `MergedVertices`,
- * `StripFaces`, `CornerFaces`.
+ * `StripFaces`, `CornerFaces`, `Flips`, `SnappedVertices`.
  */
 #ifndef vtkSRStitcher_h
 #define vtkSRStitcher_h
@@ -66,6 +69,24 @@ public:
   vtkGetMacro(RelaxationStep, double);
   ///@}
 
+  ///@{
+  /// Snapping (last step): input points farther than SnapThreshold x the input's bbox diagonal
+  /// from the result pull the nearest suitable vertex onto themselves, when its triangles keep
+  /// a smallest angle of at least SnapMinAngle degrees. Defaults 0.008 and 15; 0 disables.
+  vtkSetClampMacro(SnapThreshold, double, 0.0, 1.0);
+  vtkGetMacro(SnapThreshold, double);
+  vtkSetClampMacro(SnapMinAngle, double, 0.0, 60.0);
+  vtkGetMacro(SnapMinAngle, double);
+  ///@}
+
+  ///@{
+  /// Flip the edges of badly shaped triangles and repair the last ones by vertex moves.
+  /// Default on.
+  vtkSetMacro(RepairBadTriangles, vtkTypeBool);
+  vtkGetMacro(RepairBadTriangles, vtkTypeBool);
+  vtkBooleanMacro(RepairBadTriangles, vtkTypeBool);
+  ///@}
+
   /// Convenience: set the layout (port 1) and the input surface (port 2).
   void SetLayoutConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
@@ -81,6 +102,9 @@ protected:
   vtkTypeBool ProjectOntoSurface = 1;
   int RelaxationIterations = 10;
   double RelaxationStep = 0.5;
+  double SnapThreshold = 0.008;
+  double SnapMinAngle = 15.0;
+  vtkTypeBool RepairBadTriangles = 1;
 
 private:
   vtkSRStitcher(const vtkSRStitcher&) = delete;

@@ -418,9 +418,12 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   }
   if (options.flip)
   {
-    // Last repairs of the few triangles still badly shaped: flips, then vertex moves that
-    // maximise the smallest angle around them.
-    result.flips += flip_bad_edges(out, options.flips);
+    // Last repairs of the few triangles still badly shaped: flips of the worst only (under
+    // 10 degrees: flipping more after snapping costs regularity), then vertex moves that
+    // maximise the smallest angle around the bad ones.
+    FlipOptions last = options.flips;
+    last.max_min_angle = std::min(last.max_min_angle, 10.0);
+    result.flips += flip_bad_edges(out, last);
     optimize_bad_triangles(out, projector, 20.0, 4);
   }
   report_progress(options.progress, 1.0);
