@@ -15,6 +15,8 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkPolyData.h>
 
 #include <sys/stat.h>
@@ -56,6 +58,31 @@ TriMesh control_of(vtkPolyData* patches)
     }
   }
   return m;
+}
+
+// Fan triangles (= sides) of every patch, from the patch builder's SegmentId cell array.
+std::vector<int> sides_per_patch(vtkPolyData* patches)
+{
+  std::vector<int> sides;
+  vtkDataArray* seg = patches->GetCellData()->GetArray("SegmentId");
+  if (!seg)
+  {
+    throw processing_error("the patch layout has no SegmentId cell array");
+  }
+  const vtkIdType first_poly = patches->GetNumberOfVerts() + patches->GetNumberOfLines();
+  for (vtkIdType c = 0; c < patches->GetNumberOfPolys(); ++c)
+  {
+    const int s = static_cast<int>(seg->GetTuple1(first_poly + c));
+    if (s >= 0)
+    {
+      if (s >= static_cast<int>(sides.size()))
+      {
+        sides.resize(s + 1, 0);
+      }
+      ++sides[s];
+    }
+  }
+  return sides;
 }
 
 using clock = std::chrono::steady_clock;
@@ -181,7 +208,9 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
     {
       break;
     }
-    const long predicted = predicted_refined_vertices(control_of(p.patches->GetOutput()), s.levels);
+    const long predicted = s.paper_strips
+      ? predicted_unshared_vertices(sides_per_patch(p.patches->GetOutput()), s.levels)
+      : predicted_refined_vertices(control_of(p.patches->GetOutput()), s.levels);
     const double ratio = double(target) / double(std::max(1L, predicted));
     if (std::abs(ratio - 1.0) <= 0.04)
     {

@@ -169,3 +169,50 @@ TEST(Relax, RejectsBadParameters)
   o.iterations = -1;
   EXPECT_THROW(relax_on_surface(m, projector, o), InvalidParameter);
 }
+
+TEST(Snap, PullsAVertexOntoAMissedTip)
+{
+  // The input: a plane with one tall thin spike; the mesh: the same plane without it.
+  TriMesh input = test::grid(8, 8);
+  const int centre = 4 * 9 + 4;
+  input.points[centre].z() = 0.5;
+  TriMesh mesh = test::grid(8, 8);
+  SnapOptions options;
+  options.threshold = 0.01;
+  options.min_angle = 5.0;
+  const SnapResult r = snap_to_missed_points(mesh, input, options);
+  EXPECT_GE(r.snapped, 1);
+  EXPECT_NEAR(r.max_distance_before, 0.5, 1e-12);
+  EXPECT_LT(r.max_distance_after, 1e-12) << "the tip is now a vertex of the mesh";
+}
+
+TEST(Snap, KeepsTrianglesAboveTheAngleBound)
+{
+  TriMesh input = test::grid(8, 8);
+  input.points[4 * 9 + 4].z() = 0.5;
+  TriMesh mesh = test::grid(8, 8);
+  SnapOptions options;
+  options.threshold = 0.01;
+  options.min_angle = 40.0; // a snap onto the spike would make steep, thin triangles
+  const SnapResult r = snap_to_missed_points(mesh, input, options);
+  EXPECT_EQ(r.snapped, 0);
+  EXPECT_GE(r.rejected, 1);
+}
+
+TEST(Flip, ImprovesASliverPair)
+{
+  // Two triangles sharing a long diagonal of a thin rhombus: flipping it to the short one
+  // raises the smallest angle.
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 2, 0, 0 }, { 1, 0.2, 0 }, { 1, -0.2, 0 }, { 1, 1, 0 }, { 1, -1, 0 },
+    { -1, 0, 0 }, { 3, 0, 0 } };
+  m.faces = { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 2, 4 }, { 2, 1, 4 }, { 3, 0, 5 }, { 1, 3, 5 },
+    { 6, 0, 4 }, { 6, 5, 0 }, { 1, 7, 4 }, { 7, 1, 5 } };
+  FlipOptions o;
+  o.max_min_angle = 30;
+  EXPECT_EQ(flip_bad_edges(m, o), 1);
+  const Topology t(m);
+  EXPECT_GE(t.find_edge(2, 3), 0) << "the short diagonal replaced the long one";
+  EXPECT_LT(t.find_edge(0, 1), 0);
+  EXPECT_TRUE(t.is_consistently_oriented(m));
+}

@@ -34,6 +34,25 @@ long predicted_refined_vertices(const TriMesh& control, int levels)
   return v;
 }
 
+long predicted_unshared_vertices(const std::vector<int>& sides_per_patch, int levels)
+{
+  long total = 0;
+  for (int n : sides_per_patch)
+  {
+    long v = n + 1, e = 2L * n, f = n;
+    for (int l = 0; l < levels; ++l)
+    {
+      const long v2 = v + e;
+      const long e2 = 2 * e + 3 * f;
+      f *= 4;
+      v = v2;
+      e = e2;
+    }
+    total += v;
+  }
+  return total;
+}
+
 int initial_sites_for_target(long target_vertices, int levels)
 {
   const double per_site = 3.0 * std::pow(4.0, levels);

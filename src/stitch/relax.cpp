@@ -343,6 +343,17 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
       }
     }
   }
+  std::vector<char> on_boundary(mesh.points.size(), 0);
+  for (const auto& kv : edge_faces)
+  {
+    if (kv.second[1] == -1)
+    {
+      on_boundary[kv.first & 0xffffffffu] = 1;
+      on_boundary[kv.first >> 32] = 1;
+    }
+  }
+  // A vertex may give up an edge while it keeps valence 4 inside, 3 on the boundary.
+  auto can_lose = [&](int v) { return valence[v] > (on_boundary[v] ? 3 : 4); };
   auto third = [&](int f, int a, int b) {
     for (int v : mesh.faces[f])
     {
@@ -387,7 +398,7 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
       }
       const int g = it->second[0] == f ? it->second[1] : it->second[0];
       const int d = third(g, a, b);
-      if (d < 0 || d == c || edge_faces.count(edge_key(c, d)) || valence[a] <= 4 || valence[b] <= 4)
+      if (d < 0 || d == c || edge_faces.count(edge_key(c, d)) || !can_lose(a) || !can_lose(b))
       {
         continue;
       }

@@ -70,7 +70,7 @@ struct FlipOptions
 
 /// Flips interior edges of badly shaped triangles when the flip raises the smallest angle of
 /// the pair (a local Delaunay improvement): the edge opposite the triangle's largest angle,
-/// never creating a vertex of valence < 4, a duplicate edge, or a fold (the new triangles
+/// never creating an interior vertex of valence < 4 (boundary: < 3), a duplicate edge, or a fold (the new triangles
 /// must face the way the old ones did). Changes the connectivity only where triangles are bad,
 /// so regularity is kept almost everywhere. Returns the number of flips.
 int flip_bad_edges(TriMesh& mesh, const FlipOptions& options = {});

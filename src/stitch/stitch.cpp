@@ -132,6 +132,51 @@ void check_submesh(const Submesh& s)
 
 } // namespace
 
+// Safety net: a triangle of (near) zero area left after all the above (e.g. an interior vertex
+// projected onto a straight stretch of the input boundary between two boundary vertices) gets
+// its interior vertices moved to the centroid of their neighbours, off the surface by a
+// fraction of an edge. Returns the number of vertices moved.
+int fix_degenerate_triangles(TriMesh& mesh)
+{
+  const double diag = bounding_box_diagonal(mesh.points);
+  const double tiny = 1e-10 * diag * diag;
+  const Topology topo(mesh);
+  int moved = 0;
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    bool any = false;
+    for (const Face& f : mesh.faces)
+    {
+      const Vec3 n = (mesh.points[f[1]] - mesh.points[f[0]]).cross(mesh.points[f[2]] - mesh.points[f[0]]);
+      if (n.norm() > tiny)
+      {
+        continue;
+      }
+      any = true;
+      for (int v : f)
+      {
+        if (topo.is_boundary_vertex(v))
+        {
+          continue;
+        }
+        Vec3 c = Vec3::Zero();
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+        {
+          c += mesh.points[*w];
+        }
+        mesh.points[v] = c / std::max(1, topo.valence(v));
+        ++moved;
+        break;
+      }
+    }
+    if (!any)
+    {
+      break;
+    }
+  }
+  return moved;
+}
+
 StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   const std::vector<Submesh>& submeshes, const StitchOptions& options)
 {
@@ -426,6 +471,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     result.flips += flip_bad_edges(out, last);
     optimize_bad_triangles(out, projector, 20.0, 4);
   }
+  result.unprojected_fixes = fix_degenerate_triangles(out);
   report_progress(options.progress, 1.0);
   return result;
 }

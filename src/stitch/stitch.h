@@ -49,6 +49,7 @@ struct StitchResult
   int relax_rejected_moves = 0;
   int flips = 0;                  ///< edges flipped to improve bad triangles
   SnapResult snap;
+  int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`
@@ -60,6 +61,10 @@ struct StitchResult
 /// of `a` in the direction b -> ... (a[i+1], a[i]) i.e. opposite to a's own direction, so a strip
 /// glues to a submesh that runs a[i] -> a[i+1].
 std::vector<Face> qr_strip(const std::vector<int>& a, const std::vector<int>& b);
+
+/// Moves an interior vertex of every zero-area triangle (2 x area <= 1e-10 diag^2) to the
+/// centroid of its neighbours; returns the number of moves.
+int fix_degenerate_triangles(TriMesh& mesh);
 
 /// Merges the submeshes into one mesh with the input's topology. Throws ProcessingError when
 /// the submeshes do not fit together (never returns a broken mesh).

@@ -1,0 +1,266 @@
+// The whole remesher (apps/remesh_pipeline: clean -> curvature -> segmentation -> patches ->
+// fit -> stitch) on small real meshes: topology kept, vertex count on target, quality floors,
+// determinism, the paper's strips measured against mid-curve merging, and image regression of
+// the final meshes (needs X: ctest runs under xvfb-run -a).
+#include "cli.h"
+#include "remesh_pipeline.h"
+#include "render.h"
+#include "test_meshes.h"
+
+#include "mesh/topology.h"
+
+#include "vtkSRClean.h"
+#include "vtkSRCurvature.h"
+#include "vtkSRPatchBuilder.h"
+#include "vtkSRSegmentation.h"
+#include "vtkSRStitcher.h"
+#include "vtkSRSubdivisionFit.h"
+#include "vtkSRMeshQuality.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTesting.h>
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <sys/stat.h>
+
+using namespace srmesh;
+
+namespace
+{
+TriMesh to_mesh(vtkPolyData* pd)
+{
+  TriMesh m;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    m.points.emplace_back(p[0], p[1], p[2]);
+  }
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    EXPECT_EQ(n, 3);
+    if (n == 3)
+    {
+      m.faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    }
+  }
+  return m;
+}
+
+struct RemeshRun
+{
+  cli::RemeshPipeline pipeline;
+  vtkSmartPointer<vtkSRMeshQuality> quality;
+  TriMesh input, output;
+};
+
+RemeshRun remesh(const std::string& name, long target, const cli::RemeshSettings& base = {})
+{
+  RemeshRun r;
+  auto in = cli::read_mesh(test::data_path(name));
+  cli::RemeshSettings s = base;
+  s.target_vertices = target;
+  s.report = false;
+  r.pipeline = cli::run_remesh(in, s);
+  r.quality = vtkSmartPointer<vtkSRMeshQuality>::New();
+  r.quality->SetInputData(r.pipeline.result());
+  r.quality->SetReferenceData(in);
+  cli::run(r.quality);
+  r.input = to_mesh(r.pipeline.clean->GetOutput());
+  r.output = to_mesh(r.pipeline.result());
+  return r;
+}
+
+// Manifold, oriented, the input's Euler characteristic and boundary loops, no unused vertex.
+void expect_same_topology(const RemeshRun& r)
+{
+  const Topology in(r.input), out(r.output);
+  EXPECT_TRUE(out.is_manifold());
+  EXPECT_TRUE(out.is_consistently_oriented(r.output));
+  EXPECT_EQ(out.euler_characteristic(), in.euler_characteristic());
+  EXPECT_EQ(out.boundary_loops().size(), in.boundary_loops().size());
+  for (int v = 0; v < r.output.num_vertices(); ++v)
+  {
+    ASSERT_TRUE(out.is_used(v)) << "unused vertex " << v;
+  }
+  EXPECT_EQ(r.quality->GetDegenerateTriangles(), 0);
+}
+
+void expect_near_target(const RemeshRun& r, long target)
+{
+  const long v = r.pipeline.result()->GetNumberOfPoints();
+  EXPECT_NEAR(double(v), double(target), 0.15 * target);
+}
+} // namespace
+
+TEST(Remesh, KittenGenusOneAtThirtyPercent)
+{
+  const RemeshRun r = remesh("kitten.ply", 1500);
+  expect_same_topology(r);
+  expect_near_target(r, 1500);
+  EXPECT_GE(r.quality->GetQavg(), 0.85);
+  EXPECT_GE(r.quality->GetThetaMin(), 10.0);
+  EXPECT_LE(r.quality->GetPctThetaLt30(), 2.0);
+  EXPECT_GE(r.quality->GetRegularVertexPct(), 85.0) << "semi-regular: most vertices regular";
+  EXPECT_LE(r.quality->GetHausdorffPctDiag(), 1.5);
+}
+
+TEST(Remesh, GenusTwo)
+{
+  const RemeshRun r = remesh("eight.ply", 300);
+  expect_same_topology(r);
+  expect_near_target(r, 300);
+  EXPECT_EQ(Topology(r.output).euler_characteristic(), -2);
+  EXPECT_GE(r.quality->GetQavg(), 0.75) << "a coarse double torus (315 input vertices)";
+}
+
+TEST(Remesh, OpenMeshKeepsItsBoundary)
+{
+  const RemeshRun r = remesh("camelhead.ply", 3400);
+  expect_same_topology(r);
+  expect_near_target(r, 3400);
+  EXPECT_EQ(Topology(r.output).boundary_loops().size(), 1u);
+  EXPECT_GE(r.quality->GetQavg(), 0.83);
+}
+
+TEST(Remesh, ManyHolesAndGenusNineCad)
+{
+  const RemeshRun e = remesh("elephant_with_holes.ply", 840);
+  expect_same_topology(e);
+  const RemeshRun c = remesh("couplingdown.ply", 550);
+  expect_same_topology(c);
+  EXPECT_EQ(Topology(c.output).euler_characteristic(), 2 - 2 * 9);
+}
+
+TEST(Remesh, SameSeedSameMeshOtherSeedOtherMesh)
+{
+  const RemeshRun a = remesh("bunny_lowres.ply", 550);
+  const RemeshRun b = remesh("bunny_lowres.ply", 550);
+  ASSERT_EQ(a.output.points.size(), b.output.points.size());
+  ASSERT_EQ(a.output.faces, b.output.faces);
+  for (std::size_t i = 0; i < a.output.points.size(); ++i)
+  {
+    ASSERT_EQ(a.output.points[i], b.output.points[i]) << "vertex " << i;
+  }
+  cli::RemeshSettings other;
+  other.seed = 7;
+  const RemeshRun c = remesh("bunny_lowres.ply", 550, other);
+  EXPECT_NE(a.output.faces, c.output.faces);
+}
+
+TEST(Remesh, TwoLevelsFourTimesTheTriangles)
+{
+  cli::RemeshSettings s;
+  s.sites = 40;
+  s.levels = 1;
+  auto in = cli::read_mesh(test::data_path("kitten.ply"));
+  s.report = false;
+  const cli::RemeshPipeline one = cli::run_remesh(in, s);
+  s.levels = 2;
+  const cli::RemeshPipeline two = cli::run_remesh(in, s);
+  // Same segmentation and layout; every patch triangle is split in four once more.
+  EXPECT_EQ(two.result()->GetNumberOfPolys(), 4 * one.result()->GetNumberOfPolys());
+}
+
+TEST(Remesh, PaperStripsAreValidAndOnTarget)
+{
+  // The paper's stitching: submesh boundaries kept apart, strips zipped by the Q/R rule and
+  // corner holes closed by corner faces. Valid, on target (the calibration counts the
+  // unshared boundary vertices), and after relaxation well shaped (README, "Stitching").
+  cli::RemeshSettings paper;
+  paper.paper_strips = true;
+  const RemeshRun p = remesh("kitten.ply", 1500, paper);
+  expect_same_topology(p);
+  expect_near_target(p, 1500);
+  EXPECT_GT(p.pipeline.stitcher->GetOutput()->GetFieldData()->GetArray("StripFaces")->GetTuple1(0), 0);
+  EXPECT_GE(p.quality->GetQavg(), 0.85);
+}
+
+TEST(Remesh, EveryStageImprovesWhatItIsFor)
+{
+  cli::RemeshSettings raw;
+  raw.relax_iterations = 0;
+  raw.snap_threshold = 0;
+  raw.repair = false;
+  const RemeshRun bare = remesh("kitten.ply", 1500, raw);
+  cli::RemeshSettings relaxed = raw;
+  relaxed.relax_iterations = 10;
+  relaxed.repair = true;
+  const RemeshRun rel = remesh("kitten.ply", 1500, relaxed);
+  const RemeshRun full = remesh("kitten.ply", 1500);
+  EXPECT_GT(rel.quality->GetQavg(), bare.quality->GetQavg()) << "relaxation improves shapes";
+  EXPECT_GT(rel.quality->GetThetaMin(), bare.quality->GetThetaMin());
+  EXPECT_LT(full.quality->GetHausdorffPctDiag(), rel.quality->GetHausdorffPctDiag())
+    << "snapping lowers the Hausdorff distance";
+}
+
+TEST(Remesh, ImpossibleTargetIsAUsageError)
+{
+  auto in = cli::read_mesh(test::data_path("pinion.ply"));
+  cli::RemeshSettings s;
+  s.target_vertices = 100000000;
+  s.report = false;
+  try
+  {
+    cli::run_remesh(in, s);
+    FAIL();
+  }
+  catch (const cli::Failure& f)
+  {
+    EXPECT_EQ(f.code, cli::kUsage);
+    EXPECT_NE(std::string(f.what()).find("is far above what 1 level(s) can give"), std::string::npos)
+      << f.what();
+  }
+}
+
+namespace
+{
+std::string temp_dir()
+{
+  const std::string build = SRMESH_BUILD_DIR;
+  ::mkdir((build + "/Testing").c_str(), 0755);
+  ::mkdir((build + "/Testing/Temporary").c_str(), 0755);
+  return build + "/Testing/Temporary";
+}
+
+void expect_render_matches(vtkPolyData* mesh, const std::string& name)
+{
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run the tests under xvfb-run -a";
+  cli::RenderOptions o;
+  o.edges = true;
+  o.width = 500;
+  o.height = 500;
+  const std::string png = temp_dir() + "/" + name + "_candidate.png";
+  cli::render_to_png(mesh, o, png);
+  auto testing = vtkSmartPointer<vtkTesting>::New();
+  testing->AddArgument("-T");
+  testing->AddArgument(temp_dir().c_str());
+  testing->AddArgument("-V");
+  testing->AddArgument(test::data_path("baselines/" + name + ".png").c_str());
+  std::ostringstream log;
+  EXPECT_EQ(testing->RegressionTest(png, 10.0, log), vtkTesting::PASSED) << log.str();
+}
+} // namespace
+
+TEST(RemeshImage, Kitten)
+{
+  const RemeshRun r = remesh("kitten.ply", 1500);
+  expect_render_matches(r.pipeline.result(), "remesh_kitten");
+}
+
+TEST(RemeshImage, RockerArm)
+{
+  const RemeshRun r = remesh("rocker_arm.obj", 3000);
+  expect_render_matches(r.pipeline.result(), "remesh_rocker_arm");
+}
