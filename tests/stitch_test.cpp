@@ -1,5 +1,6 @@
 #include "mesh/topology.h"
 #include "stitch/relax.h"
+#include "remesh/remesh.h"
 #include "stitch/stitch.h"
 #include "test_meshes.h"
 
@@ -215,4 +216,17 @@ TEST(Flip, ImprovesASliverPair)
   EXPECT_GE(t.find_edge(2, 3), 0) << "the short diagonal replaced the long one";
   EXPECT_LT(t.find_edge(0, 1), 0);
   EXPECT_TRUE(t.is_consistently_oriented(m));
+}
+
+TEST(Prediction, LoopVertexCounts)
+{
+  // Icosahedron: 12 vertices, 30 edges, 20 faces -> 42 after one Loop level, 162 after two.
+  const TriMesh ico = test::icosahedron();
+  EXPECT_EQ(predicted_refined_vertices(ico, 0), 12);
+  EXPECT_EQ(predicted_refined_vertices(ico, 1), 42);
+  EXPECT_EQ(predicted_refined_vertices(ico, 2), 162);
+  // A hexagonal fan alone: 7 vertices -> 19 -> 61; two separate fans count twice.
+  EXPECT_EQ(predicted_unshared_vertices({ 6 }, 1), 19);
+  EXPECT_EQ(predicted_unshared_vertices({ 6, 6 }, 2), 122);
+  EXPECT_EQ(initial_sites_for_target(1200, 1), 100);
 }
