@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include "io/off.h"
+#include "mesh_convert.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkLogger.h>
@@ -294,22 +295,7 @@ vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
   {
     throw input_error(e.what());
   }
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  for (const Vec3& p : mesh.points)
-  {
-    points->InsertNextPoint(p.data());
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  for (const Face& f : mesh.faces)
-  {
-    const vtkIdType ids[3] = { f[0], f[1], f[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
+  return to_polydata(mesh);
 }
 } // namespace
 

@@ -2,6 +2,7 @@
 
 #include "clean_report.h"
 #include "cli.h"
+#include "mesh_convert.h"
 #include "progress.h"
 
 #include "remesh/remesh.h"
@@ -34,32 +35,6 @@ namespace cli
 {
 namespace
 {
-// The control mesh a patch builder produced, as a core mesh (for the vertex-count prediction).
-TriMesh control_of(vtkPolyData* patches)
-{
-  TriMesh m;
-  m.points.resize(patches->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < patches->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    patches->GetPoint(i, p);
-    m.points[i] = Vec3(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(patches->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    if (n == 3)
-    {
-      m.faces.push_back(
-        { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-    }
-  }
-  return m;
-}
-
 // Fan triangles (= sides) of every patch, from the patch builder's SegmentId cell array.
 std::vector<int> sides_per_patch(vtkPolyData* patches)
 {
@@ -210,7 +185,7 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
     }
     const long predicted = s.paper_strips
       ? predicted_unshared_vertices(sides_per_patch(p.patches->GetOutput()), s.levels)
-      : predicted_refined_vertices(control_of(p.patches->GetOutput()), s.levels);
+      : predicted_refined_vertices(to_trimesh(p.patches->GetOutput()), s.levels);
     const double ratio = double(target) / double(std::max(1L, predicted));
     if (std::abs(ratio - 1.0) <= 0.04)
     {

@@ -3,6 +3,7 @@
 // determinism, the paper's strips measured against mid-curve merging, and image regression of
 // the final meshes (needs X: ctest runs under xvfb-run -a).
 #include "cli.h"
+#include "mesh_convert.h"
 #include "remesh_pipeline.h"
 #include "render.h"
 #include "test_meshes.h"
@@ -34,30 +35,6 @@ using namespace srmesh;
 
 namespace
 {
-TriMesh to_mesh(vtkPolyData* pd)
-{
-  TriMesh m;
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pd->GetPoint(i, p);
-    m.points.emplace_back(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    EXPECT_EQ(n, 3);
-    if (n == 3)
-    {
-      m.faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-    }
-  }
-  return m;
-}
-
 struct RemeshRun
 {
   cli::RemeshPipeline pipeline;
@@ -77,8 +54,8 @@ RemeshRun remesh(const std::string& name, long target, const cli::RemeshSettings
   r.quality->SetInputData(r.pipeline.result());
   r.quality->SetReferenceData(in);
   cli::run(r.quality);
-  r.input = to_mesh(r.pipeline.clean->GetOutput());
-  r.output = to_mesh(r.pipeline.result());
+  r.input = cli::to_trimesh(r.pipeline.clean->GetOutput());
+  r.output = cli::to_trimesh(r.pipeline.result());
   return r;
 }
 

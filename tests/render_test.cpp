@@ -3,6 +3,7 @@
 // image to build/Testing/Temporary/ and the test fail: look at it, then copy it into
 // testing_data/baselines/ and commit it. Needs X: ctest runs under xvfb-run -a.
 #include "cli.h"
+#include "mesh_convert.h"
 #include "render.h"
 #include "test_meshes.h"
 
@@ -25,22 +26,7 @@ namespace
 {
 vtkSmartPointer<vtkPolyData> polydata(const srmesh::TriMesh& m)
 {
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  for (const auto& p : m.points)
-  {
-    points->InsertNextPoint(p.x(), p.y(), p.z());
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  for (const auto& f : m.faces)
-  {
-    const vtkIdType ids[3] = { f[0], f[1], f[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  return pd;
+  return srmesh::cli::to_polydata(m);
 }
 
 std::string temp_dir()
