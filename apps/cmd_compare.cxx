@@ -1,0 +1,515 @@
+// srmesh compare IN [--target-vertices N] [--json] [--histogram PNG] [--out-dir DIR] ...
+// The paper's Table 2 and Figure 10 on the user's own mesh (issue 6): srmesh against the peers
+// (QEM, CGAL isotropic remeshing, CVT clustering) on the same cleaned input at the same vertex
+// count, every row measured by the code of `srmesh stats` (vtkSRMeshQuality, input as reference).
+#include "cli.h"
+#include "histogram.h"
+#include "peers.h"
+#include "remesh_pipeline.h"
+#include "stats_report.h"
+
+#include "compare/cvt_clustering.h"
+#include "segment/segmentation.h"
+
+#include "vtkSRClean.h"
+#include "vtkSRMeshQuality.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+// Headers of the rendering modules, so that vtk_module_autoinit registers their OpenGL
+// implementations in this executable (the histogram code lives in the static srmesh_cli).
+#include <vtkContextDevice2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkDataArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using srmesh::cli::Failure;
+using clock_type = std::chrono::steady_clock;
+
+const char* const kMethods[] = { "srmesh", "qem", "cgal_isotropic", "cvt_clustering" };
+
+void print_help()
+{
+  std::cout
+    << "usage: srmesh compare IN [--target-vertices N] [--json] [--histogram PNG]\n"
+       "                      [--out-dir DIR] [--levels L] [--seed S] [--methods LIST]\n\n"
+       "Runs, in this process, on the same cleaned input (srmesh's cleaning stage) and at the\n"
+       "same vertex count, the remeshers users compare srmesh with, and measures every result\n"
+       "with the code of `srmesh stats OUT --ref IN` (the paper's Table 2; Figure 10 with\n"
+       "--histogram):\n"
+       "  srmesh          the whole method (as `srmesh remesh`), sites calibrated to N\n"
+       "  qem             quadric-error simplification (vtkQuadricDecimation, the paper's [39]),\n"
+       "                  target reduction calibrated to srmesh's vertex count (within 1%)\n"
+       "  cgal_isotropic  CGAL isotropic remeshing, uniform edge length calibrated to srmesh's\n"
+       "                  vertex count (absent when srmesh was built without CGAL)\n"
+       "  cvt_clustering  the dual of a near-uniform CVT segmentation (density floor 1000:\n"
+       "                  ACVD-like), one vertex per segment; not guaranteed manifold (the\n"
+       "                  note under the table says when it is not)\n"
+       "The peers are given srmesh's actual output vertex count as their target.\n\n"
+       "Columns: vertices, Qmin, Qavg, theta_min, theta_min_avg, pct_theta_lt_30 (% of\n"
+       "triangles with smallest angle < 30 deg), regular_vertex_pct, hausdorff_pct_diag and\n"
+       "rms_pct_diag (two-sided, % of IN's bounding-box diagonal), seconds (the method's own\n"
+       "run time: srmesh's whole pipeline including cleaning; for qem and cgal_isotropic the\n"
+       "run that produced the mesh, not the calibration runs; for cvt_clustering the\n"
+       "segmentation runs and the dual). Statistics are not included in seconds.\n\n"
+       "options:\n"
+       "  --target-vertices N  vertices wanted (default: 30% of the cleaned input's)\n"
+       "  --levels L           srmesh's Loop levels per patch, 0..5 (default 1)\n"
+       "  --seed S             seed of srmesh's and cvt_clustering's initial sites (default 1)\n"
+       "  --methods LIST       comma-separated subset of srmesh,qem,cgal_isotropic,\n"
+       "                       cvt_clustering (default all); without srmesh the peers get N\n"
+       "  --json               print a JSON list, one object per method that ran, with exactly\n"
+       "                       the keys method, vertices, Qmin, Qavg, theta_min, theta_min_avg,\n"
+       "                       pct_theta_lt_30, regular_vertex_pct, hausdorff_pct_diag,\n"
+       "                       rms_pct_diag, seconds; absent or failed methods are omitted\n"
+       "                       (their reason goes to stderr)\n"
+       "  --histogram PNG      Figure-10-style chart of every method's triangle-quality\n"
+       "                       distribution (needs X: run under xvfb-run -a)\n"
+       "  --out-dir DIR        keep every method's mesh as DIR/<method>.vtp\n"
+       "  --no-stats           skip the measurements (timing runs; table shows vertices and\n"
+       "                       seconds only)\n";
+}
+
+double since(clock_type::time_point t)
+{
+  return std::chrono::duration<double>(clock_type::now() - t).count();
+}
+
+srmesh::TriMesh to_core(vtkPolyData* pd)
+{
+  srmesh::TriMesh m;
+  m.points.resize(pd->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    m.points[i] = srmesh::Vec3(p[0], p[1], p[2]);
+  }
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      m.faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[k]),
+        static_cast<int>(ids[k + 1]) });
+    }
+  }
+  return m;
+}
+
+vtkSmartPointer<vtkPolyData> to_vtk(const srmesh::TriMesh& m)
+{
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(m.points.size()));
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+  {
+    pts->SetPoint(static_cast<vtkIdType>(i), m.points[i].x(), m.points[i].y(), m.points[i].z());
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& f : m.faces)
+  {
+    const vtkIdType ids[3] = { f[0], f[1], f[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+struct Row
+{
+  std::string method;
+  bool ran = false;
+  std::string absent; ///< reason when the method did not run
+  vtkSmartPointer<vtkPolyData> mesh;
+  vtkSmartPointer<vtkSRMeshQuality> quality;
+  double seconds = 0;
+  std::string note;
+};
+
+// CVT clustering (ACVD-like, the paper's [38]): a near-uniform CVT segmentation of the cleaned
+// mesh with `target` sites (corrected once when the disk repair added sites), dualised.
+vtkSmartPointer<vtkPolyData> run_cvt_clustering(
+  const srmesh::TriMesh& mesh, long target, int seed, double& seconds)
+{
+  const auto t0 = clock_type::now();
+  srmesh::SegmentationOptions o;
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.density_floor = 1000.0; // rho nearly constant: uniform cells, as ACVD's uniform mode
+  o.density_exponent = 1.0;
+  int sites = static_cast<int>(std::min<long>(target, static_cast<long>(mesh.points.size())));
+  srmesh::TriMesh out;
+  for (int round = 0; round < 2; ++round)
+  {
+    o.sites = sites;
+    const srmesh::Segmentation seg = srmesh::segment_mesh(mesh, o);
+    out = srmesh::cvt_clustering_mesh(mesh, seg);
+    const long got = static_cast<long>(seg.sites.size());
+    if (std::labs(got - target) <= std::max(1L, target / 100))
+    {
+      break;
+    }
+    const int next = std::max(1, static_cast<int>(sites - (got - target)));
+    if (next == sites)
+    {
+      break;
+    }
+    sites = next;
+  }
+  seconds = since(t0);
+  return to_vtk(out);
+}
+
+std::vector<std::string> split_methods(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+  {
+    if (std::find(std::begin(kMethods), std::end(kMethods), item) == std::end(kMethods))
+    {
+      throw srmesh::cli::usage_error("--methods: unknown method '" + item +
+        "' (srmesh, qem, cgal_isotropic, cvt_clustering)");
+    }
+    if (std::find(out.begin(), out.end(), item) == out.end())
+    {
+      out.push_back(item);
+    }
+  }
+  if (out.empty())
+  {
+    throw srmesh::cli::usage_error("--methods needs at least one method");
+  }
+  return out;
+}
+
+std::string fmt(double v, int digits)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+int compare_main(int argc, char** argv)
+{
+  srmesh::cli::Args args("compare", argc, argv, { "json", "no-stats" });
+  if (args.help())
+  {
+    print_help();
+    return 0;
+  }
+  args.expect_positionals(1, "one input mesh");
+  const std::string in_path = args.positionals()[0];
+  const bool has_target = args.has("target-vertices");
+  const long target_arg = args.get_int("target-vertices", 0, 4, 100000000);
+  const int levels = static_cast<int>(args.get_int("levels", 1, 0, 5));
+  const int seed = static_cast<int>(args.get_int("seed", 1, 0, INT_MAX));
+  const std::vector<std::string> methods = split_methods(
+    args.get("methods", "srmesh,qem,cgal_isotropic,cvt_clustering"));
+  const bool json = args.flag("json");
+  const bool no_stats = args.flag("no-stats");
+  const std::string histogram = args.get("histogram", "");
+  if (args.has("histogram") && histogram.empty())
+  {
+    throw srmesh::cli::usage_error("--histogram needs a file name");
+  }
+  const std::string out_dir = args.get("out-dir", "");
+  if (args.has("out-dir") && out_dir.empty())
+  {
+    throw srmesh::cli::usage_error("--out-dir needs a directory name");
+  }
+  args.finish();
+  if (!histogram.empty() && no_stats)
+  {
+    throw srmesh::cli::usage_error("--histogram needs the statistics (drop --no-stats)");
+  }
+  if (!histogram.empty() && !std::getenv("DISPLAY"))
+  {
+    throw srmesh::cli::processing_error("--histogram needs an X display (DISPLAY is not set): "
+                                        "run under 'xvfb-run -a' (Debian's VTK has no OSMesa/EGL)");
+  }
+  if (!out_dir.empty() && ::mkdir(out_dir.c_str(), 0777) != 0 && errno != EEXIST)
+  {
+    throw srmesh::cli::processing_error(
+      "cannot create '" + out_dir + "': " + std::strerror(errno));
+  }
+
+  auto input = srmesh::cli::read_mesh(in_path);
+  const auto has = [&](const char* m) {
+    return std::find(methods.begin(), methods.end(), m) != methods.end();
+  };
+
+  std::vector<Row> rows;
+  // The cleaned input every method starts from (srmesh's own cleaning, kept from its run).
+  vtkSmartPointer<vtkPolyData> cleaned;
+  long target = target_arg;
+  if (has("srmesh"))
+  {
+    srmesh::cli::RemeshSettings s;
+    s.target_vertices = has_target ? target_arg : 0;
+    s.levels = levels;
+    s.seed = seed;
+    s.report = !json;
+    const srmesh::cli::RemeshPipeline p = srmesh::cli::run_remesh(input, s);
+    Row r;
+    r.method = "srmesh";
+    r.ran = true;
+    r.mesh = p.result();
+    r.seconds = p.seconds;
+    rows.push_back(r);
+    cleaned = p.clean->GetOutput();
+    target = r.mesh->GetNumberOfPoints();
+    std::cerr << "compare: srmesh stages (s): clean " << fmt(p.stage_seconds[0], 2)
+              << ", curvature " << fmt(p.stage_seconds[1], 2) << ", segmentation "
+              << fmt(p.stage_seconds[2], 2) << ", patches " << fmt(p.stage_seconds[3], 2)
+              << ", fit " << fmt(p.stage_seconds[4], 2) << ", stitch "
+              << fmt(p.stage_seconds[5], 2) << "\n";
+  }
+  else
+  {
+    auto clean = vtkSmartPointer<vtkSRClean>::New();
+    clean->SetInputData(input);
+    srmesh::cli::run(clean);
+    cleaned = clean->GetOutput();
+    if (!has_target)
+    {
+      target = std::max(4L, std::lround(0.3 * cleaned->GetNumberOfPoints()));
+    }
+  }
+  if (target > cleaned->GetNumberOfPoints() && (has("qem") || has("cvt_clustering")))
+  {
+    std::cerr << "compare: warning: the target (" << target << ") is above the cleaned input's "
+              << cleaned->GetNumberOfPoints() << " vertices; qem and cvt_clustering cannot "
+              << "refine and are reported absent\n";
+  }
+
+  if (has("qem"))
+  {
+    Row r;
+    r.method = "qem";
+    try
+    {
+      srmesh::peers::PeerInfo info;
+      r.mesh = srmesh::peers::run_qem(cleaned, static_cast<int>(target), &info);
+      r.seconds = info.last_run_seconds;
+      r.ran = true;
+      r.note = std::to_string(info.passes) + " calibration run(s), target reduction " +
+        fmt(info.parameter, 4);
+    }
+    catch (const std::exception& e)
+    {
+      r.absent = e.what();
+    }
+    rows.push_back(r);
+  }
+  if (has("cgal_isotropic"))
+  {
+    Row r;
+    r.method = "cgal_isotropic";
+    if (!srmesh::peers::cgal_available())
+    {
+      r.absent = "srmesh was built without CGAL";
+    }
+    else
+    {
+      try
+      {
+        srmesh::peers::PeerInfo info;
+        r.mesh = srmesh::peers::run_cgal_isotropic(cleaned, static_cast<int>(target), 5, &info);
+        r.seconds = info.last_run_seconds;
+        r.ran = true;
+        r.note = std::to_string(info.passes) + " calibration run(s), edge length " +
+          fmt(info.parameter, 6);
+      }
+      catch (const std::exception& e)
+      {
+        r.absent = e.what();
+      }
+    }
+    rows.push_back(r);
+  }
+  if (has("cvt_clustering"))
+  {
+    Row r;
+    r.method = "cvt_clustering";
+    try
+    {
+      if (target > cleaned->GetNumberOfPoints())
+      {
+        throw std::invalid_argument("target above the input's vertex count");
+      }
+      r.mesh = run_cvt_clustering(to_core(cleaned), target, seed, r.seconds);
+      r.ran = true;
+    }
+    catch (const std::exception& e)
+    {
+      r.absent = e.what();
+    }
+    rows.push_back(r);
+  }
+
+  std::vector<srmesh::cli::HistogramSeries> series;
+  for (Row& r : rows)
+  {
+    if (!r.ran)
+    {
+      std::cerr << "compare: " << r.method << " absent: " << r.absent << "\n";
+      continue;
+    }
+    if (!out_dir.empty())
+    {
+      srmesh::cli::write_mesh(r.mesh, out_dir + "/" + r.method + ".vtp");
+    }
+    if (no_stats)
+    {
+      continue;
+    }
+    r.quality = vtkSmartPointer<vtkSRMeshQuality>::New();
+    r.quality->SetInputData(r.mesh);
+    r.quality->SetReferenceData(input);
+    srmesh::cli::run(r.quality);
+    if (r.quality->GetNonmanifoldEdges() > 0 || r.quality->GetBoundaryLoops() > 0)
+    {
+      r.note += std::string(r.note.empty() ? "" : "; ") +
+        std::to_string(r.quality->GetNonmanifoldEdges()) + " non-manifold edge(s), " +
+        std::to_string(r.quality->GetBoundaryLoops()) + " boundary loop(s)";
+    }
+    if (!histogram.empty())
+    {
+      srmesh::cli::HistogramSeries hs;
+      hs.name = r.method;
+      vtkDataArray* q = r.quality->GetOutput()->GetCellData()->GetArray("Quality");
+      if (q)
+      {
+        hs.values.resize(q->GetNumberOfTuples());
+        for (vtkIdType i = 0; i < q->GetNumberOfTuples(); ++i)
+        {
+          hs.values[i] = q->GetTuple1(i);
+        }
+      }
+      series.push_back(std::move(hs));
+    }
+  }
+
+  if (json)
+  {
+    std::string s = "[";
+    bool first = true;
+    for (const Row& r : rows)
+    {
+      if (!r.ran)
+      {
+        continue;
+      }
+      s += first ? "\n" : ",\n";
+      first = false;
+      s += "  {\n    \"method\": \"" + r.method + "\",\n";
+      if (r.quality)
+      {
+        vtkSRMeshQuality* q = r.quality;
+        using srmesh::cli::json_number;
+        s += "    \"vertices\": " + std::to_string(q->GetNumberOfUsedVertices()) + ",\n";
+        s += "    \"Qmin\": " + json_number(q->GetQmin()) + ",\n";
+        s += "    \"Qavg\": " + json_number(q->GetQavg()) + ",\n";
+        s += "    \"theta_min\": " + json_number(q->GetThetaMin()) + ",\n";
+        s += "    \"theta_min_avg\": " + json_number(q->GetThetaMinAvg()) + ",\n";
+        s += "    \"pct_theta_lt_30\": " + json_number(q->GetPctThetaLt30()) + ",\n";
+        s += "    \"regular_vertex_pct\": " + json_number(q->GetRegularVertexPct()) + ",\n";
+        s += "    \"hausdorff_pct_diag\": " + json_number(q->GetHausdorffPctDiag()) + ",\n";
+        s += "    \"rms_pct_diag\": " + json_number(q->GetRmsPctDiag()) + ",\n";
+      }
+      else
+      {
+        s += "    \"vertices\": " + std::to_string(r.mesh->GetNumberOfPoints()) + ",\n";
+      }
+      s += "    \"seconds\": " + srmesh::cli::json_number(r.seconds) + "\n  }";
+    }
+    std::cout << s << (first ? "]\n" : "\n]\n");
+  }
+  else
+  {
+    char line[256];
+    std::snprintf(line, sizeof(line), "%-15s %9s %6s %6s %9s %13s %9s %9s %11s %7s %8s\n",
+      "method", "vertices", "Qmin", "Qavg", "theta_min", "theta_min_avg", "%<30deg", "regular%",
+      "Hausdorff%", "RMS%", "seconds");
+    std::cout << line;
+    for (const Row& r : rows)
+    {
+      if (!r.ran)
+      {
+        std::snprintf(line, sizeof(line), "%-15s %s\n", r.method.c_str(),
+          ("absent (" + r.absent + ")").c_str());
+      }
+      else if (!r.quality)
+      {
+        std::snprintf(line, sizeof(line), "%-15s %9lld %6s %6s %9s %13s %9s %9s %11s %7s %8.2f\n",
+          r.method.c_str(), static_cast<long long>(r.mesh->GetNumberOfPoints()), "-", "-", "-",
+          "-", "-", "-", "-", "-", r.seconds);
+      }
+      else
+      {
+        vtkSRMeshQuality* q = r.quality;
+        std::snprintf(line, sizeof(line),
+          "%-15s %9d %6.3f %6.3f %9.2f %13.2f %9.2f %9.2f %11.3f %7.3f %8.2f\n", r.method.c_str(),
+          q->GetNumberOfUsedVertices(), q->GetQmin(), q->GetQavg(), q->GetThetaMin(),
+          q->GetThetaMinAvg(), q->GetPctThetaLt30(), q->GetRegularVertexPct(),
+          q->GetHausdorffPctDiag(), q->GetRmsPctDiag(), r.seconds);
+      }
+      std::cout << line;
+    }
+    for (const Row& r : rows)
+    {
+      if (r.ran && !r.note.empty())
+      {
+        std::cout << "note: " << r.method << ": " << r.note << "\n";
+      }
+    }
+  }
+  if (!histogram.empty())
+  {
+    if (series.empty())
+    {
+      throw srmesh::cli::processing_error("--histogram: no method produced a mesh");
+    }
+    try
+    {
+      srmesh::cli::render_quality_histogram(series, histogram, 20, 900, 600,
+        "Triangle quality Q_t, " + std::to_string(target) + " vertices");
+    }
+    catch (const std::exception& e)
+    {
+      throw srmesh::cli::processing_error(e.what());
+    }
+  }
+  return 0;
+}
+} // namespace
+
+SRMESH_COMMAND(45, "compare",
+  "srmesh against QEM, CGAL isotropic remeshing and CVT clustering (Table 2, Figure 10)",
+  compare_main);
