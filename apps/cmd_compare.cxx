@@ -450,6 +450,13 @@ int compare_main(int argc, char** argv)
       s += "    \"seconds\": " + srmesh::cli::json_number(r.seconds) + "\n  }";
     }
     std::cout << s << (first ? "]\n" : "\n]\n");
+    for (const Row& r : rows)
+    {
+      if (r.ran && !r.note.empty())
+      {
+        std::cerr << "compare: note: " << r.method << ": " << r.note << "\n";
+      }
+    }
   }
   else
   {

@@ -30,9 +30,28 @@ Topology::Topology(const TriMesh& mesh)
       he.push_back({ std::min(u, w), std::max(u, w), f, k });
     }
   }
-  std::sort(he.begin(), he.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : x.face < y.face);
-  });
+  // Ordered by (a, b, face): two stable counting sorts (LSD radix on b, then a) keep the
+  // generation order (face, corner) among equal keys; O(F + V) instead of the comparison sort
+  // that dominated building the topology of large meshes.
+  {
+    std::vector<HalfEdge> tmp(he.size());
+    std::vector<int> start(static_cast<std::size_t>(nv) + 1);
+    auto counting_pass = [&](const std::vector<HalfEdge>& from, std::vector<HalfEdge>& to,
+                           int HalfEdge::*key) {
+      std::fill(start.begin(), start.end(), 0);
+      for (const HalfEdge& h : from)
+      {
+        ++start[h.*key + 1];
+      }
+      std::partial_sum(start.begin(), start.end(), start.begin());
+      for (const HalfEdge& h : from)
+      {
+        to[start[h.*key]++] = h;
+      }
+    };
+    counting_pass(he, tmp, &HalfEdge::b);
+    counting_pass(tmp, he, &HalfEdge::a);
+  }
   face_edges_.assign(nf, { -1, -1, -1 });
   edge_face_offset_.push_back(0);
   for (std::size_t i = 0; i < he.size();)
