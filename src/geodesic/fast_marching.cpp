@@ -212,8 +212,7 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
   }
 }
 
-double FastMarching::update(int f, int k, const std::vector<double>& dist,
-  const std::vector<int>& src, const std::vector<char>& done, int& label) const
+double FastMarching::update(int f, int k, const std::vector<Node>& node, int& label) const
 {
   const Face& t = mesh_.faces[f];
   const int a = t[(k + 1) % 3];
@@ -231,34 +230,34 @@ double FastMarching::update(int f, int k, const std::vector<double>& dist,
       label = l;
     }
   };
-  if (done[a])
+  if (node[a].done)
   {
-    consider(dist[a] + lca, src[a]);
+    consider(node[a].dist + lca, node[a].src);
   }
-  if (done[b])
+  if (node[b].done)
   {
-    consider(dist[b] + lcb, src[b]);
+    consider(node[b].dist + lcb, node[b].src);
   }
   const Split* s = split_index_[f] >= 0 ? &split_[split_index_[f]][k] : nullptr;
   if (s && s->vertex >= 0)
   {
     const int d = s->vertex;
-    if (done[d])
+    if (node[d].done)
     {
-      consider(dist[d] + s->to_c, src[d]);
-      if (done[a] && src[a] == src[d])
+      consider(node[d].dist + s->to_c, node[d].src);
+      if (node[a].done && node[a].src == node[d].src)
       {
-        consider(virtual_source_update(dist[a], dist[d], lca, s->to_c, s->to_a), src[a]);
+        consider(virtual_source_update(node[a].dist, node[d].dist, lca, s->to_c, s->to_a), node[a].src);
       }
-      if (done[b] && src[b] == src[d])
+      if (node[b].done && node[b].src == node[d].src)
       {
-        consider(virtual_source_update(dist[d], dist[b], s->to_c, lcb, s->to_b), src[b]);
+        consider(virtual_source_update(node[d].dist, node[b].dist, s->to_c, lcb, s->to_b), node[b].src);
       }
     }
   }
-  if (done[a] && done[b] && src[a] == src[b])
+  if (node[a].done && node[b].done && node[a].src == node[b].src)
   {
-    consider(virtual_source_update(dist[a], dist[b], lca, lcb, lab), src[a]);
+    consider(virtual_source_update(node[a].dist, node[b].dist, lca, lcb, lab), node[a].src);
   }
   return best;
 }
@@ -266,12 +265,12 @@ double FastMarching::update(int f, int k, const std::vector<double>& dist,
 FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
 {
   const int n = mesh_.num_vertices();
-  FastMarchingResult r;
-  r.distance.assign(n, kInf);
-  r.source.assign(n, -1);
-  std::vector<char> done(n, 0);
+  std::vector<Node> node(n, Node{ kInf, -1, 0 });
   using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  std::vector<Entry> storage;
+  storage.reserve(static_cast<std::size_t>(n) + sources.size());
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(
+    std::greater<Entry>(), std::move(storage));
   for (int i = 0; i < static_cast<int>(sources.size()); ++i)
   {
     const int v = sources[i];
@@ -280,63 +279,59 @@ FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
       throw InvalidParameter("fast marching: source " + std::to_string(i) + " (vertex " +
         std::to_string(v) + ") is not a used vertex of the mesh");
     }
-    if (r.source[v] >= 0)
+    if (node[v].src >= 0)
     {
       throw InvalidParameter(
         "fast marching: vertex " + std::to_string(v) + " is given twice as a source");
     }
-    r.distance[v] = 0.0;
-    r.source[v] = i;
+    node[v].dist = 0.0;
+    node[v].src = i;
     heap.emplace(0.0, v);
   }
+  auto relax = [&](int f, int k) {
+    const int c = mesh_.faces[f][k];
+    if (node[c].done)
+    {
+      return;
+    }
+    int label;
+    const double value = update(f, k, node, label);
+    if (value < node[c].dist)
+    {
+      node[c].dist = value;
+      node[c].src = label;
+      heap.emplace(value, c);
+    }
+  };
   while (!heap.empty())
   {
     const auto [d, v] = heap.top();
     heap.pop();
-    if (done[v] || d > r.distance[v])
+    if (node[v].done || d > node[v].dist)
     {
       continue;
     }
-    done[v] = 1;
+    node[v].done = 1;
     for (const int* it = topology_.vertex_faces_begin(v); it != topology_.vertex_faces_end(v); ++it)
     {
-      const int f = *it;
-      const Face& t = mesh_.faces[f];
       for (int k = 0; k < 3; ++k)
       {
-        const int c = t[k];
-        if (done[c])
-        {
-          continue;
-        }
-        int label;
-        const double value = update(f, k, r.distance, r.source, done, label);
-        if (value < r.distance[c])
-        {
-          r.distance[c] = value;
-          r.source[c] = label;
-          heap.emplace(value, c);
-        }
+        relax(*it, k);
       }
     }
     // Split corners whose virtual vertex D is v.
     for (int u = user_offset_[v]; u < user_offset_[v + 1]; ++u)
     {
-      const auto [f, k] = user_[u];
-      const int c = mesh_.faces[f][k];
-      if (done[c])
-      {
-        continue;
-      }
-      int label;
-      const double value = update(f, k, r.distance, r.source, done, label);
-      if (value < r.distance[c])
-      {
-        r.distance[c] = value;
-        r.source[c] = label;
-        heap.emplace(value, c);
-      }
+      relax(user_[u].first, user_[u].second);
     }
+  }
+  FastMarchingResult r;
+  r.distance.resize(n);
+  r.source.resize(n);
+  for (int v = 0; v < n; ++v)
+  {
+    r.distance[v] = node[v].dist;
+    r.source[v] = node[v].src;
   }
   return r;
 }

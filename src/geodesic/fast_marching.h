@@ -53,8 +53,14 @@ private:
     double to_a = 0.0; ///< |A D'|
     double to_b = 0.0; ///< |B D'|
   };
-  double update(int f, int k, const std::vector<double>& dist, const std::vector<int>& src,
-    const std::vector<char>& done, int& label) const;
+  /// Per-vertex state of one run, interleaved so an update touches one cache line per vertex.
+  struct Node
+  {
+    double dist;
+    int src;
+    int done;
+  };
+  double update(int f, int k, const std::vector<Node>& node, int& label) const;
 
   const TriMesh& mesh_;
   const Topology& topology_;
