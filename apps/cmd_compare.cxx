@@ -12,6 +12,11 @@
 #include "segment/segmentation.h"
 
 #include "vtkSRClean.h"
+#include "vtkSRCurvature.h"
+#include "vtkSRPatchBuilder.h"
+#include "vtkSRSegmentation.h"
+#include "vtkSRStitcher.h"
+#include "vtkSRSubdivisionFit.h"
 #include "vtkSRMeshQuality.h"
 
 #include <vtkCellArray.h>
@@ -85,6 +90,9 @@ void print_help()
        "  --histogram PNG      Figure-10-style chart of every method's triangle-quality\n"
        "                       distribution (needs X: run under xvfb-run -a)\n"
        "  --out-dir DIR        keep every method's mesh as DIR/<method>.vtp\n"
+       "Exit status 4 (after the table) when a method failed on this input; absent methods\n"
+       "(no CGAL, target above the input's vertex count for qem/cvt_clustering) are not\n"
+       "failures.\n"
        "  --no-stats           skip the measurements (timing runs; table shows vertices and\n"
        "                       seconds only)\n";
 }
@@ -268,6 +276,8 @@ int compare_main(int argc, char** argv)
   // The cleaned input every method starts from (srmesh's own cleaning, kept from its run).
   vtkSmartPointer<vtkPolyData> cleaned;
   long target = target_arg;
+  bool failed = false; // a method threw: exit 4 after the table
+  srmesh::cli::RemeshPipeline p;
   if (has("srmesh"))
   {
     srmesh::cli::RemeshSettings s;
@@ -275,22 +285,32 @@ int compare_main(int argc, char** argv)
     s.levels = levels;
     s.seed = seed;
     s.report = !json;
-    const srmesh::cli::RemeshPipeline p = srmesh::cli::run_remesh(input, s);
     Row r;
     r.method = "srmesh";
-    r.ran = true;
-    r.mesh = p.result();
-    r.seconds = p.seconds;
+    try
+    {
+      p = srmesh::cli::run_remesh(input, s);
+    }
+    catch (const Failure& f)
+    {
+      if (f.code != srmesh::cli::kProcessing)
+      {
+        throw; // usage errors (impossible target) stay errors of the command
+      }
+      r.absent = std::string("failed: ") + f.what();
+      failed = true;
+    }
+    if (r.absent.empty())
+    {
+      r.ran = true;
+      r.mesh = p.result();
+      r.seconds = p.seconds;
+      cleaned = p.clean->GetOutput();
+      target = r.mesh->GetNumberOfPoints();
+    }
     rows.push_back(r);
-    cleaned = p.clean->GetOutput();
-    target = r.mesh->GetNumberOfPoints();
-    std::cerr << "compare: srmesh stages (s): clean " << fmt(p.stage_seconds[0], 2)
-              << ", curvature " << fmt(p.stage_seconds[1], 2) << ", segmentation "
-              << fmt(p.stage_seconds[2], 2) << ", patches " << fmt(p.stage_seconds[3], 2)
-              << ", fit " << fmt(p.stage_seconds[4], 2) << ", stitch "
-              << fmt(p.stage_seconds[5], 2) << "\n";
   }
-  else
+  if (!cleaned)
   {
     auto clean = vtkSmartPointer<vtkSRClean>::New();
     clean->SetInputData(input);
@@ -300,6 +320,14 @@ int compare_main(int argc, char** argv)
     {
       target = std::max(4L, std::lround(0.3 * cleaned->GetNumberOfPoints()));
     }
+  }
+  if (has("srmesh") && rows[0].ran)
+  {
+    std::cerr << "compare: srmesh stages (s): clean " << fmt(p.stage_seconds[0], 2)
+              << ", curvature " << fmt(p.stage_seconds[1], 2) << ", segmentation "
+              << fmt(p.stage_seconds[2], 2) << ", patches " << fmt(p.stage_seconds[3], 2)
+              << ", fit " << fmt(p.stage_seconds[4], 2) << ", stitch "
+              << fmt(p.stage_seconds[5], 2) << "\n";
   }
   if (target > cleaned->GetNumberOfPoints() && (has("qem") || has("cvt_clustering")))
   {
@@ -324,6 +352,7 @@ int compare_main(int argc, char** argv)
     catch (const std::exception& e)
     {
       r.absent = e.what();
+      failed = failed || target <= cleaned->GetNumberOfPoints();
     }
     rows.push_back(r);
   }
@@ -348,7 +377,8 @@ int compare_main(int argc, char** argv)
       }
       catch (const std::exception& e)
       {
-        r.absent = e.what();
+        r.absent = std::string("failed: ") + e.what();
+        failed = true;
       }
     }
     rows.push_back(r);
@@ -369,6 +399,7 @@ int compare_main(int argc, char** argv)
     catch (const std::exception& e)
     {
       r.absent = e.what();
+      failed = failed || target <= cleaned->GetNumberOfPoints();
     }
     rows.push_back(r);
   }
@@ -512,6 +543,11 @@ int compare_main(int argc, char** argv)
     {
       throw srmesh::cli::processing_error(e.what());
     }
+  }
+  if (failed)
+  {
+    std::cerr << "srmesh: error: compare: at least one method failed (see its row)\n";
+    return srmesh::cli::kProcessing;
   }
   return 0;
 }

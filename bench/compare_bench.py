@@ -181,19 +181,20 @@ def main():
                     proc = subprocess.run(cmd, capture_output=True, text=True)
                     lines += ["", "## %s, %d%% (%d of %d vertices)" % (name, int(frac * 100),
                                                                         target, nv), ""]
-                    if proc.returncode != 0:
+                    try:
+                        rows = json.loads(proc.stdout)
+                    except ValueError:
                         lines.append("compare failed (exit %d): `%s`" % (
                             proc.returncode, proc.stderr.strip().splitlines()[-1:]))
                         print("\n".join(lines[-3:]), flush=True)
                         continue
-                    rows = json.loads(proc.stdout)
                     lines += ["| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
                     lines += [fmt_row(r) for r in rows]
                     ran = {r["method"] for r in rows}
                     for m in ["srmesh", "qem", "cgal_isotropic", "cvt_clustering"]:
                         if m not in ran:
                             lines.append("| %s | absent |" % m)
-                    notes = [l for l in proc.stderr.splitlines() if "absent" in l or "note:" in l]
+                    notes = [l for l in proc.stderr.splitlines() if "absent" in l or "note:" in l or "failed" in l]
                     lines += [""] + ["`%s`" % n for n in notes] if notes else []
                     lines.append("")
                     lines.append("Histogram: `histograms/%s`" % os.path.basename(png))
