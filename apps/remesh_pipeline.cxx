@@ -15,6 +15,8 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkPolyData.h>
 
 #include <sys/stat.h>
@@ -58,17 +60,43 @@ TriMesh control_of(vtkPolyData* patches)
   return m;
 }
 
+// Fan triangles (= sides) of every patch, from the patch builder's SegmentId cell array.
+std::vector<int> sides_per_patch(vtkPolyData* patches)
+{
+  std::vector<int> sides;
+  vtkDataArray* seg = patches->GetCellData()->GetArray("SegmentId");
+  if (!seg)
+  {
+    throw processing_error("the patch layout has no SegmentId cell array");
+  }
+  const vtkIdType first_poly = patches->GetNumberOfVerts() + patches->GetNumberOfLines();
+  for (vtkIdType c = 0; c < patches->GetNumberOfPolys(); ++c)
+  {
+    const int s = static_cast<int>(seg->GetTuple1(first_poly + c));
+    if (s >= 0)
+    {
+      if (s >= static_cast<int>(sides.size()))
+      {
+        sides.resize(s + 1, 0);
+      }
+      ++sides[s];
+    }
+  }
+  return sides;
+}
+
 using clock = std::chrono::steady_clock;
 double since(clock::time_point t)
 {
   return std::chrono::duration<double>(clock::now() - t).count();
 }
 
-void timed_run(vtkAlgorithm* a, const char* label, bool bars, double& seconds)
+void timed_run(vtkAlgorithm* a, const char* label, bool bars, double& seconds,
+  ExitCode code = kProcessing)
 {
   const auto t = clock::now();
   ProgressBar bar(a, label, bars);
-  run(a);
+  run(a, code);
   seconds += since(t);
 }
 } // namespace
@@ -88,7 +116,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   {
     p.clean->OrientOff();
   }
-  timed_run(p.clean, "clean", false, p.stage_seconds[0]);
+  // Nothing usable left after cleaning is an input error.
+  timed_run(p.clean, "clean", false, p.stage_seconds[0], kInput);
   if (s.report)
   {
     print_clean_report(p.clean, std::cerr);
@@ -141,6 +170,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   p.stitcher->SetInputConnection(2, p.segmentation->GetOutputPort());
   p.stitcher->SetStitchMode(s.paper_strips ? vtkSRStitcher::PAPER_STRIPS : vtkSRStitcher::MERGE_MID_CURVE);
   p.stitcher->SetRelaxationIterations(s.relax_iterations);
+  p.stitcher->SetSnapThreshold(s.snap_threshold);
+  p.stitcher->SetRepairBadTriangles(s.repair);
 
   timed_run(p.curvature, "curvature", s.progress_bars, p.stage_seconds[1]);
   // Sites: exactly `sites`, or calibrated to the target: segment with the first guess,
@@ -177,7 +208,9 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
     {
       break;
     }
-    const long predicted = predicted_refined_vertices(control_of(p.patches->GetOutput()), s.levels);
+    const long predicted = s.paper_strips
+      ? predicted_unshared_vertices(sides_per_patch(p.patches->GetOutput()), s.levels)
+      : predicted_refined_vertices(control_of(p.patches->GetOutput()), s.levels);
     const double ratio = double(target) / double(std::max(1L, predicted));
     if (std::abs(ratio - 1.0) <= 0.04)
     {

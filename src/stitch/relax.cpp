@@ -70,6 +70,27 @@ Vec3 SurfaceProjector::onto_boundary(const Vec3& p, bool* ok) const
 
 namespace
 {
+// The two vertices joined to each boundary vertex by boundary edges (-1 where there are none;
+// a vertex with more than two boundary edges keeps the last two seen).
+std::vector<std::array<int, 2>> boundary_neighbors(const Topology& topo)
+{
+  std::vector<std::array<int, 2>> bnb(topo.num_vertices(), { -1, -1 });
+  for (int e = 0; e < topo.num_edges(); ++e)
+  {
+    if (!topo.is_boundary_edge(e))
+    {
+      continue;
+    }
+    const auto& ev = topo.edge_vertices(e);
+    for (int s = 0; s < 2; ++s)
+    {
+      auto& slot = bnb[ev[s]];
+      (slot[0] < 0 ? slot[0] : slot[1]) = ev[1 - s];
+    }
+  }
+  return bnb;
+}
+
 Vec3 face_normal(const TriMesh& m, const Face& f)
 {
   return (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
@@ -94,21 +115,7 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
   }
   const Topology topo(mesh);
   const int nv = mesh.num_vertices();
-  // Boundary neighbours of boundary vertices: the two vertices joined by boundary edges.
-  std::vector<std::array<int, 2>> bnb(nv, { -1, -1 });
-  for (int e = 0; e < topo.num_edges(); ++e)
-  {
-    if (!topo.is_boundary_edge(e))
-    {
-      continue;
-    }
-    const auto& ev = topo.edge_vertices(e);
-    for (int s = 0; s < 2; ++s)
-    {
-      auto& slot = bnb[ev[s]];
-      (slot[0] < 0 ? slot[0] : slot[1]) = ev[1 - s];
-    }
-  }
+  const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
   for (int it = 0; it < options.iterations; ++it)
   {
     for (int v = 0; v < nv; ++v)
@@ -213,6 +220,104 @@ std::uint64_t edge_key(int a, int b)
 }
 } // namespace
 
+int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  double max_min_angle, int passes)
+{
+  const Topology topo(mesh);
+  const int nv = mesh.num_vertices();
+  const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
+  int moved_total = 0;
+  auto tri_min = [&](int f) {
+    const Face& t = mesh.faces[f];
+    return min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+  };
+  // Smallest angle of v's triangles, or -1 when one of them faces against `n`.
+  auto ring_quality = [&](int v, const Vec3& n) {
+    double q = 180.0;
+    for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+    {
+      const Face& t = mesh.faces[*f];
+      const Vec3 fn = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+      const double len = fn.norm();
+      if (!(len > 0) || fn.dot(n) / len < 0.2)
+      {
+        return -1.0;
+      }
+      q = std::min(q, tri_min(*f));
+    }
+    return q;
+  };
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    std::vector<char> bad(nv, 0);
+    for (int f = 0; f < mesh.num_faces(); ++f)
+    {
+      if (tri_min(f) < max_min_angle)
+      {
+        for (int v : mesh.faces[f])
+        {
+          bad[v] = 1;
+        }
+      }
+    }
+    int moved = 0;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (!bad[v] || !topo.is_used(v))
+      {
+        continue;
+      }
+      const bool boundary = topo.is_boundary_vertex(v);
+      if (boundary && (bnb[v][0] < 0 || bnb[v][1] < 0 || !surface.has_boundary()))
+      {
+        continue;
+      }
+      const Vec3 old = mesh.points[v];
+      const Vec3 n = surface.onto_surface(old).normal;
+      // Target: the centroid of the neighbours, or for a boundary vertex the midpoint of its
+      // two boundary neighbours (it slides along the boundary).
+      Vec3 c = Vec3::Zero();
+      if (boundary)
+      {
+        c = 0.5 * (mesh.points[bnb[v][0]] + mesh.points[bnb[v][1]]);
+      }
+      else
+      {
+        int k = 0;
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w, ++k)
+        {
+          c += mesh.points[*w];
+        }
+        c /= std::max(1, k);
+      }
+      double best_q = ring_quality(v, n);
+      Vec3 best = old;
+      for (double t : { 0.25, 0.5, 0.75, 1.0, 1.25 })
+      {
+        const Vec3 x = old + t * (c - old);
+        mesh.points[v] = boundary ? surface.onto_boundary(x) : surface.onto_surface(x).point;
+        const double q = ring_quality(v, n);
+        if (q > best_q + 1e-6)
+        {
+          best_q = q;
+          best = mesh.points[v];
+        }
+      }
+      mesh.points[v] = best;
+      if (best != old)
+      {
+        ++moved;
+      }
+    }
+    moved_total += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  return moved_total;
+}
+
 int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
 {
   const int nf = mesh.num_faces();
@@ -238,6 +343,17 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
       }
     }
   }
+  std::vector<char> on_boundary(mesh.points.size(), 0);
+  for (const auto& kv : edge_faces)
+  {
+    if (kv.second[1] == -1)
+    {
+      on_boundary[kv.first & 0xffffffffu] = 1;
+      on_boundary[kv.first >> 32] = 1;
+    }
+  }
+  // A vertex may give up an edge while it keeps valence 4 inside, 3 on the boundary.
+  auto can_lose = [&](int v) { return valence[v] > (on_boundary[v] ? 3 : 4); };
   auto third = [&](int f, int a, int b) {
     for (int v : mesh.faces[f])
     {
@@ -282,7 +398,7 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
       }
       const int g = it->second[0] == f ? it->second[1] : it->second[0];
       const int d = third(g, a, b);
-      if (d < 0 || d == c || edge_faces.count(edge_key(c, d)) || valence[a] <= 4 || valence[b] <= 4)
+      if (d < 0 || d == c || edge_faces.count(edge_key(c, d)) || !can_lose(a) || !can_lose(b))
       {
         continue;
       }

@@ -70,10 +70,17 @@ struct FlipOptions
 
 /// Flips interior edges of badly shaped triangles when the flip raises the smallest angle of
 /// the pair (a local Delaunay improvement): the edge opposite the triangle's largest angle,
-/// never creating a vertex of valence < 4, a duplicate edge, or a fold (the new triangles
+/// never creating an interior vertex of valence < 4 (boundary: < 3), a duplicate edge, or a fold (the new triangles
 /// must face the way the old ones did). Changes the connectivity only where triangles are bad,
 /// so regularity is kept almost everywhere. Returns the number of flips.
 int flip_bad_edges(TriMesh& mesh, const FlipOptions& options = {});
+
+/// Moves the vertices of triangles whose smallest angle is below `max_min_angle` (degrees) to
+/// the position, among candidates between the vertex and the centroid of its neighbours
+/// (projected onto the surface), that maximises the smallest angle of its triangles; keeps the
+/// connectivity. Boundary vertices are left alone. Returns the number of vertices moved.
+int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  double max_min_angle = 20.0, int passes = 4);
 
 /// Relaxes `mesh` in place against `surface`. Boundary vertices of `mesh` slide along the
 /// input's boundary. Deterministic (Gauss-Seidel order = vertex order).
