@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libosd-dev libgtest-dev
   libcgal-dev
   xvfb xauth
+  time
 )
 missing=()
 for p in "${packages[@]}"; do
