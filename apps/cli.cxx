@@ -6,7 +6,9 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
+#include <vtkLogger.h>
 #include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
 #include <vtkObjectFactory.h>
@@ -31,12 +33,25 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include "mesh/topology.h"
 
 namespace srmesh
 {
 namespace cli
 {
+namespace
+{
+// Every path this run may write: claimed outputs and -o/--output values seen while parsing.
+std::vector<std::string>& output_paths()
+{
+  static std::vector<std::string> paths;
+  return paths;
+}
+} // namespace
 
 // ---------------------------------------------------------------------------------------------
 Args::Args(const std::string& command, int argc, char** argv, const std::vector<std::string>& flags)
@@ -62,11 +77,18 @@ Args::Args(const std::string& command, int argc, char** argv, const std::vector<
       }
       else if (!is_flag)
       {
-        if (i + 1 >= argc)
+        // A missing value (end of the line, or the next word is an option) is reported by the
+        // getter, or as an unknown option by finish(): the rest of the line, -o included, is
+        // still parsed.
+        const std::string next = i + 1 < argc ? argv[i + 1] : "";
+        if (i + 1 >= argc || next == "-o" || (next.size() > 2 && next.compare(0, 2, "--") == 0))
         {
-          throw usage_error("option --" + name + " needs a value");
+          missing_[name] = true;
         }
-        value = argv[++i];
+        else
+        {
+          value = argv[++i];
+        }
       }
       if (is_flag)
       {
@@ -74,6 +96,10 @@ Args::Args(const std::string& command, int argc, char** argv, const std::vector<
       }
       else
       {
+        if (name == "output")
+        {
+          output_paths().push_back(value);
+        }
         options_[name] = value;
       }
       continue;
@@ -85,6 +111,7 @@ Args::Args(const std::string& command, int argc, char** argv, const std::vector<
         throw usage_error("option -o needs a value");
       }
       options_["output"] = argv[++i];
+      output_paths().push_back(options_["output"]);
       continue;
     }
     if (a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1])))
@@ -109,9 +136,18 @@ bool Args::has(const std::string& name) const
   return options_.count(name) || flags_.count(name);
 }
 
+void Args::check_value(const std::string& name) const
+{
+  if (missing_.count(name))
+  {
+    throw usage_error("option --" + name + " needs a value");
+  }
+}
+
 std::string Args::get(const std::string& name, const std::string& fallback)
 {
   read_[name] = true;
+  check_value(name);
   auto it = options_.find(name);
   return it == options_.end() ? fallback : it->second;
 }
@@ -119,6 +155,7 @@ std::string Args::get(const std::string& name, const std::string& fallback)
 std::string Args::require(const std::string& name)
 {
   read_[name] = true;
+  check_value(name);
   auto it = options_.find(name);
   if (it == options_.end() || it->second.empty())
   {
@@ -131,6 +168,7 @@ std::string Args::require(const std::string& name)
 long Args::get_int(const std::string& name, long fallback, long min, long max)
 {
   read_[name] = true;
+  check_value(name);
   auto it = options_.find(name);
   if (it == options_.end())
   {
@@ -154,6 +192,7 @@ long Args::get_int(const std::string& name, long fallback, long min, long max)
 double Args::get_double(const std::string& name, double fallback, double min, double max)
 {
   read_[name] = true;
+  check_value(name);
   auto it = options_.find(name);
   if (it == options_.end())
   {
@@ -282,6 +321,275 @@ void check_obj_coordinates(const std::string& path)
   }
 }
 
+// vtkPLYReader 9.1 crashes (segfault, double free) on truncated files and trusts the face
+// indices. The whole file is walked here first: header syntax, every element's data present
+// (binary: byte sizes, list counts; ASCII: numeric tokens), face indices in range.
+void check_ply_file(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const auto bad = [&](const std::string& why) {
+    return input_error("cannot read '" + path + "': " + why);
+  };
+  struct Property
+  {
+    int size = 0;       // fixed size (bytes), or of the list's entries
+    int count_size = 0; // > 0: a list with a count of this size
+    bool is_float = false, count_is_float = false, is_signed = true;
+    std::string name;
+  };
+  struct Element
+  {
+    std::string name;
+    long long count = 0;
+    std::vector<Property> properties;
+  };
+  const auto type_of = [&](const std::string& t, Property& p, bool for_count) {
+    int size = 0;
+    bool fl = false, sg = true;
+    if (t == "char" || t == "int8") size = 1;
+    else if (t == "uchar" || t == "uint8") { size = 1; sg = false; }
+    else if (t == "short" || t == "int16") size = 2;
+    else if (t == "ushort" || t == "uint16") { size = 2; sg = false; }
+    else if (t == "int" || t == "int32") size = 4;
+    else if (t == "uint" || t == "uint32") { size = 4; sg = false; }
+    else if (t == "float" || t == "float32") { size = 4; fl = true; }
+    else if (t == "double" || t == "float64") { size = 8; fl = true; }
+    else throw bad("unknown PLY property type '" + t + "'");
+    if (for_count)
+    {
+      p.count_size = size;
+      p.count_is_float = fl;
+    }
+    else
+    {
+      p.size = size;
+      p.is_float = fl;
+      p.is_signed = sg;
+    }
+  };
+  std::string line;
+  std::getline(in, line);
+  if (line != "ply" && line != "ply\r")
+  {
+    throw bad("not a PLY file (no 'ply' header)");
+  }
+  std::string format;
+  std::vector<Element> elements;
+  bool ended = false;
+  while (std::getline(in, line))
+  {
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "end_header")
+    {
+      ended = true;
+      break;
+    }
+    if (key == "format")
+    {
+      words >> format;
+    }
+    else if (key == "element")
+    {
+      Element e;
+      std::string count;
+      words >> e.name >> count;
+      char* end = nullptr;
+      e.count = std::strtoll(count.c_str(), &end, 10);
+      if (count.empty() || *end != '\0' || e.count < 0)
+      {
+        throw bad("bad PLY element line '" + line + "'");
+      }
+      elements.push_back(e);
+    }
+    else if (key == "property")
+    {
+      if (elements.empty())
+      {
+        throw bad("PLY property before any element");
+      }
+      Property p;
+      std::string t;
+      words >> t;
+      if (t == "list")
+      {
+        std::string ct, it;
+        words >> ct >> it;
+        type_of(ct, p, true);
+        type_of(it, p, false);
+      }
+      else
+      {
+        type_of(t, p, false);
+      }
+      words >> p.name;
+      elements.back().properties.push_back(p);
+    }
+    else if (key != "comment" && key != "obj_info" && !key.empty())
+    {
+      throw bad("bad PLY header line '" + line + "'");
+    }
+  }
+  if (!ended)
+  {
+    throw bad("the PLY header has no end_header");
+  }
+  const bool ascii = format == "ascii";
+  const bool little = format == "binary_little_endian";
+  if (!ascii && !little && format != "binary_big_endian")
+  {
+    throw bad("unknown PLY format '" + format + "'");
+  }
+  long long vertices = -1;
+  for (const Element& e : elements)
+  {
+    if (e.name == "vertex")
+    {
+      vertices = e.count;
+    }
+  }
+  const auto truncated = [&](const Element& e, long long i) {
+    return bad("the file ends early (PLY element '" + e.name + "' " + std::to_string(i) + " of " +
+      std::to_string(e.count) + ")");
+  };
+  if (ascii)
+  {
+    std::string token;
+    const auto next = [&](double& v) {
+      if (!(in >> token))
+      {
+        return false;
+      }
+      char* end = nullptr;
+      v = std::strtod(token.c_str(), &end);
+      return *end == '\0';
+    };
+    for (const Element& e : elements)
+    {
+      for (long long i = 0; i < e.count; ++i)
+      {
+        for (const Property& p : e.properties)
+        {
+          double v = 0;
+          long long n = 1;
+          if (p.count_size > 0)
+          {
+            if (!next(v))
+            {
+              throw in ? bad("bad PLY number '" + token + "'") : truncated(e, i);
+            }
+            if (v < 0 || v > 1e6 || v != std::floor(v))
+            {
+              throw bad("bad PLY list size " + token);
+            }
+            n = static_cast<long long>(v);
+          }
+          for (long long k = 0; k < n; ++k)
+          {
+            if (!next(v))
+            {
+              throw in ? bad("bad PLY number '" + token + "'") : truncated(e, i);
+            }
+            if (e.name == "face" && p.count_size > 0 && vertices >= 0 && (v < 0 || v >= vertices))
+            {
+              throw bad("face " + std::to_string(i) + " refers to vertex " + token + " of " +
+                std::to_string(vertices));
+            }
+          }
+        }
+      }
+    }
+    return;
+  }
+  const uint16_t probe = 1;
+  unsigned char first;
+  std::memcpy(&first, &probe, 1);
+  const bool swap = little != (first == 1);
+  const auto read_value = [&](int size, bool fl, bool sg, double& v) {
+    unsigned char b[8];
+    if (!in.read(reinterpret_cast<char*>(b), size))
+    {
+      return false;
+    }
+    if (swap)
+    {
+      std::reverse(b, b + size);
+    }
+    switch (size)
+    {
+      case 1: v = sg ? double(*reinterpret_cast<int8_t*>(b)) : double(b[0]); break;
+      case 2: { int16_t x; uint16_t u; std::memcpy(&x, b, 2); std::memcpy(&u, b, 2); v = sg ? x : u; break; }
+      case 4:
+        if (fl) { float f; std::memcpy(&f, b, 4); v = f; }
+        else { int32_t x; uint32_t u; std::memcpy(&x, b, 4); std::memcpy(&u, b, 4); v = sg ? double(x) : double(u); }
+        break;
+      default: { double d; std::memcpy(&d, b, 8); v = d; break; }
+    }
+    return true;
+  };
+  for (const Element& e : elements)
+  {
+    long long fixed = 0;
+    bool has_list = false;
+    for (const Property& p : e.properties)
+    {
+      has_list = has_list || p.count_size > 0;
+      fixed += p.count_size > 0 ? 0 : p.size;
+    }
+    const bool check_indices = e.name == "face" && vertices >= 0;
+    if (!has_list && !check_indices)
+    {
+      // Skip the whole block at once; seekg past the end is caught by the next read or here.
+      const std::streamoff here = in.tellg();
+      in.seekg(0, std::ios::end);
+      const std::streamoff size = in.tellg();
+      if (here < 0 || size - here < fixed * e.count)
+      {
+        throw truncated(e, (size - here) / std::max(1LL, fixed));
+      }
+      in.seekg(here + fixed * e.count);
+      continue;
+    }
+    for (long long i = 0; i < e.count; ++i)
+    {
+      for (const Property& p : e.properties)
+      {
+        double v = 0;
+        long long n = 1;
+        if (p.count_size > 0)
+        {
+          if (!read_value(p.count_size, p.count_is_float, false, v))
+          {
+            throw truncated(e, i);
+          }
+          if (v < 0 || v > 1e6 || v != std::floor(v))
+          {
+            throw bad("bad PLY list size " + std::to_string(v));
+          }
+          n = static_cast<long long>(v);
+        }
+        for (long long k = 0; k < n; ++k)
+        {
+          if (!read_value(p.size, p.is_float, p.is_signed, v))
+          {
+            throw truncated(e, i);
+          }
+          if (check_indices && p.count_size > 0 && (!(v >= 0) || v >= vertices))
+          {
+            throw bad("face " + std::to_string(i) + " refers to vertex " +
+              std::to_string(static_cast<long long>(v)) + " of " + std::to_string(vertices));
+          }
+        }
+      }
+    }
+  }
+}
+
 vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
 {
   TriMesh mesh;
@@ -315,6 +623,11 @@ vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
 vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
 {
   {
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    {
+      throw input_error("cannot read '" + path + "': it is a directory");
+    }
     std::ifstream probe(path, std::ios::binary);
     if (!probe)
     {
@@ -344,6 +657,7 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   };
   if (ext == "ply")
   {
+    check_ply_file(path);
     read_with(vtkSmartPointer<vtkPLYReader>::New());
   }
   else if (ext == "obj")
@@ -480,6 +794,181 @@ void quiet_vtk_output()
 {
   auto w = vtkSmartPointer<QuietOutputWindow>::New();
   vtkOutputWindow::SetInstance(w);
+  // vtkLogger (vtkLog, and the executive's "ERR| ... returned failure for request" in builds
+  // where it logs) writes to stderr on its own.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+}
+
+void claim_output(const std::string& path, const std::vector<std::string>& extensions)
+{
+  const std::string ext = extension(path);
+  if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end())
+  {
+    std::string list;
+    for (const auto& e : extensions)
+    {
+      list += (list.empty() ? "." : ", .") + e;
+    }
+    throw usage_error("'" + path + "': unknown output format (expected " + list + ")");
+  }
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+  {
+    throw usage_error("cannot write '" + path + "': it is a directory");
+  }
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+  {
+    throw usage_error("cannot write '" + path + "': directory '" + dir + "' does not exist");
+  }
+  if (::access(dir.c_str(), W_OK) != 0)
+  {
+    throw usage_error("cannot write '" + path + "': directory '" + dir + "' is not writable");
+  }
+  output_paths().push_back(path);
+}
+
+void discard_outputs(int argc, char** argv)
+{
+  std::vector<std::string> done;
+  for (const std::string& path : output_paths())
+  {
+    if (path.empty() || std::find(done.begin(), done.end(), path) != done.end())
+    {
+      continue;
+    }
+    done.push_back(path);
+    struct stat st;
+    if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+    {
+      continue;
+    }
+    // Never remove a file that the command line also names otherwise (e.g. as the input).
+    int names = 0;
+    for (int i = 1; i < argc; ++i)
+    {
+      struct stat other;
+      if (::stat(argv[i], &other) == 0 && other.st_dev == st.st_dev && other.st_ino == st.st_ino)
+      {
+        ++names;
+      }
+    }
+    if (names <= 1)
+    {
+      std::remove(path.c_str());
+    }
+  }
+}
+
+std::string one_line(const std::string& message)
+{
+  std::string m;
+  m.reserve(message.size());
+  for (unsigned char c : message)
+  {
+    if (c == '\n' || c == '\r' || c == '\t')
+    {
+      if (!m.empty() && m.back() != ' ')
+      {
+        m += ' ';
+      }
+    }
+    else
+    {
+      m += (c < 0x20 || c >= 0x7f) ? '?' : static_cast<char>(c);
+    }
+  }
+  while (!m.empty() && m.back() == ' ')
+  {
+    m.pop_back();
+  }
+  if (m.size() > 2000)
+  {
+    m = m.substr(0, 2000) + "...";
+  }
+  return m.empty() ? "unknown error" : m;
+}
+
+void check_output_mesh(vtkPolyData* mesh, const std::string& what)
+{
+  TriMesh m;
+  m.points.resize(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      throw processing_error(what + " has a non-finite point (" + std::to_string(i) + ")");
+    }
+    m.points[i] = Vec3(p[0], p[1], p[2]);
+  }
+  long others = 0;
+  if (mesh->GetPolys())
+  {
+    auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (n == 3)
+      {
+        m.faces.push_back(
+          { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+      }
+      else
+      {
+        ++others;
+      }
+    }
+  }
+  if (m.faces.empty() || others > 0 || mesh->GetNumberOfStrips() > 0)
+  {
+    throw processing_error(what + (m.faces.empty() ? " has no triangles" : " has non-triangle cells"));
+  }
+  std::vector<Vec3> used;
+  used.reserve(m.points.size());
+  std::vector<char> is_used(m.points.size(), 0);
+  long repeated = 0;
+  for (const Face& f : m.faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (f[k] < 0 || f[k] >= static_cast<int>(m.points.size()))
+      {
+        throw processing_error(what + " has a triangle with an invalid point index");
+      }
+      if (!is_used[f[k]])
+      {
+        is_used[f[k]] = 1;
+        used.push_back(m.points[f[k]]);
+      }
+    }
+    repeated += (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) ? 1 : 0;
+  }
+  if (repeated > 0)
+  {
+    throw processing_error(what + " has " + std::to_string(repeated) +
+      " triangles with a repeated corner (a bug: please report it with the input)");
+  }
+  const double diag = bounding_box_diagonal(used);
+  long degenerate = 0;
+  for (const Face& f : m.faces)
+  {
+    const Vec3 n = (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
+    degenerate += n.norm() <= 1e-12 * diag * diag ? 1 : 0;
+  }
+  const Topology topo(m);
+  const int nm_edges = topo.num_nonmanifold_edges();
+  const int nm_vertices = topo.num_nonmanifold_vertices();
+  if (degenerate > 0 || nm_edges > 0 || nm_vertices > 0)
+  {
+    throw processing_error(what + " is not a valid mesh (" + std::to_string(nm_edges) +
+      " non-manifold edges, " + std::to_string(nm_vertices) + " non-manifold vertices, " +
+      std::to_string(degenerate) + " degenerate triangles); nothing was written");
+  }
 }
 
 void run(vtkAlgorithm* algorithm, ExitCode code)

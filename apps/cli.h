@@ -71,6 +71,8 @@ private:
   std::map<std::string, std::string> options_;
   std::map<std::string, bool> flags_;
   mutable std::map<std::string, bool> read_;
+  std::map<std::string, bool> missing_; ///< options given without a value
+  void check_value(const std::string& name) const;
 };
 
 /// Reads PLY, OBJ, STL, VTP, legacy VTK and OFF by extension; polygons are triangulated.
@@ -78,6 +80,27 @@ private:
 vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path);
 /// Writes by extension (.vtp, .ply, .obj, .stl, .vtk), atomically (temporary file + rename).
 void write_mesh(vtkPolyData* mesh, const std::string& path);
+
+/// Declares a file this run will write (the main output, --stats, --render) and checks it before
+/// any work is done: a known extension (from `extensions`, lower case without the dot), an
+/// existing directory, not a directory itself. Throws a usage error otherwise. If the run then
+/// fails, main calls discard_outputs(), which removes what is at the claimed paths.
+void claim_output(const std::string& path,
+  const std::vector<std::string>& extensions = { "vtp", "ply", "obj", "stl", "vtk" });
+/// After a failure: removes the regular files at every claimed path (and at every -o/--output
+/// value seen on the command line), so that a failed run never leaves a partial or stale output
+/// that could be mistaken for its result. A path that is also one of the other command-line
+/// words (the output given as the input too) is never removed. Directories are never touched.
+void discard_outputs(int argc, char** argv);
+
+/// Turns a message into one printable line (control and non-ASCII bytes become '?'), for the
+/// single "srmesh: error:" line.
+std::string one_line(const std::string& message);
+
+/// Checks the remesher's output before it is written: every edge in at most two triangles, one
+/// fan per vertex, no triangle with 2*area <= 1e-12 * (bbox diagonal)^2 (the definition of
+/// `srmesh stats`). Throws a processing error naming what is wrong.
+void check_output_mesh(vtkPolyData* mesh, const std::string& what);
 
 /// Updates `algorithm`; if it reports an error (or the output is empty), throws a processing
 /// error with the filter's own message.

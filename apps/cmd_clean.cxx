@@ -34,6 +34,7 @@ int clean_main(int argc, char** argv)
   }
   args.expect_positionals(1, "one input mesh");
   const std::string out = args.require("output");
+  srmesh::cli::claim_output(out);
   auto filter = vtkSmartPointer<vtkSRClean>::New();
   filter->SetWeldTolerance(args.get_double("weld-tolerance", 0.0, 0.0, 0.1));
   filter->SetAreaTolerance(args.get_double("area-tolerance", 1e-12, 0.0, 0.01));

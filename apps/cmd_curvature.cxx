@@ -23,6 +23,7 @@ int curvature_main(int argc, char** argv)
   }
   args.expect_positionals(1, "one input mesh");
   const std::string out = args.require("output");
+  srmesh::cli::claim_output(out);
   args.finish();
   auto mesh = srmesh::cli::read_mesh(args.positionals()[0]);
   auto filter = vtkSmartPointer<vtkSRCurvature>::New();

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <unistd.h>
 
 namespace
 {
@@ -60,6 +61,7 @@ int remesh_main(int argc, char** argv)
   args.expect_positionals(1, "one input mesh");
   const std::string in_path = args.positionals()[0];
   const std::string out = args.require("output");
+  srmesh::cli::claim_output(out);
   const bool has_target = args.has("target-vertices");
   const bool has_sites = args.has("sites");
   if (has_target && has_sites)
@@ -83,6 +85,14 @@ int remesh_main(int argc, char** argv)
   const std::string stats_path = args.get("stats", "");
   const std::string render_path = args.get("render", "");
   const std::string stages = args.get("keep-stages", "");
+  if (args.has("stats"))
+  {
+    srmesh::cli::claim_output(stats_path, { "json" });
+  }
+  if (args.has("render"))
+  {
+    srmesh::cli::claim_output(render_path, { "png" });
+  }
   const bool bars = srmesh::cli::progress_wanted(args.flag("quiet"));
   args.finish();
 
@@ -119,7 +129,7 @@ int remesh_main(int argc, char** argv)
     quality->SetInputData(result);
     quality->SetReferenceData(input);
     srmesh::cli::run(quality);
-    const std::string tmp = stats_path + ".tmp";
+    const std::string tmp = stats_path + ".tmp-" + std::to_string(::getpid());
     {
       std::ofstream f(tmp);
       f << srmesh::cli::stats_json(srmesh::cli::stats_rows(quality)) << "\n";

@@ -45,6 +45,7 @@ int render_main(int argc, char** argv)
   }
   args.expect_positionals(1, "one input mesh");
   const std::string out = args.require("output");
+  srmesh::cli::claim_output(out, { "png" });
   srmesh::cli::RenderOptions options;
   options.array = args.get("array", "");
   if (args.has("array") && options.array.empty())

@@ -42,6 +42,7 @@ int segment_main(int argc, char** argv)
   }
   args.expect_positionals(1, "one input mesh");
   const std::string out = args.require("output");
+  srmesh::cli::claim_output(out);
   if (!args.has("sites"))
   {
     throw srmesh::cli::usage_error("segment: --sites M is required");

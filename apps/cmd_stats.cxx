@@ -57,6 +57,10 @@ int stats_main(int argc, char** argv)
   const bool json = args.flag("json");
   const long samples = args.get_int("samples", 0, 0, 100000000);
   const std::string out = args.get("output", "");
+  if (!out.empty())
+  {
+    srmesh::cli::claim_output(out);
+  }
   args.finish();
 
   auto mesh = srmesh::cli::read_mesh(args.positionals()[0]);

@@ -15,11 +15,17 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
+#include <set>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -64,18 +70,168 @@ double since(clock::time_point t)
   return std::chrono::duration<double>(clock::now() - t).count();
 }
 
-void timed_run(vtkAlgorithm* a, const char* label, bool bars, double& seconds)
+void timed_run(vtkAlgorithm* a, const char* label, bool bars, double& seconds,
+  ExitCode code = kProcessing)
 {
   const auto t = clock::now();
   ProgressBar bar(a, label, bars);
-  run(a);
+  run(a, code);
   seconds += since(t);
+}
+
+// The stitcher can leave a few triangles of zero area (2A <= 1e-12 diag^2, the definition of
+// `srmesh stats`): a vertex lying exactly on the opposite edge, mostly along the boundary of
+// holes (the elephant). They are repaired without changing the surface: an interior one by
+// flipping its longest edge (the other corner lies on it), a boundary one by removing it (its
+// corner becomes a boundary vertex; only if that keeps the vertex a single fan). Cell data
+// follow the faces (a flipped pair keeps the data of the two faces it replaces).
+vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int& removed)
+{
+  flipped = removed = 0;
+  using Tri = std::array<vtkIdType, 3>;
+  std::vector<Tri> faces;
+  std::vector<vtkIdType> cell_of;
+  {
+    auto it = vtk::TakeSmartPointer(in->GetPolys()->NewIterator());
+    vtkIdType cell = 0;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (n != 3 || in->GetNumberOfVerts() + in->GetNumberOfLines() + in->GetNumberOfStrips() > 0)
+      {
+        return in; // only plain triangle meshes are repaired; the output check reports the rest
+      }
+      faces.push_back({ ids[0], ids[1], ids[2] });
+      cell_of.push_back(cell);
+    }
+  }
+  const auto P = [&](vtkIdType i) {
+    double p[3];
+    in->GetPoint(i, p);
+    return Vec3(p[0], p[1], p[2]);
+  };
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (const Tri& t : faces)
+  {
+    for (vtkIdType v : t)
+    {
+      const Vec3 p = P(v);
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+    }
+  }
+  const double diag2 = (hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    (hi[2] - lo[2]) * (hi[2] - lo[2]);
+  const auto zero = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+    return (P(b) - P(a)).cross(P(c) - P(a)).norm() <= 1e-12 * diag2;
+  };
+  std::vector<char> alive(faces.size(), 1);
+  bool changed = true;
+  for (int round = 0; round < 20 && changed; ++round)
+  {
+    changed = false;
+    std::map<std::pair<vtkIdType, vtkIdType>, int> edge; // directed edge -> face
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      if (alive[f])
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          edge[{ faces[f][k], faces[f][(k + 1) % 3] }] = static_cast<int>(f);
+        }
+      }
+    }
+    std::set<vtkIdType> boundary;
+    for (const auto& e : edge)
+    {
+      if (!edge.count({ e.first.second, e.first.first }))
+      {
+        boundary.insert(e.first.first);
+        boundary.insert(e.first.second);
+      }
+    }
+    const auto has_edge = [&](vtkIdType a, vtkIdType b) {
+      return edge.count({ a, b }) || edge.count({ b, a });
+    };
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      if (!alive[f] || !zero(faces[f][0], faces[f][1], faces[f][2]))
+      {
+        continue;
+      }
+      int k = 0;
+      double longest = -1;
+      for (int j = 0; j < 3; ++j)
+      {
+        const double l = (P(faces[f][(j + 1) % 3]) - P(faces[f][j])).squaredNorm();
+        if (l > longest)
+        {
+          longest = l;
+          k = j;
+        }
+      }
+      const vtkIdType a = faces[f][k], b = faces[f][(k + 1) % 3], v = faces[f][(k + 2) % 3];
+      const auto opp = edge.find({ b, a });
+      if (opp == edge.end())
+      {
+        if (!boundary.count(v) && edge.count({ v, b }) && edge.count({ a, v }))
+        {
+          alive[f] = 0;
+          ++removed;
+          changed = true;
+          break; // the edge map is stale: next round
+        }
+        continue;
+      }
+      const int g = opp->second;
+      vtkIdType w = -1;
+      for (vtkIdType x : faces[g])
+      {
+        w = (x != a && x != b) ? x : w;
+      }
+      if (w < 0 || w == v || has_edge(v, w) || zero(a, w, v) || zero(w, b, v))
+      {
+        continue;
+      }
+      faces[f] = { a, w, v };
+      faces[g] = { w, b, v };
+      ++flipped;
+      changed = true;
+      break;
+    }
+  }
+  if (flipped + removed == 0)
+  {
+    return in;
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(in->GetPoints());
+  out->GetPointData()->ShallowCopy(in->GetPointData());
+  out->GetFieldData()->ShallowCopy(in->GetFieldData());
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  out->GetCellData()->CopyAllocate(in->GetCellData(), static_cast<vtkIdType>(faces.size()));
+  vtkIdType next = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (alive[f])
+    {
+      polys->InsertNextCell(3, faces[f].data());
+      out->GetCellData()->CopyData(in->GetCellData(), cell_of[f], next++);
+    }
+  }
+  out->SetPolys(polys);
+  return out;
 }
 } // namespace
 
 vtkPolyData* RemeshPipeline::result() const
 {
-  return stitcher->GetOutput();
+  return final_mesh ? final_mesh.Get() : stitcher->GetOutput();
 }
 
 RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
@@ -88,7 +244,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   {
     p.clean->OrientOff();
   }
-  timed_run(p.clean, "clean", false, p.stage_seconds[0]);
+  // The cleaner fails only on the input (nothing left after cleaning, bad indices): exit code 3.
+  timed_run(p.clean, "clean", false, p.stage_seconds[0], kInput);
   if (s.report)
   {
     print_clean_report(p.clean, std::cerr);
@@ -147,32 +304,21 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   // predict the output size from the patch layout (exact: V' = V + E per Loop level), correct
   // once. A segmentation the patch builder cannot turn into a valid layout is drawn again from
   // the next seed (at most three times), with a warning.
-  int sites = has_sites ? static_cast<int>(s.sites) : initial_sites_for_target(target, s.levels);
+  // A segmentation that fails later (no valid patch layout, a fit or stitch failure, or an
+  // output that is not a valid mesh) is drawn again from the next seed, at most three times,
+  // with a warning; then the last error is reported.
   int retries = 0;
+  for (;;)
+  {
+  try
+  {
+  int sites = has_sites ? static_cast<int>(s.sites) : initial_sites_for_target(target, s.levels);
   for (int round = 0; round < (has_sites ? 1 : 2); ++round)
   {
     sites = static_cast<int>(std::min<long>(sites, used));
     p.segmentation->SetNumberOfSites(sites);
     timed_run(p.segmentation, "segmentation", s.progress_bars, p.stage_seconds[2]);
-    try
-    {
-      timed_run(p.patches, "patches", s.progress_bars, p.stage_seconds[3]);
-    }
-    catch (const Failure& f)
-    {
-      if (++retries > 3)
-      {
-        throw;
-      }
-      if (s.report)
-      {
-        std::cerr << "remesh: warning: " << f.what() << "; segmenting again with seed "
-                  << s.seed + retries << "\n";
-      }
-      p.segmentation->SetSeed(s.seed + retries);
-      --round;
-      continue;
-    }
+    timed_run(p.patches, "patches", s.progress_bars, p.stage_seconds[3]);
     if (has_sites)
     {
       break;
@@ -193,6 +339,31 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   p.sites = sites;
   timed_run(p.fit, "fitting", s.progress_bars, p.stage_seconds[4]);
   timed_run(p.stitcher, "stitching", s.progress_bars, p.stage_seconds[5]);
+  int flipped = 0, removed = 0;
+  p.final_mesh = repair_zero_area(p.stitcher->GetOutput(), flipped, removed);
+  if ((flipped || removed) && s.report)
+  {
+    std::cerr << "remesh: repaired " << flipped + removed << " zero-area triangles (" << flipped
+              << " edge flips, " << removed << " boundary caps removed)\n";
+  }
+  check_output_mesh(p.final_mesh, "the remeshed surface");
+  break;
+  }
+  catch (const Failure& f)
+  {
+    if (f.code != kProcessing || ++retries > 3)
+    {
+      throw;
+    }
+    if (s.report)
+    {
+      std::cerr << "remesh: warning: " << f.what() << "; segmenting again with seed "
+                << s.seed + retries << "\n";
+    }
+    p.segmentation->SetSeed(s.seed + retries);
+    p.final_mesh = nullptr;
+  }
+  }
   p.seconds = since(t_start);
   return p;
 }

@@ -2,6 +2,7 @@
 // stitch), shared by `srmesh remesh`, `srmesh compare` and the benchmarks.
 #pragma once
 
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -43,6 +44,8 @@ struct RemeshPipeline
   vtkSmartPointer<vtkSRPatchBuilder> patches;
   vtkSmartPointer<vtkSRSubdivisionFit> fit;
   vtkSmartPointer<vtkSRStitcher> stitcher;
+  /// The stitcher's output after the zero-area repair (null until the run is done).
+  vtkSmartPointer<vtkPolyData> final_mesh;
   int sites = 0;          ///< sites of the final segmentation request
   double seconds = 0;     ///< wall time of the whole run
   double stage_seconds[6] = { 0, 0, 0, 0, 0, 0 }; ///< clean, curvature, segmentation (all

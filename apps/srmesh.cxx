@@ -43,23 +43,35 @@ int main(int argc, char** argv)
   {
     if (name == c.name)
     {
+      // Every failure: remove what the run would have written (partial or stale), then one
+      // "srmesh: error:" line.
+      using srmesh::cli::one_line;
       try
       {
         return c.run(argc - 1, argv + 1);
       }
       catch (const srmesh::cli::Failure& f)
       {
-        std::cerr << "srmesh: error: " << f.what() << "\n";
+        srmesh::cli::discard_outputs(argc, argv);
+        std::cerr << "srmesh: error: " << one_line(f.what()) << std::endl;
         return f.code;
       }
       catch (const std::bad_alloc&)
       {
-        std::cerr << "srmesh: error: out of memory\n";
+        srmesh::cli::discard_outputs(argc, argv);
+        std::cerr << "srmesh: error: out of memory" << std::endl;
         return srmesh::cli::kProcessing;
       }
       catch (const std::exception& e)
       {
-        std::cerr << "srmesh: error: " << e.what() << "\n";
+        srmesh::cli::discard_outputs(argc, argv);
+        std::cerr << "srmesh: error: " << one_line(e.what()) << std::endl;
+        return srmesh::cli::kProcessing;
+      }
+      catch (...)
+      {
+        srmesh::cli::discard_outputs(argc, argv);
+        std::cerr << "srmesh: error: unknown failure" << std::endl;
         return srmesh::cli::kProcessing;
       }
     }
