@@ -3,12 +3,12 @@
 #include "io/off.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkLogger.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
-#include <vtkLogger.h>
 #include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
 #include <vtkObjectFactory.h>

@@ -244,7 +244,7 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   {
     p.clean->OrientOff();
   }
-  // The cleaner fails only on the input (nothing left after cleaning, bad indices): exit code 3.
+  // Nothing usable left after cleaning is an input error.
   timed_run(p.clean, "clean", false, p.stage_seconds[0], kInput);
   if (s.report)
   {
@@ -259,13 +259,20 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
       std::to_string(s.levels) + " level(s) can give from " + std::to_string(used) +
       " input vertices");
   }
-  // Memory guard, before anything is allocated: about 3 * 4^L output vertices per site.
-  const double expected = has_sites ? 3.0 * std::pow(4.0, s.levels) * s.sites : double(target);
-  if (expected > 5e7)
+  // Memory guard, before anything is allocated: about 3 * 4^L output vertices per site (sites
+  // are capped at the input's vertex count), twice as many triangles. The fit stage refuses more
+  // than 20 million triangles (FitOptions::max_triangles) only after the segmentation ran, so
+  // the same limit is applied here first.
+  const double expected = has_sites
+    ? 3.0 * std::pow(4.0, s.levels) * double(std::min<long>(s.sites, used))
+    : double(target);
+  if (2.0 * expected > 2e7)
   {
     throw usage_error("the output would have about " +
-      std::to_string(static_cast<long long>(expected)) +
-      " vertices (over 50 million, several GB): lower --levels or the target");
+      std::to_string(static_cast<long long>(expected)) + " vertices and " +
+      std::to_string(static_cast<long long>(2 * expected)) +
+      " triangles (over the limit of 20 million triangles, several GB): lower --levels, "
+      "--sites or --target-vertices");
   }
 
   p.curvature = vtkSmartPointer<vtkSRCurvature>::New();
