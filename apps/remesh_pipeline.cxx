@@ -261,17 +261,18 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   }
   // Memory guard, before anything is allocated: about 3 * 4^L output vertices per site (sites
   // are capped at the input's vertex count), twice as many triangles. The fit stage refuses more
-  // than 20 million triangles (FitOptions::max_triangles) only after the segmentation ran, so
-  // the same limit is applied here first.
+  // than 20 million triangles (FitOptions::max_triangles), but only after the segmentation ran;
+  // here the limit is 10 million triangles (about 5 million vertices, a few GB), checked before
+  // anything is allocated.
   const double expected = has_sites
     ? 3.0 * std::pow(4.0, s.levels) * double(std::min<long>(s.sites, used))
     : double(target);
-  if (2.0 * expected > 2e7)
+  if (2.0 * expected > 1e7)
   {
     throw usage_error("the output would have about " +
       std::to_string(static_cast<long long>(expected)) + " vertices and " +
       std::to_string(static_cast<long long>(2 * expected)) +
-      " triangles (over the limit of 20 million triangles, several GB): lower --levels, "
+      " triangles (over the limit of 10 million triangles, several GB): lower --levels, "
       "--sites or --target-vertices");
   }
 

@@ -1,8 +1,9 @@
 """Randomised full-pipeline test (issue 7): small meshes perturbed with faces deleted, vertices
 duplicated (faces moved onto copies: unwelded seams and pinched vertices) and coordinates
 jittered, seeded, through `srmesh remesh`. Every run must end without a signal within 120 s and
-either exit 0 with a valid output mesh or exit with a clean error (one `srmesh: error:` line, no
-output file). The checks are those of test_robustness.py.
+either exit 0 with a valid output mesh that has the Euler characteristic and the number of
+boundary loops of the cleaned input (`srmesh clean`), or exit with a clean error (one
+`srmesh: error:` line, no output file). The checks are those of test_robustness.py.
 
 SRMESH_RANDOM_VARIANTS overrides the number of variants (default 30).
 """
@@ -81,7 +82,8 @@ def make_variants(n):
         cases.append(rb.Case("variant %d: %s, %d of %d faces, %d points (.%s)" % (
             i, name, len(f), len(faces), len(p), ext), make,
             args=["--target-vertices", str(target), "--seed", str(seed), "--lloyd-iterations", "5",
-                  "--relax-iterations", "3"], stale=(i % 4 == 0)))
+                  "--relax-iterations", "3"], stale=(i % 4 == 0),
+            topology="input"))
     return cases
 
 

@@ -477,10 +477,14 @@ def make_cases():
                        (["--frobnicate"], 2), (["--target-vertices"], 2),
                        (["--sites", "10", "--target-vertices", "100"], 2),
                        (["--stitch", "zigzag"], 2), (["--relax-iterations", "1e9"], 2),
-                       (["--density-exponent", "nan"], 2), (["--target-vertices", "500000"], 2),
-                       (["--sites", "100000", "--levels", "5"], 2)):
+                       (["--density-exponent", "nan"], 2), (["--target-vertices", "500000"], 2)):
         cases.append(Case("param: " + " ".join(args), small, args=args, expect="error", code=code,
                           stale=True))
+    cases.append(Case("param: --levels 5 --target-vertices 11000000 (memory guard)",
+                      data("elephant_with_holes.ply"),
+                      args=["--levels", "5", "--target-vertices", "11000000"], expect="error", code=2))
+    cases.append(Case("param: --levels 5 --sites 100000 (memory guard)", data("elephant_with_holes.ply"),
+                      args=["--levels", "5", "--sites", "100000"], expect="error", code=2))
     cases.append(Case("param: missing -o", small, args=FAST, expect="error", code=2, output=None))
     cases.append(Case("param: two inputs", small, args=FAST + ["extra.obj"], expect="error", code=2))
     cases.append(Case("param: --sites 1 (one patch for a sphere)", small,
