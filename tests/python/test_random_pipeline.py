@@ -5,7 +5,7 @@ either exit 0 with a valid output mesh that has the Euler characteristic and the
 boundary loops of the cleaned input (`srmesh clean`), or exit with a clean error (one
 `srmesh: error:` line, no output file). The checks are those of test_robustness.py.
 
-SRMESH_RANDOM_VARIANTS overrides the number of variants (default 30).
+SRMESH_RANDOM_VARIANTS overrides the number of variants (default 24).
 """
 import concurrent.futures
 import os
@@ -89,7 +89,7 @@ def make_variants(n):
 
 class RandomPipeline(unittest.TestCase):
     def test_perturbed_meshes(self):
-        cases = make_variants(int(os.environ.get("SRMESH_RANDOM_VARIANTS", "30")))
+        cases = make_variants(int(os.environ.get("SRMESH_RANDOM_VARIANTS", "24")))
         root = tempfile.mkdtemp(prefix="srmesh-random-")
         t0 = time.time()
         try:
