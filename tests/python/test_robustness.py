@@ -620,7 +620,7 @@ def markdown_table(results):
             "|---:|---|---|---|---:|---:|---|"]
     for i, r in enumerate(results, 1):
         c = r["case"]
-        outcome = r.get("outcome", "?").replace("|", "\\|")
+        outcome = r.get("outcome", "?").replace(r["dir"] + "/", "").replace("|", "\\|")
         if len(outcome) > 140:
             outcome = outcome[:137] + "..."
         verdict = "pass" if not r["problems"] else "FAIL: " + "; ".join(r["problems"]).replace("|", "\\|")
