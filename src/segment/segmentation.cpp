@@ -12,6 +12,7 @@
 #include <numeric>
 #include <queue>
 #include <random>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -927,10 +928,35 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
     }
     const int m = static_cast<int>(sites.size());
     const SegmentStats s = segment_counts(mesh, topo, label, m);
+    // A segment away from the boundary with a single neighbouring segment (one of two segments
+    // covering a closed component, or a cap inside another segment) meets no corner, and the patch builder cannot
+    // make a polygon of it: it is split like a non-disk one (issue 7: truck.obj's small closed
+    // components).
+    std::vector<std::set<int>> neighbours(m);
+    for (const Face& f : mesh.faces)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = label[f[k]], b = label[f[(k + 1) % 3]];
+        if (a >= 0 && b >= 0 && a != b)
+        {
+          neighbours[a].insert(b);
+          neighbours[b].insert(a);
+        }
+      }
+    }
+    std::vector<char> on_boundary(m, 0);
+    for (int v = 0; v < n; ++v)
+    {
+      if (label[v] >= 0 && topo.is_boundary_vertex(v))
+      {
+        on_boundary[label[v]] = 1;
+      }
+    }
     std::vector<int> bad;
     for (int i = 0; i < m; ++i)
     {
-      if (s.v[i] - s.e[i] + s.f[i] != 1)
+      if (s.v[i] - s.e[i] + s.f[i] != 1 || (neighbours[i].size() == 1 && !on_boundary[i]))
       {
         bad.push_back(i);
       }
