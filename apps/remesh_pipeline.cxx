@@ -2,6 +2,7 @@
 
 #include "clean_report.h"
 #include "cli.h"
+#include "mesh_convert.h"
 #include "progress.h"
 
 #include "remesh/remesh.h"
@@ -16,6 +17,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -38,30 +40,29 @@ namespace cli
 {
 namespace
 {
-// The control mesh a patch builder produced, as a core mesh (for the vertex-count prediction).
-TriMesh control_of(vtkPolyData* patches)
+// Fan triangles (= sides) of every patch, from the patch builder's SegmentId cell array.
+std::vector<int> sides_per_patch(vtkPolyData* patches)
 {
-  TriMesh m;
-  m.points.resize(patches->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < patches->GetNumberOfPoints(); ++i)
+  std::vector<int> sides;
+  vtkDataArray* seg = patches->GetCellData()->GetArray("SegmentId");
+  if (!seg)
   {
-    double p[3];
-    patches->GetPoint(i, p);
-    m.points[i] = Vec3(p[0], p[1], p[2]);
+    throw processing_error("the patch layout has no SegmentId cell array");
   }
-  auto it = vtk::TakeSmartPointer(patches->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  const vtkIdType first_poly = patches->GetNumberOfVerts() + patches->GetNumberOfLines();
+  for (vtkIdType c = 0; c < patches->GetNumberOfPolys(); ++c)
   {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    if (n == 3)
+    const int s = static_cast<int>(seg->GetTuple1(first_poly + c));
+    if (s >= 0)
     {
-      m.faces.push_back(
-        { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+      if (s >= static_cast<int>(sides.size()))
+      {
+        sides.resize(s + 1, 0);
+      }
+      ++sides[s];
     }
   }
-  return m;
+  return sides;
 }
 
 using clock = std::chrono::steady_clock;
@@ -306,6 +307,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   p.stitcher->SetInputConnection(2, p.segmentation->GetOutputPort());
   p.stitcher->SetStitchMode(s.paper_strips ? vtkSRStitcher::PAPER_STRIPS : vtkSRStitcher::MERGE_MID_CURVE);
   p.stitcher->SetRelaxationIterations(s.relax_iterations);
+  p.stitcher->SetSnapThreshold(s.snap_threshold);
+  p.stitcher->SetRepairBadTriangles(s.repair);
 
   timed_run(p.curvature, "curvature", s.progress_bars, p.stage_seconds[1]);
   // Sites: exactly `sites`, or calibrated to the target: segment with the first guess,
@@ -331,7 +334,9 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
     {
       break;
     }
-    const long predicted = predicted_refined_vertices(control_of(p.patches->GetOutput()), s.levels);
+    const long predicted = s.paper_strips
+      ? predicted_unshared_vertices(sides_per_patch(p.patches->GetOutput()), s.levels)
+      : predicted_refined_vertices(to_trimesh(p.patches->GetOutput()), s.levels);
     const double ratio = double(target) / double(std::max(1L, predicted));
     if (std::abs(ratio - 1.0) <= 0.04)
     {

@@ -1,5 +1,6 @@
 #include "mesh/topology.h"
 #include "stitch/relax.h"
+#include "remesh/remesh.h"
 #include "stitch/stitch.h"
 #include "test_meshes.h"
 
@@ -168,4 +169,64 @@ TEST(Relax, RejectsBadParameters)
   o.step = 0.5;
   o.iterations = -1;
   EXPECT_THROW(relax_on_surface(m, projector, o), InvalidParameter);
+}
+
+TEST(Snap, PullsAVertexOntoAMissedTip)
+{
+  // The input: a plane with one tall thin spike; the mesh: the same plane without it.
+  TriMesh input = test::grid(8, 8);
+  const int centre = 4 * 9 + 4;
+  input.points[centre].z() = 0.5;
+  TriMesh mesh = test::grid(8, 8);
+  SnapOptions options;
+  options.threshold = 0.01;
+  options.min_angle = 5.0;
+  const SnapResult r = snap_to_missed_points(mesh, input, options);
+  EXPECT_GE(r.snapped, 1);
+  EXPECT_NEAR(r.max_distance_before, 0.5, 1e-12);
+  EXPECT_LT(r.max_distance_after, 1e-12) << "the tip is now a vertex of the mesh";
+}
+
+TEST(Snap, KeepsTrianglesAboveTheAngleBound)
+{
+  TriMesh input = test::grid(8, 8);
+  input.points[4 * 9 + 4].z() = 0.5;
+  TriMesh mesh = test::grid(8, 8);
+  SnapOptions options;
+  options.threshold = 0.01;
+  options.min_angle = 40.0; // a snap onto the spike would make steep, thin triangles
+  const SnapResult r = snap_to_missed_points(mesh, input, options);
+  EXPECT_EQ(r.snapped, 0);
+  EXPECT_GE(r.rejected, 1);
+}
+
+TEST(Flip, ImprovesASliverPair)
+{
+  // Two triangles sharing a long diagonal of a thin rhombus: flipping it to the short one
+  // raises the smallest angle.
+  TriMesh m;
+  m.points = { { 0, 0, 0 }, { 2, 0, 0 }, { 1, 0.2, 0 }, { 1, -0.2, 0 }, { 1, 1, 0 }, { 1, -1, 0 },
+    { -1, 0, 0 }, { 3, 0, 0 } };
+  m.faces = { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 2, 4 }, { 2, 1, 4 }, { 3, 0, 5 }, { 1, 3, 5 },
+    { 6, 0, 4 }, { 6, 5, 0 }, { 1, 7, 4 }, { 7, 1, 5 } };
+  FlipOptions o;
+  o.max_min_angle = 30;
+  EXPECT_EQ(flip_bad_edges(m, o), 1);
+  const Topology t(m);
+  EXPECT_GE(t.find_edge(2, 3), 0) << "the short diagonal replaced the long one";
+  EXPECT_LT(t.find_edge(0, 1), 0);
+  EXPECT_TRUE(t.is_consistently_oriented(m));
+}
+
+TEST(Prediction, LoopVertexCounts)
+{
+  // Icosahedron: 12 vertices, 30 edges, 20 faces -> 42 after one Loop level, 162 after two.
+  const TriMesh ico = test::icosahedron();
+  EXPECT_EQ(predicted_refined_vertices(ico, 0), 12);
+  EXPECT_EQ(predicted_refined_vertices(ico, 1), 42);
+  EXPECT_EQ(predicted_refined_vertices(ico, 2), 162);
+  // A hexagonal fan alone: 7 vertices -> 19 -> 61; two separate fans count twice.
+  EXPECT_EQ(predicted_unshared_vertices({ 6 }, 1), 19);
+  EXPECT_EQ(predicted_unshared_vertices({ 6, 6 }, 2), 122);
+  EXPECT_EQ(initial_sites_for_target(1200, 1), 100);
 }
