@@ -3,6 +3,7 @@
 // (QEM, CGAL isotropic remeshing, CVT clustering) on the same cleaned input at the same vertex
 // count, every row measured by the code of `srmesh stats` (vtkSRMeshQuality, input as reference).
 #include "cli.h"
+#include "mesh_convert.h"
 #include "histogram.h"
 #include "peers.h"
 #include "remesh_pipeline.h"
@@ -102,51 +103,7 @@ double since(clock_type::time_point t)
   return std::chrono::duration<double>(clock_type::now() - t).count();
 }
 
-srmesh::TriMesh to_core(vtkPolyData* pd)
-{
-  srmesh::TriMesh m;
-  m.points.resize(pd->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pd->GetPoint(i, p);
-    m.points[i] = srmesh::Vec3(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      m.faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[k]),
-        static_cast<int>(ids[k + 1]) });
-    }
-  }
-  return m;
-}
 
-vtkSmartPointer<vtkPolyData> to_vtk(const srmesh::TriMesh& m)
-{
-  auto pts = vtkSmartPointer<vtkPoints>::New();
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(m.points.size()));
-  for (std::size_t i = 0; i < m.points.size(); ++i)
-  {
-    pts->SetPoint(static_cast<vtkIdType>(i), m.points[i].x(), m.points[i].y(), m.points[i].z());
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  for (const auto& f : m.faces)
-  {
-    const vtkIdType ids[3] = { f[0], f[1], f[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  return pd;
-}
 
 struct Row
 {
@@ -189,7 +146,7 @@ vtkSmartPointer<vtkPolyData> run_cvt_clustering(
     sites = next;
   }
   seconds = since(t0);
-  return to_vtk(out);
+  return srmesh::cli::to_polydata(out);
 }
 
 std::vector<std::string> split_methods(const std::string& s)
@@ -393,7 +350,7 @@ int compare_main(int argc, char** argv)
       {
         throw std::invalid_argument("target above the input's vertex count");
       }
-      r.mesh = run_cvt_clustering(to_core(cleaned), target, seed, r.seconds);
+      r.mesh = run_cvt_clustering(srmesh::cli::to_trimesh(cleaned), target, seed, r.seconds);
       r.ran = true;
     }
     catch (const std::exception& e)

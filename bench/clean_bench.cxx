@@ -1,6 +1,7 @@
 // Cleaning-stage benchmark on the shared nasty meshes (not part of ctest).
 // usage: clean_bench [MESH_DIR]   (default /work/shared/meshes); prints a Markdown table.
 #include "clean/clean.h"
+#include "mesh_convert.h"
 #include "mesh/topology.h"
 
 #include <vtkCellArray.h>
@@ -48,25 +49,7 @@ TriMesh read(const std::string& path)
     r->Update();
     pd = r->GetOutput();
   }
-  TriMesh m;
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pd->GetPoint(i, p);
-    m.points.emplace_back(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      m.faces.push_back({ int(ids[0]), int(ids[k]), int(ids[k + 1]) });
-    }
-  }
-  return m;
+  return srmesh::cli::to_trimesh(pd);
 }
 } // namespace
 

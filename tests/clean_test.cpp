@@ -1,4 +1,5 @@
 #include "clean/clean.h"
+#include "mesh_convert.h"
 #include "mesh/topology.h"
 #include "test_meshes.h"
 
@@ -38,25 +39,7 @@ TriMesh read_vtk(const std::string& name)
     r->Update();
     pd = r->GetOutput();
   }
-  TriMesh m;
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pd->GetPoint(i, p);
-    m.points.emplace_back(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      m.faces.push_back({ int(ids[0]), int(ids[k]), int(ids[k + 1]) });
-    }
-  }
-  return m;
+  return cli::to_trimesh(pd);
 }
 
 // The invariants every cleaned mesh has.
@@ -465,24 +448,6 @@ TEST(CleanReal, ElephantCracksWelded)
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> to_vtk(const TriMesh& m)
-{
-  auto pts = vtkSmartPointer<vtkPoints>::New();
-  for (const Vec3& p : m.points)
-  {
-    pts->InsertNextPoint(p[0], p[1], p[2]);
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  for (const Face& f : m.faces)
-  {
-    const vtkIdType ids[3] = { f[0], f[1], f[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  return pd;
-}
 
 struct ErrorText
 {
@@ -498,7 +463,7 @@ TEST(Clean, FilterCountsArraysAndPointData)
 {
   // cubes_complex_edge with a point scalar equal to the point id.
   const TriMesh m = read_vtk("cubes_complex_edge.obj");
-  auto pd = to_vtk(m);
+  auto pd = cli::to_polydata(m);
   auto ids = vtkSmartPointer<vtkDoubleArray>::New();
   ids->SetName("Id");
   for (int i = 0; i < m.num_vertices(); ++i)
@@ -539,7 +504,7 @@ TEST(Clean, FilterErrorReturnsNothing)
   m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } };
   m.faces = { { 0, 1, 2 } };
   auto f = vtkSmartPointer<vtkSRClean>::New();
-  f->SetInputData(to_vtk(m));
+  f->SetInputData(cli::to_polydata(m));
   ErrorText err;
   auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
   cb->SetCallback(&ErrorText::cb);

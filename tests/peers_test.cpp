@@ -1,4 +1,5 @@
 // Comparison peers (apps/peers.h): vertex-count calibration and quality.
+#include "mesh_convert.h"
 #include "peers.h"
 #include "test_meshes.h"
 
@@ -17,25 +18,6 @@ using namespace srmesh;
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> to_vtk(const TriMesh& m)
-{
-  auto pts = vtkSmartPointer<vtkPoints>::New();
-  pts->SetDataTypeToDouble();
-  for (const Vec3& p : m.points)
-  {
-    pts->InsertNextPoint(p[0], p[1], p[2]);
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  for (const Face& f : m.faces)
-  {
-    const vtkIdType ids[3] = { f[0], f[1], f[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  return pd;
-}
 
 // Triangle quality of the paper (Frey & Borouchaki): Q = 6/sqrt(3) * inradius / longest edge,
 // 1 for an equilateral triangle. Returns the average over the triangles of `pd`.
@@ -87,12 +69,12 @@ TEST(Peers, QualityHelperOnEquilateral)
   TriMesh m;
   m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, std::sqrt(3.0) / 2, 0 } };
   m.faces = { { 0, 1, 2 } };
-  EXPECT_NEAR(average_quality(to_vtk(m)), 1.0, 1e-12);
+  EXPECT_NEAR(average_quality(cli::to_polydata(m)), 1.0, 1e-12);
 }
 
 TEST(Peers, QemHitsVertexCount)
 {
-  auto in = to_vtk(bumpy_sphere()); // 10242 vertices
+  auto in = cli::to_polydata(bumpy_sphere()); // 10242 vertices
   for (int target : { 1024, 3000 })
   {
     peers::PeerInfo info;
@@ -107,14 +89,14 @@ TEST(Peers, QemHitsVertexCount)
 
 TEST(Peers, QemOpenMesh)
 {
-  auto in = to_vtk(test::grid(40, 40)); // 1681 vertices, a border
+  auto in = cli::to_polydata(test::grid(40, 40)); // 1681 vertices, a border
   auto out = peers::run_qem(in, 400);
   EXPECT_NEAR(out->GetNumberOfPoints(), 400, 20);
 }
 
 TEST(Peers, QemRejectsBadTargets)
 {
-  auto in = to_vtk(test::icosphere(2));
+  auto in = cli::to_polydata(test::icosphere(2));
   EXPECT_THROW(peers::run_qem(in, 0), std::invalid_argument);
   EXPECT_THROW(peers::run_qem(in, 100000), std::invalid_argument);
 }
@@ -123,10 +105,10 @@ TEST(Peers, CgalIsotropic)
 {
   if (!peers::cgal_available())
   {
-    EXPECT_THROW(peers::run_cgal_isotropic(to_vtk(test::icosphere(2)), 100), std::runtime_error);
+    EXPECT_THROW(peers::run_cgal_isotropic(cli::to_polydata(test::icosphere(2)), 100), std::runtime_error);
     GTEST_SKIP() << "built without CGAL";
   }
-  auto in = to_vtk(bumpy_sphere());
+  auto in = cli::to_polydata(bumpy_sphere());
   const int target = 2000;
   peers::PeerInfo info;
   auto out = peers::run_cgal_isotropic(in, target, 5, &info);
@@ -145,7 +127,7 @@ TEST(Peers, CgalIsotropicOpenMesh)
   {
     GTEST_SKIP() << "built without CGAL";
   }
-  auto out = peers::run_cgal_isotropic(to_vtk(test::grid(40, 40)), 400);
+  auto out = peers::run_cgal_isotropic(cli::to_polydata(test::grid(40, 40)), 400);
   EXPECT_NEAR(out->GetNumberOfPoints(), 400, 60);
   EXPECT_GT(average_quality(out), 0.7) << "protected square border: corner triangles are poor";
 }
