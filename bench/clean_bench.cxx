@@ -1,5 +1,6 @@
 // Cleaning-stage benchmark on the shared nasty meshes (not part of ctest).
-// usage: clean_bench [MESH_DIR]   (default /work/shared/meshes); prints a Markdown table.
+// usage: clean_bench [MESH_DIR | MESH_FILE...]   (default: the nasty meshes of
+// /work/shared/meshes); prints a Markdown table.
 #include "clean/clean.h"
 #include "mesh/topology.h"
 
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 using namespace srmesh;
 
@@ -72,7 +74,16 @@ TriMesh read(const std::string& path)
 
 int main(int argc, char** argv)
 {
-  const std::string dir = argc > 1 ? argv[1] : "/work/shared/meshes";
+  std::string dir = "/work/shared/meshes";
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a.find('.') != std::string::npos && a.find_last_of('.') > a.find_last_of('/') + 0)
+      files.push_back(a);
+    else
+      dir = a;
+  }
   const char* names[] = { "dragon_vrip_res3.ply", "truck.obj", "teapot.obj", "cow.obj", "pig.stl",
     "boeing.ply", "spot_uv.obj", "cubes_complex_edge.obj", "cubes_complex_vertex.obj",
     "degtri_sliding.ply", "elephant_with_holes.ply", "stanford_bunny.obj" };
@@ -81,9 +92,15 @@ int main(int argc, char** argv)
                "split (copies) | orientation cuts | flipped | components kept (dropped) | "
                "points out | triangles out | manifold + oriented after | seconds |\n"
                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
-  for (const char* name : names)
+  if (files.empty())
   {
-    const TriMesh m = read(dir + "/" + name);
+    for (const char* name : names)
+      files.push_back(dir + "/" + name);
+  }
+  for (const std::string& path : files)
+  {
+    const std::string name = path.substr(path.find_last_of('/') + 1);
+    const TriMesh m = read(path);
     const auto t0 = std::chrono::steady_clock::now();
     const CleanResult r = clean_mesh(m);
     const double sec =

@@ -542,6 +542,11 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
   // 7. Vertex copies: corners (3f+i) joined through glued edges form one fan each. A check on
   // the rebuilt mesh detaches faces that still share an edge they are not glued on (possible
   // when a fan closes around and meets the same neighbour twice) until the mesh is manifold.
+  // Without non-manifold edges and cuts every glued pair is exactly the pair of faces on an
+  // edge, so the rebuilt mesh is manifold and oriented by construction: no check is needed.
+  const bool need_check = r.nonmanifold_edges > 0 || r.edges_cut_for_orientation > 0;
+  std::vector<int> comp;
+  int ncomp = -1;
   std::vector<char> isolated(3 * static_cast<std::size_t>(nf), 0);
   TriMesh out;
   std::vector<int> corner_vertex(3 * static_cast<std::size_t>(nf));
@@ -621,9 +626,14 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
         std::swap(out.faces[f][1], out.faces[f][2]);
       }
     }
+    if (!need_check)
+    {
+      break;
+    }
     const Topology t(out);
     if (t.is_manifold() && (!options.orient || t.is_consistently_oriented(out)))
     {
+      ncomp = t.face_components(comp);
       break;
     }
     // Detach the faces of over-full or unglued-but-shared edges (all but one glued pair).
@@ -682,9 +692,30 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
   report_progress(options.progress, 0.8);
 
   // 8. Components; small ones are dropped, the largest is always kept.
-  std::vector<int> comp;
-  const Topology t(out);
-  const int ncomp = t.face_components(comp);
+  if (ncomp < 0)
+  {
+    // Components through glued edges (= shared edges here).
+    MinUnionFind uf(nf);
+    for (int s = 0; s < 3 * nf; ++s)
+    {
+      if (mate[s] >= 0)
+      {
+        uf.unite(s / 3, mate[s] / 3);
+      }
+    }
+    comp.assign(nf, -1);
+    std::vector<int> label(nf, -1);
+    ncomp = 0;
+    for (int f = 0; f < nf; ++f)
+    {
+      const int root = uf.find(f);
+      if (label[root] < 0)
+      {
+        label[root] = ncomp++;
+      }
+      comp[f] = label[root];
+    }
+  }
   std::vector<int> size(ncomp, 0);
   for (int c : comp)
   {
