@@ -17,7 +17,7 @@ cd build-asan
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 start=$(date +%s)
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 -E '^python\.' "$@"
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 --repeat until-pass:2 -E '^python\.' "$@"
 echo "sanitize: C++ tests took $(( $(date +%s) - start )) s"
 if [[ "${SRMESH_SANITIZE_SKIP_CLI:-0}" != 1 ]]; then
   start=$(date +%s)

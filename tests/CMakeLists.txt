@@ -21,9 +21,15 @@ foreach(src IN LISTS SRMESH_TEST_SOURCES)
   target_link_libraries(${name} PRIVATE srmesh_testlib srmesh_cli srmesh_core SRMesh::Filters
     GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  # Tests that open X windows share the one virtual X server of xvfb-run and run one at a
+  # time (under parallel ctest Xvfb was seen to refuse a connection now and then).
+  set(_lock "")
+  if(name MATCHES "^(render_test|remesh_test|cli_test)$")
+    set(_lock RESOURCE_LOCK x11)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
-    PROPERTIES ENVIRONMENT "SRMESH_TESTING_DATA=${SRMESH_TESTING_DATA}")
+    PROPERTIES ENVIRONMENT "SRMESH_TESTING_DATA=${SRMESH_TESTING_DATA}" ${_lock})
 endforeach()
 
 # Python tests: every tests/python/test_*.py runs with Debian's interpreter (the one with VTK).
@@ -32,6 +38,6 @@ file(GLOB SRMESH_PY_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/
 foreach(py IN LISTS SRMESH_PY_TESTS)
   get_filename_component(name "${py}" NAME_WE)
   add_test(NAME python.${name} COMMAND ${SRMESH_SYSTEM_PYTHON} "${py}")
-  set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
+  set_tests_properties(python.${name} PROPERTIES RESOURCE_LOCK x11 ENVIRONMENT
     "PYTHONPATH=${SRMESH_PYTHONPATH};SRMESH_TESTING_DATA=${SRMESH_TESTING_DATA};SRMESH_BINARY=${CMAKE_BINARY_DIR}/bin/srmesh;SRMESH_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
