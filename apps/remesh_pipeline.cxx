@@ -241,10 +241,6 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   const auto t_start = clock::now();
   p.clean = vtkSmartPointer<vtkSRClean>::New();
   p.clean->SetInputData(input);
-  if (!s.clean)
-  {
-    p.clean->OrientOff();
-  }
   // Nothing usable left after cleaning is an input error.
   timed_run(p.clean, "clean", false, p.stage_seconds[0], kInput);
   if (s.report)

@@ -32,7 +32,6 @@ struct RemeshSettings
   double snap_threshold = 0.008; ///< fraction of the bbox diagonal; 0 = no snapping
   bool repair = true;            ///< flips + last repairs of bad triangles
   double density_floor = -1, density_exponent = -1, density_clamp = -1; ///< < 0: default
-  bool clean = true;          ///< run vtkSRClean first (report printed when `report` is set)
   bool progress_bars = false; ///< per-stage bars on stderr
   bool report = true;         ///< cleaning report and warnings on stderr
 };

@@ -25,10 +25,6 @@ long refined_vertex_count(long v, long e, long f, int levels)
 }
 } // namespace
 
-long predicted_vertices(const PatchLayout& layout, int levels)
-{
-  return predicted_refined_vertices(control_mesh(layout), levels);
-}
 
 long predicted_refined_vertices(const TriMesh& control, int levels)
 {

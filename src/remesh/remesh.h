@@ -2,16 +2,13 @@
 // requested number of vertices (apps/remesh_pipeline calibrates with these).
 #pragma once
 
-#include "patch/patch_builder.h"
+#include "mesh/tri_mesh.h"
 
 #include <vector>
 
 namespace srmesh
 {
 
-/// Vertex count of the stitched mesh the layout gives after `levels` Loop levels (exact: the
-/// layout is conforming, so it is the vertex count of its control mesh refined `levels` times).
-long predicted_vertices(const PatchLayout& layout, int levels);
 /// Vertices of `control` (used ones) after `levels` Loop refinements: V' = V + E, E' = 2E + 3F,
 /// F' = 4F per level.
 long predicted_refined_vertices(const TriMesh& control, int levels);

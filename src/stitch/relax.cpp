@@ -1,6 +1,7 @@
 #include "stitch/relax.h"
 
 #include "mesh/topology.h"
+#include "quality/quality.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -203,14 +204,6 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
 
 namespace
 {
-double min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  auto angle = [](const Vec3& p, const Vec3& q, const Vec3& r) {
-    const Vec3 u = q - p, v = r - p;
-    return std::atan2(u.cross(v).norm(), u.dot(v));
-  };
-  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) }) * 180.0 / 3.14159265358979323846;
-}
 
 std::uint64_t edge_key(int a, int b)
 {
@@ -229,7 +222,7 @@ int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
   int moved_total = 0;
   auto tri_min = [&](int f) {
     const Face& t = mesh.faces[f];
-    return min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+    return triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
   };
   // Smallest angle of v's triangles, or -1 when one of them faces against `n`.
   auto ring_quality = [&](int v, const Vec3& n) {
@@ -383,7 +376,7 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
     {
       const Face t = mesh.faces[f];
       const Vec3 &p0 = mesh.points[t[0]], &p1 = mesh.points[t[1]], &p2 = mesh.points[t[2]];
-      if (min_angle_deg(p0, p1, p2) >= options.max_min_angle)
+      if (triangle_min_angle(p0, p1, p2) >= options.max_min_angle)
       {
         continue;
       }
@@ -403,8 +396,8 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
         continue;
       }
       const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
-      const double before = std::min(min_angle_deg(pa, pb, pc), min_angle_deg(pb, pa, pd));
-      const double after = std::min(min_angle_deg(pa, pd, pc), min_angle_deg(pd, pb, pc));
+      const double before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
+      const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
       if (after < before + options.min_gain)
       {
         continue;

@@ -2,6 +2,7 @@
 
 #include "mesh/closest_point.h"
 #include "mesh/topology.h"
+#include "quality/quality.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,19 +11,6 @@
 
 namespace srmesh
 {
-namespace
-{
-double min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  auto angle = [](const Vec3& p, const Vec3& q, const Vec3& r) {
-    const Vec3 u = q - p, v = r - p;
-    return std::atan2(u.cross(v).norm(), u.dot(v));
-  };
-  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) }) * 180.0 /
-    3.14159265358979323846;
-}
-
-} // namespace
 
 SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options)
 {
@@ -117,7 +105,7 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
         for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
         {
           const Face& t = mesh.faces[*f];
-          before.push_back(min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+          before.push_back(triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
           before_n.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
         }
         mesh.points[best] = target;
@@ -127,7 +115,7 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
         {
           const Face& t = mesh.faces[*f];
           const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
-          const double a = min_angle_deg(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+          const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
           // No triangle may turn over (tips and groove bottoms make steep but unfolded ones).
           const double len = n.norm() * before_n[k].norm();
           const double turn = len > 0 ? n.dot(before_n[k]) / len : -1.0;
