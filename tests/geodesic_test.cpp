@@ -191,3 +191,148 @@ TEST(FastMarching, BadSources)
     EXPECT_STREQ(e.what(), "fast marching: source 0 (vertex 12) is not a used vertex of the mesh");
   }
 }
+
+namespace
+{
+
+/// Distinct random vertices.
+std::vector<int> random_sites(int n, int count, std::mt19937_64& rng)
+{
+  std::vector<int> sites;
+  std::vector<char> taken(n, 0);
+  while (static_cast<int>(sites.size()) < count)
+  {
+    const int v = static_cast<int>(rng() % n);
+    if (!taken[v])
+    {
+      taken[v] = 1;
+      sites.push_back(v);
+    }
+  }
+  return sites;
+}
+
+} // namespace
+
+// Five Lloyd-like rounds on the unit sphere (a third of the sites step to a neighbouring vertex,
+// then a few sites are added): the incremental run must give the full run's labels, and
+// distances as close to the great-circle distance as the full run's. (They are not identical:
+// a kept vertex keeps the value its old neighbours gave it, where a full run, having given some
+// of those neighbours to a moved site, falls back to edge updates; the kept value is the more
+// accurate one.)
+TEST(FastMarching, IncrementalRunMatchesFullRun)
+{
+  const TriMesh mesh = test::icosphere(5);
+  std::mt19937_64 rng(11);
+  const Topology topo(mesh);
+  const FastMarching solver(mesh, topo);
+  const int n = mesh.num_vertices();
+  std::vector<int> sites = random_sites(n, 150, rng);
+  FastMarchingResult inc = solver.run(sites);
+  long disagree = 0, compared = 0;
+  for (int round = 0; round < 5; ++round)
+  {
+    std::vector<int> next = sites;
+    std::vector<char> used(n, 0);
+    for (int s : sites)
+    {
+      used[s] = 1;
+    }
+    int moved = 0;
+    for (std::size_t i = 0; i < next.size(); ++i)
+    {
+      if (rng() % 3 == 0)
+      {
+        const Face& f = mesh.faces[*topo.vertex_faces_begin(next[i])];
+        const int to = f[0] != next[i] ? f[0] : f[1];
+        if (!used[to])
+        {
+          used[next[i]] = 0;
+          used[to] = 1;
+          next[i] = to;
+          ++moved;
+        }
+      }
+    }
+    EXPECT_GT(moved, 20);
+    if (round == 3)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        int v = static_cast<int>(rng() % n);
+        while (used[v])
+        {
+          v = (v + 1) % n;
+        }
+        used[v] = 1;
+        next.push_back(v);
+      }
+    }
+    inc = solver.run_incremental(inc, sites, next);
+    sites = next;
+    const FastMarchingResult full = solver.run(sites);
+    std::vector<double> err_inc, err_full;
+    for (int v = 0; v < n; ++v)
+    {
+      ++compared;
+      disagree += inc.source[v] != full.source[v] ? 1 : 0;
+      const double gi = great_circle(mesh.points[v], mesh.points[sites[inc.source[v]]]);
+      const double gf = great_circle(mesh.points[v], mesh.points[sites[full.source[v]]]);
+      if (gf > 0.05)
+      {
+        err_inc.push_back(std::abs(inc.distance[v] - gi) / gi);
+        err_full.push_back(std::abs(full.distance[v] - gf) / gf);
+      }
+    }
+    std::sort(err_inc.begin(), err_inc.end());
+    std::sort(err_full.begin(), err_full.end());
+    const std::size_t p99 = err_inc.size() * 99 / 100;
+    EXPECT_LE(err_inc[p99], err_full[p99] + 1e-4) << "round " << round;
+    EXPECT_LE(err_inc.back(), err_full.back() + 0.01) << "round " << round;
+    for (std::size_t i = 0; i < sites.size(); ++i)
+    {
+      EXPECT_EQ(inc.source[sites[i]], static_cast<int>(i));
+      EXPECT_EQ(inc.distance[sites[i]], 0.0);
+    }
+  }
+  EXPECT_LE(disagree, 0.002 * compared);
+}
+
+TEST(FastMarching, IncrementalRunWithoutChangesIsIdentity)
+{
+  const TriMesh mesh = test::icosphere(3);
+  const Topology topo(mesh);
+  const FastMarching solver(mesh, topo);
+  const std::vector<int> sites = { 0, 17, 300, 511 };
+  const FastMarchingResult full = solver.run(sites);
+  const FastMarchingResult same = solver.run_incremental(full, sites, sites);
+  EXPECT_EQ(same.source, full.source);
+  EXPECT_EQ(same.distance, full.distance);
+}
+
+TEST(FastMarching, IncrementalRunBadPrevious)
+{
+  const TriMesh mesh = test::icosahedron();
+  const Topology topo(mesh);
+  const FastMarching solver(mesh, topo);
+  const FastMarchingResult full = solver.run({ 0, 5 });
+  try
+  {
+    solver.run_incremental(full, { 0, 5 }, { 0 });
+    FAIL();
+  }
+  catch (const InvalidParameter& e)
+  {
+    EXPECT_STREQ(e.what(),
+      "fast marching: an incremental run cannot remove sources (2 before, 1 now)");
+  }
+  try
+  {
+    solver.run_incremental(FastMarchingResult{}, { 0, 5 }, { 0, 6 });
+    FAIL();
+  }
+  catch (const InvalidParameter& e)
+  {
+    EXPECT_STREQ(e.what(), "fast marching: the previous result has 0 labels for 12 vertices");
+  }
+}

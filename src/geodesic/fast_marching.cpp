@@ -49,7 +49,8 @@ double virtual_source_update(double ta, double tb, double b, double a, double c)
   {
     return kInf;
   }
-  return std::hypot(cx - sx, cy - sy);
+  const double dx = cx - sx, dy = cy - sy;
+  return std::sqrt(dx * dx + dy * dy);
 }
 
 } // namespace
@@ -262,15 +263,10 @@ double FastMarching::update(int f, int k, const std::vector<Node>& node, int& la
   return best;
 }
 
-FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
+void FastMarching::check_sources(const std::vector<int>& sources) const
 {
   const int n = mesh_.num_vertices();
-  std::vector<Node> node(n, Node{ kInf, -1, 0 });
-  using Entry = std::pair<double, int>;
-  std::vector<Entry> storage;
-  storage.reserve(static_cast<std::size_t>(n) + sources.size());
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(
-    std::greater<Entry>(), std::move(storage));
+  std::vector<char> seen(n, 0);
   for (int i = 0; i < static_cast<int>(sources.size()); ++i)
   {
     const int v = sources[i];
@@ -279,23 +275,132 @@ FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
       throw InvalidParameter("fast marching: source " + std::to_string(i) + " (vertex " +
         std::to_string(v) + ") is not a used vertex of the mesh");
     }
-    if (node[v].src >= 0)
+    if (seen[v])
     {
       throw InvalidParameter(
         "fast marching: vertex " + std::to_string(v) + " is given twice as a source");
     }
-    node[v].dist = 0.0;
-    node[v].src = i;
-    heap.emplace(0.0, v);
+    seen[v] = 1;
   }
+}
+
+FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
+{
+  check_sources(sources);
+  const int n = mesh_.num_vertices();
+  std::vector<Node> node(n, Node{ kInf, -1, 0 });
+  std::vector<Entry> heap;
+  heap.reserve(static_cast<std::size_t>(n) + sources.size());
+  for (int i = 0; i < static_cast<int>(sources.size()); ++i)
+  {
+    node[sources[i]].dist = 0.0;
+    node[sources[i]].src = i;
+    heap.emplace_back(0.0, sources[i]);
+  }
+  return march(node, heap);
+}
+
+FastMarchingResult FastMarching::run_incremental(const FastMarchingResult& previous,
+  const std::vector<int>& previous_sources, const std::vector<int>& sources) const
+{
+  const int n = mesh_.num_vertices();
+  if (static_cast<int>(previous.distance.size()) != n ||
+    static_cast<int>(previous.source.size()) != n)
+  {
+    throw InvalidParameter("fast marching: the previous result has " +
+      std::to_string(previous.source.size()) + " labels for " + std::to_string(n) + " vertices");
+  }
+  if (previous_sources.size() > sources.size())
+  {
+    throw InvalidParameter("fast marching: an incremental run cannot remove sources (" +
+      std::to_string(previous_sources.size()) + " before, " + std::to_string(sources.size()) +
+      " now)");
+  }
+  check_sources(sources);
+  const int m_prev = static_cast<int>(previous_sources.size());
+  std::vector<char> kept(sources.size(), 0);
+  for (int i = 0; i < m_prev; ++i)
+  {
+    kept[i] = sources[i] == previous_sources[i] ? 1 : 0;
+  }
+  std::vector<Node> node(n, Node{ kInf, -1, 0 });
+  for (int v = 0; v < n; ++v)
+  {
+    const int s = previous.source[v];
+    if (s >= m_prev)
+    {
+      throw InvalidParameter("fast marching: the previous result names source " +
+        std::to_string(s) + " of " + std::to_string(m_prev));
+    }
+    if (s >= 0 && kept[s])
+    {
+      node[v] = Node{ previous.distance[v], s, 2 };
+    }
+  }
+  std::vector<Entry> heap;
+  // Kept vertices of a face that touches a cleared vertex (and the unfolding vertices of its
+  // split corners) march again, so the cleared area is reached from its surroundings exactly as
+  // a full run reaches it.
+  std::vector<char> reopened(n, 0);
+  auto reopen = [&](int v)
+  {
+    if (node[v].done == 2 && !reopened[v])
+    {
+      reopened[v] = 1;
+      node[v].done = 0;
+      heap.emplace_back(node[v].dist, v);
+    }
+  };
+  for (int f = 0; f < mesh_.num_faces(); ++f)
+  {
+    const Face& t = mesh_.faces[f];
+    if (node[t[0]].done == 2 && node[t[1]].done == 2 && node[t[2]].done == 2)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      reopen(t[k]);
+      if (split_index_[f] >= 0 && split_[split_index_[f]][k].vertex >= 0)
+      {
+        reopen(split_[split_index_[f]][k].vertex);
+      }
+    }
+  }
+  for (int i = 0; i < static_cast<int>(sources.size()); ++i)
+  {
+    if (!kept[i])
+    {
+      node[sources[i]] = Node{ 0.0, i, 0 };
+      heap.emplace_back(0.0, sources[i]);
+    }
+  }
+  return march(node, heap);
+}
+
+FastMarchingResult FastMarching::march(std::vector<Node>& node, std::vector<Entry>& storage) const
+{
+  const int n = mesh_.num_vertices();
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(
+    std::greater<Entry>(), std::move(storage));
   auto relax = [&](int f, int k) {
     const int c = mesh_.faces[f][k];
-    if (node[c].done)
+    if (node[c].done == 1)
     {
       return;
     }
     int label;
     const double value = update(f, k, node, label);
+    if (node[c].done == 2)
+    {
+      // A kept vertex changes owner only for a strictly nearer other source.
+      if (label != node[c].src && value < node[c].dist)
+      {
+        node[c] = Node{ value, label, 0 };
+        heap.emplace(value, c);
+      }
+      return;
+    }
     if (value < node[c].dist)
     {
       node[c].dist = value;
@@ -307,7 +412,7 @@ FastMarchingResult FastMarching::run(const std::vector<int>& sources) const
   {
     const auto [d, v] = heap.top();
     heap.pop();
-    if (node[v].done || d > node[v].dist)
+    if (node[v].done != 0 || d > node[v].dist)
     {
       continue;
     }

@@ -7,6 +7,7 @@
 #include "mesh/tri_mesh.h"
 
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace srmesh
@@ -42,6 +43,18 @@ public:
   /// InvalidParameter for an out-of-range, unused or repeated source.
   FastMarchingResult run(const std::vector<int>& sources) const;
 
+  /// The result of run(sources), computed from the result `previous` of an earlier run with
+  /// `previous_sources`: source i keeps its region when sources[i] == previous_sources[i]
+  /// (i < previous_sources.size()); the regions of moved sources are cleared and marched
+  /// again from the new sources and the surrounding kept regions, and a kept vertex changes
+  /// owner only when a moved or new source reaches it with a strictly smaller distance. The work
+  /// is proportional to the area that changes, not to the mesh (the Lloyd iterations move
+  /// fewer and fewer sites). Labels agree with run(sources) except at near-ties of two sources,
+  /// distances up to rounding (tests/geodesic_test.cpp measures both). Throws like run(), and
+  /// InvalidParameter when `previous` does not match the mesh or `previous_sources`.
+  FastMarchingResult run_incremental(const FastMarchingResult& previous,
+    const std::vector<int>& previous_sources, const std::vector<int>& sources) const;
+
   /// Number of obtuse face corners that were split by unfolding (for diagnostics).
   int num_split_corners() const { return num_split_; }
 
@@ -58,9 +71,13 @@ private:
   {
     double dist;
     int src;
-    int done;
+    int done; ///< 0 open, 1 accepted, 2 kept from a previous run (accepted, may be re-owned)
   };
+  using Entry = std::pair<double, int>;
   double update(int f, int k, const std::vector<Node>& node, int& label) const;
+  void check_sources(const std::vector<int>& sources) const;
+  /// Marches from the open entries of `heap` until it is empty; fills the result.
+  FastMarchingResult march(std::vector<Node>& node, std::vector<Entry>& heap) const;
 
   const TriMesh& mesh_;
   const Topology& topology_;
