@@ -45,6 +45,9 @@ void print_help()
        "  --relax-iterations R tangential relaxation sweeps after stitching (default 10)\n"
 "  --snap-threshold T   snap vertices onto input points farther than T x bbox diagonal\n"
        "                       from the result (default 0.008; 0 = off)\n"
+       "  --pin-threshold P    when input points lie farther than P x bbox diagonal from the\n"
+       "                       result, pin sites there and run again (up to twice; kept only\n"
+       "                       when it misses less; default 0.009; 0 = one pass)\n"
        "  --no-repair          no edge flips / vertex moves for the last bad triangles\n"
        "  --stats FILE.json    write the statistics of `srmesh stats OUT --ref IN --json`\n"
        "  --render FILE.png    write a picture of the result (needs X: run under xvfb-run -a)\n"
@@ -83,6 +86,7 @@ int remesh_main(int argc, char** argv)
   }
   const int relax = static_cast<int>(args.get_int("relax-iterations", 10, 0, 1000));
   const double snap = args.get_double("snap-threshold", 0.008, 0.0, 1.0);
+  const double pin = args.get_double("pin-threshold", 0.009, 0.0, 1.0);
   const bool no_repair = args.flag("no-repair");
   const double density_floor = args.get_double("density-floor", -1.0, 0.0, 1e6);
   const double density_exponent = args.get_double("density-exponent", -1.0, 0.001, 100.0);
@@ -117,6 +121,7 @@ int remesh_main(int argc, char** argv)
   settings.relax_iterations = relax;
   settings.snap_threshold = snap;
   settings.repair = !no_repair;
+  settings.pin_threshold = pin;
   settings.density_floor = density_floor;
   settings.density_exponent = density_exponent;
   settings.density_clamp = density_clamp;

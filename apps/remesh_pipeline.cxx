@@ -5,6 +5,7 @@
 #include "mesh_convert.h"
 #include "progress.h"
 
+#include "quality/quality.h"
 #include "remesh/remesh.h"
 
 #include "vtkSRClean.h"
@@ -19,6 +20,7 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
@@ -230,6 +232,189 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
 }
 } // namespace
 
+namespace
+{
+// Segmentation and patch layout with `sites` sites (capped at `used`), and, when target > 0,
+// up to two corrections of the site count towards the target from the layout's predicted
+// vertex count (exact: V' = V + E per Loop level); a run within 4% stops. The segmentation may
+// add sites (disk invariant), so the count is not proportional: when the last correction is
+// not the closest, the closest site count runs again. Returns the site count of the layout
+// the pipeline now holds.
+int segment_to_target(RemeshPipeline& p, const RemeshSettings& s, int sites, long target, long used)
+{
+  int best_sites = -1, last = -1;
+  double best_err = 0.0;
+  for (int round = 0; round < (target > 0 ? 3 : 1); ++round)
+  {
+    sites = static_cast<int>(std::max(1L, std::min<long>(sites, used)));
+    p.segmentation->SetNumberOfSites(sites);
+    p.segmentation->Modified(); // other settings (pins) may have changed since the last run
+    timed_run(p.segmentation, "segmentation", s.progress_bars, p.stage_seconds[2]);
+    timed_run(p.patches, "patches", s.progress_bars, p.stage_seconds[3]);
+    last = sites;
+    if (target <= 0)
+    {
+      return sites;
+    }
+    const long predicted = s.paper_strips
+      ? predicted_unshared_vertices(sides_per_patch(p.patches->GetOutput()), s.levels)
+      : predicted_refined_vertices(to_trimesh(p.patches->GetOutput()), s.levels);
+    const double ratio = double(target) / double(std::max(1L, predicted));
+    const double err = std::abs(std::log(ratio));
+    if (best_sites < 0 || err < best_err)
+    {
+      best_sites = sites;
+      best_err = err;
+    }
+    const int next = static_cast<int>(std::lround(sites * ratio));
+    if (std::abs(ratio - 1.0) <= 0.04 || next == sites || next < 1)
+    {
+      break;
+    }
+    sites = next;
+  }
+  if (best_sites != last)
+  {
+    p.segmentation->SetNumberOfSites(best_sites);
+    timed_run(p.segmentation, "segmentation", s.progress_bars, p.stage_seconds[2]);
+    timed_run(p.patches, "patches", s.progress_bars, p.stage_seconds[3]);
+  }
+  return best_sites;
+}
+
+// The stages after the curvature with `sites` sites (corrected towards `target` when > 0);
+// the result is checked like the first pass's. Returns the number of sites used.
+int run_after_curvature(RemeshPipeline& p, const RemeshSettings& s, int sites, long target)
+{
+  sites = segment_to_target(p, s, sites, target, p.clean->GetOutput()->GetNumberOfPoints());
+  timed_run(p.fit, "fitting", s.progress_bars, p.stage_seconds[4]);
+  timed_run(p.stitcher, "stitching", s.progress_bars, p.stage_seconds[5]);
+  int flipped = 0, removed = 0;
+  p.final_mesh = repair_zero_area(p.stitcher->GetOutput(), flipped, removed);
+  check_output_mesh(p.final_mesh, "the remeshed surface");
+  return sites;
+}
+
+// Thin tips and fingers that fall inside one large segment are cut off by its patch (the fitted
+// surface of a few control points cannot reach them, and snapping one vertex there would make
+// a needle). Pinning a site at each such tip puts a patch centre on it. Up to two rounds: the
+// input vertices still missed by more than the threshold are thinned (no two closer than two
+// output edges), pinned (with the earlier pins), and the stages after the curvature run again
+// with the site count corrected towards the target. A round is kept when it misses less
+// (one-sided Hausdorff, input vertices to the output) and its vertex count is within 10% of
+// the target (or no farther from it than the first pass); otherwise the best result's settings run again so every stage's output belongs
+// to the kept result.
+void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
+{
+  const TriMesh input = to_trimesh(p.clean->GetOutput());
+  const double diag = bounding_box_diagonal(input.points);
+  std::vector<int> pins, best_pins;
+  int best_sites = p.sites;
+  double best = -1.0;
+  bool last_is_best = true;
+  // Vertex-count tolerance of a pinned result: 10% of the target, or the first pass's own
+  // deviation when the target was out of reach (thin parts need more segments than asked).
+  const double tolerance = target <= 0 ? 0.0 : std::max(0.10 * double(target),
+    1.02 * std::abs(double(p.final_mesh->GetNumberOfPoints()) - double(target)));
+  // Results are compared by the two-sided Hausdorff distance (a pinned layout can reach a tip
+  // and still cut a concave crease elsewhere), on a moderate sample of both surfaces.
+  auto hausdorff = [&](const TriMesh& mesh)
+  {
+    DistanceOptions o;
+    o.samples = static_cast<int>(std::clamp<std::size_t>(
+      2 * std::max(mesh.faces.size(), input.faces.size()), 20000, 200000));
+    o.threads = 2;
+    return compute_distance(mesh, input, o).hausdorff / diag;
+  };
+  vtkDataArray* site_ids =
+    p.segmentation->GetOutput()->GetFieldData()->GetArray("SiteVertexId");
+  const int segments = site_ids ? static_cast<int>(site_ids->GetNumberOfTuples()) : p.sites;
+  for (int round = 0; round < 2; ++round)
+  {
+    const TriMesh current = to_trimesh(p.final_mesh);
+    double edge = 0.0;
+    for (const Face& f : current.faces)
+    {
+      edge += (current.points[f[0]] - current.points[f[1]]).norm();
+    }
+    edge /= std::max<std::size_t>(1, current.faces.size());
+    const MissedPoints missed = missed_points(input, current, s.pin_threshold * diag, 2.0 * edge,
+      std::max(4, segments / 10 - static_cast<int>(pins.size())));
+    if (round == 0)
+    {
+      p.missed_before = missed.max_distance / diag;
+      if (!missed.vertices.empty())
+      {
+        best = hausdorff(current);
+      }
+    }
+    std::vector<int> next = pins;
+    for (const int v : missed.vertices)
+    {
+      bool clear = true;
+      for (const int w : pins)
+      {
+        clear = clear && (input.points[v] - input.points[w]).norm() >= 2.0 * edge;
+      }
+      if (clear)
+      {
+        next.push_back(v);
+      }
+    }
+    if (next.size() == pins.size())
+    {
+      break;
+    }
+    pins = next;
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    for (const int v : pins)
+    {
+      ids->InsertNextId(v);
+    }
+    p.segmentation->SetPinnedSites(ids);
+    last_is_best = false;
+    try
+    {
+      const int sites = run_after_curvature(p, s, p.sites, target);
+      const long n = p.final_mesh->GetNumberOfPoints();
+      const double after = hausdorff(to_trimesh(p.final_mesh));
+      if (after < best && (target <= 0 || std::abs(double(n) - double(target)) <= tolerance))
+      {
+        best = after;
+        best_pins = pins;
+        best_sites = sites;
+        last_is_best = true;
+      }
+    }
+    catch (const Failure&)
+    {
+      break;
+    }
+  }
+  if (!last_is_best)
+  {
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    for (const int v : best_pins)
+    {
+      ids->InsertNextId(v);
+    }
+    p.segmentation->SetPinnedSites(ids);
+    run_after_curvature(p, s, best_sites, 0);
+  }
+  p.sites = best_sites;
+  p.pinned = static_cast<int>(best_pins.size());
+  if (s.report && !pins.empty())
+  {
+    std::cerr << "remesh: the first result missed the input by up to " << 100.0 * p.missed_before
+              << "% of the diagonal; "
+              << (p.pinned ? std::to_string(p.pinned) + " sites pinned at missed tips (Hausdorff " +
+                    std::to_string(100.0 * best) + "%)"
+                           : std::string("pinning sites at missed tips did not help"))
+              << "\n";
+  }
+}
+} // namespace
+
 vtkPolyData* RemeshPipeline::result() const
 {
   return final_mesh ? final_mesh.Get() : stitcher->GetOutput();
@@ -319,33 +504,9 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   {
   try
   {
-  int sites = has_sites ? static_cast<int>(s.sites) : initial_sites_for_target(target, s.levels);
-  for (int round = 0; round < (has_sites ? 1 : 2); ++round)
-  {
-    sites = static_cast<int>(std::min<long>(sites, used));
-    p.segmentation->SetNumberOfSites(sites);
-    timed_run(p.segmentation, "segmentation", s.progress_bars, p.stage_seconds[2]);
-    timed_run(p.patches, "patches", s.progress_bars, p.stage_seconds[3]);
-    if (has_sites)
-    {
-      break;
-    }
-    const long predicted = s.paper_strips
-      ? predicted_unshared_vertices(sides_per_patch(p.patches->GetOutput()), s.levels)
-      : predicted_refined_vertices(to_trimesh(p.patches->GetOutput()), s.levels);
-    const double ratio = double(target) / double(std::max(1L, predicted));
-    if (std::abs(ratio - 1.0) <= 0.04)
-    {
-      break;
-    }
-    const int next = static_cast<int>(std::lround(sites * ratio));
-    if (next == sites || next < 1)
-    {
-      break;
-    }
-    sites = next;
-  }
-  p.sites = sites;
+  p.sites = segment_to_target(p, s,
+    has_sites ? static_cast<int>(s.sites) : initial_sites_for_target(target, s.levels),
+    has_sites ? 0 : target, used);
   timed_run(p.fit, "fitting", s.progress_bars, p.stage_seconds[4]);
   timed_run(p.stitcher, "stitching", s.progress_bars, p.stage_seconds[5]);
   int flipped = 0, removed = 0;
@@ -372,6 +533,10 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
     p.segmentation->SetSeed(s.seed + retries);
     p.final_mesh = nullptr;
   }
+  }
+  if (s.pin_threshold > 0 && !s.paper_strips)
+  {
+    pin_missed_tips(p, s, has_sites ? 0 : target);
   }
   p.seconds = since(t_start);
   return p;

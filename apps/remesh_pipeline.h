@@ -31,6 +31,11 @@ struct RemeshSettings
   int relax_iterations = 10;
   double snap_threshold = 0.008; ///< fraction of the bbox diagonal; 0 = no snapping
   bool repair = true;            ///< flips + last repairs of bad triangles
+  /// Second pass for missed tips: when input vertices lie farther than this (fraction of the
+  /// bbox diagonal) from the first result, sites are pinned at the farthest of them and the
+  /// segmentation and later stages run again; the second result is kept when its one-sided
+  /// Hausdorff distance is smaller and its vertex count still on target. 0 = one pass.
+  double pin_threshold = 0.009;
   double density_floor = -1, density_exponent = -1, density_clamp = -1; ///< < 0: default
   bool progress_bars = false; ///< per-stage bars on stderr
   bool report = true;         ///< cleaning report and warnings on stderr
@@ -48,6 +53,9 @@ struct RemeshPipeline
   /// The stitcher's output after the zero-area repair (null until the run is done).
   vtkSmartPointer<vtkPolyData> final_mesh;
   int sites = 0;          ///< sites of the final segmentation request
+  int pinned = 0;         ///< sites pinned at missed tips in the kept result (0: first pass kept)
+  double missed_before = 0; ///< largest distance of a cleaned-input vertex to the first pass's
+                            ///< result, fraction of the diagonal (0 when pinning is off)
   double seconds = 0;     ///< wall time of the whole run
   double stage_seconds[6] = { 0, 0, 0, 0, 0, 0 }; ///< clean, curvature, segmentation (all
                                                   ///< runs), patches, fit, stitch

@@ -9,6 +9,7 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -16,7 +17,39 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <limits>
+
 vtkStandardNewMacro(vtkSRSegmentation);
+
+vtkSRSegmentation::vtkSRSegmentation()
+  : PinnedSites(vtkSmartPointer<vtkIdList>::New())
+{
+}
+
+void vtkSRSegmentation::SetPinnedSites(vtkIdList* ids)
+{
+  auto copy = vtkSmartPointer<vtkIdList>::New();
+  if (ids)
+  {
+    copy->DeepCopy(ids);
+  }
+  bool same = copy->GetNumberOfIds() == this->PinnedSites->GetNumberOfIds();
+  for (vtkIdType i = 0; same && i < copy->GetNumberOfIds(); ++i)
+  {
+    same = copy->GetId(i) == this->PinnedSites->GetId(i);
+  }
+  if (!same)
+  {
+    this->PinnedSites = copy;
+    this->Modified();
+  }
+}
+
+vtkIdList* vtkSRSegmentation::GetPinnedSites()
+{
+  return this->PinnedSites;
+}
 
 void vtkSRSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -30,6 +63,12 @@ void vtkSRSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DensityExponent: " << this->DensityExponent << "\n";
   os << indent << "DensityClamp: " << this->DensityClamp << "\n";
   os << indent << "MaxSplitRounds: " << this->MaxSplitRounds << "\n";
+  os << indent << "PinnedSites:";
+  for (vtkIdType i = 0; i < this->PinnedSites->GetNumberOfIds(); ++i)
+  {
+    os << " " << this->PinnedSites->GetId(i);
+  }
+  os << (this->PinnedSites->GetNumberOfIds() ? "\n" : " (none)\n");
 }
 
 int vtkSRSegmentation::RequestData(
@@ -51,6 +90,12 @@ int vtkSRSegmentation::RequestData(
     options.density_clamp = this->DensityClamp;
     options.max_split_rounds = this->MaxSplitRounds;
     options.progress = srmesh::bridge::progress_for(this);
+    for (vtkIdType i = 0; i < this->PinnedSites->GetNumberOfIds(); ++i)
+    {
+      const vtkIdType id = this->PinnedSites->GetId(i);
+      options.pinned_sites.push_back(static_cast<int>(std::max<vtkIdType>(
+        std::numeric_limits<int>::min(), std::min<vtkIdType>(id, std::numeric_limits<int>::max()))));
+    }
     vtkDataArray* given = input->GetPointData()->GetArray("Curvature_Density");
     if (given && given->GetNumberOfComponents() == 1 &&
       given->GetNumberOfTuples() == mesh.num_vertices())

@@ -31,6 +31,9 @@
 
 #include "SRMeshFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // For PinnedSites
+
+class vtkIdList;
 
 class SRMESHFILTERS_EXPORT vtkSRSegmentation : public vtkPolyDataAlgorithm
 {
@@ -95,8 +98,17 @@ public:
   vtkGetMacro(MaxSplitRounds, int);
   ///@}
 
+  ///@{
+  /// Pinned sites: point ids that are sites from the start and never move in the Lloyd
+  /// iterations; each replaces the drawn initial site nearest to it (the number of sites stays
+  /// NumberOfSites). The list is copied. Default: empty (no pinned sites). Ids that are not used
+  /// points, or repeated ids, are an error.
+  void SetPinnedSites(vtkIdList* ids);
+  vtkIdList* GetPinnedSites();
+  ///@}
+
 protected:
-  vtkSRSegmentation() = default;
+  vtkSRSegmentation();
   ~vtkSRSegmentation() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -109,6 +121,7 @@ protected:
   double DensityExponent = 1.0;
   double DensityClamp = 20.0;
   int MaxSplitRounds = 64;
+  vtkSmartPointer<vtkIdList> PinnedSites;
 
 private:
   vtkSRSegmentation(const vtkSRSegmentation&) = delete;

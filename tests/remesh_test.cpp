@@ -141,6 +141,7 @@ TEST(Remesh, TwoLevelsFourTimesTheTriangles)
   cli::RemeshSettings s;
   s.sites = 40;
   s.levels = 1;
+  s.pin_threshold = 0.0; // the same layout at both levels (pinning depends on the result)
   auto in = cli::read_mesh(test::data_path("kitten.ply"));
   s.report = false;
   const cli::RemeshPipeline one = cli::run_remesh(in, s);
@@ -180,6 +181,23 @@ TEST(Remesh, EveryStageImprovesWhatItIsFor)
   EXPECT_GT(rel.quality->GetThetaMin(), bare.quality->GetThetaMin());
   EXPECT_LT(full.quality->GetHausdorffPctDiag(), rel.quality->GetHausdorffPctDiag())
     << "snapping lowers the Hausdorff distance";
+}
+
+// The second pass pins sites where the first result missed the input (Max Planck's nose and
+// ears at 30%): it is kept only when the two-sided Hausdorff distance drops.
+TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
+{
+  cli::RemeshSettings one_pass;
+  one_pass.pin_threshold = 0.0;
+  const RemeshRun a = remesh("max_planck_decimated.obj", 1580, one_pass);
+  const RemeshRun b = remesh("max_planck_decimated.obj", 1580);
+  EXPECT_EQ(a.pipeline.pinned, 0);
+  EXPECT_GT(b.pipeline.pinned, 0);
+  EXPECT_GT(b.pipeline.missed_before, 0.009);
+  expect_same_topology(b);
+  expect_near_target(b, 1580);
+  EXPECT_LT(b.quality->GetHausdorffPctDiag(), a.quality->GetHausdorffPctDiag() - 0.1);
+  EXPECT_LE(b.quality->GetHausdorffPctDiag(), 1.5);
 }
 
 TEST(Remesh, ImpossibleTargetIsAUsageError)

@@ -628,3 +628,45 @@ TEST(SegmentationFilter, ReportsErrors)
     << capture->message;
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
 }
+
+// Pinned sites stay where they are through the Lloyd iterations, replace drawn sites (the
+// count is kept), and are checked.
+TEST(Segmentation, PinnedSitesDoNotMove)
+{
+  const TriMesh mesh = load("kitten.ply");
+  SegmentationOptions o;
+  o.sites = 80;
+  const Segmentation free_run = segment_mesh(mesh, o);
+  // Pin two vertices that the free run did not choose as sites.
+  std::set<int> chosen(free_run.sites.begin(), free_run.sites.end());
+  std::vector<int> pins;
+  for (int v = 0; v < mesh.num_vertices() && pins.size() < 2; v += 997)
+  {
+    if (!chosen.count(v))
+    {
+      pins.push_back(v);
+    }
+  }
+  ASSERT_EQ(pins.size(), 2u);
+  o.pinned_sites = pins;
+  const Segmentation s = segment_mesh(mesh, o);
+  expect_invariants(mesh, s, "kitten, 2 pinned sites");
+  for (const int v : pins)
+  {
+    const auto it = std::find(s.sites.begin(), s.sites.end(), v);
+    ASSERT_NE(it, s.sites.end()) << "pinned vertex " << v << " is not a site";
+    EXPECT_EQ(s.label[v], static_cast<int>(it - s.sites.begin()));
+    EXPECT_EQ(s.distance[v], 0.0);
+  }
+  // The count of sites before the disk repair is the requested one: without repairs on the
+  // kitten at 80 sites both runs have the same number of segments.
+  EXPECT_EQ(s.sites.size(), free_run.sites.size());
+  EXPECT_NE(s.label, free_run.label);
+
+  o.pinned_sites = { pins[0], pins[0] };
+  EXPECT_EQ(error_of(mesh, o), "segmentation: vertex " + std::to_string(pins[0]) +
+      " is pinned twice");
+  o.pinned_sites = { mesh.num_vertices() };
+  EXPECT_EQ(error_of(mesh, o), "segmentation: pinned site 0 (vertex " +
+      std::to_string(mesh.num_vertices()) + ") is not a used vertex of the mesh");
+}

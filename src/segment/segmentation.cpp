@@ -291,6 +291,61 @@ std::vector<int> initial_sites(const std::vector<Vec3>& mesh_points_,
   return sites;
 }
 
+/// Puts the pinned sites into `sites` (each replaces the nearest unpinned drawn site of its
+/// component, or is appended when there is none) and returns the pinned flag of every site.
+std::vector<char> pin_sites(const TriMesh& mesh, const std::vector<int>& comp,
+  const std::vector<int>& pins, std::vector<int>& sites)
+{
+  const int n = mesh.num_vertices();
+  std::vector<char> pinned(sites.size(), 0);
+  std::vector<char> is_pin(n, 0);
+  for (std::size_t k = 0; k < pins.size(); ++k)
+  {
+    const int v = pins[k];
+    if (v < 0 || v >= n || comp[v] < 0)
+    {
+      throw InvalidParameter("segmentation: pinned site " + std::to_string(k) + " (vertex " +
+        std::to_string(v) + ") is not a used vertex of the mesh");
+    }
+    if (is_pin[v])
+    {
+      throw InvalidParameter(
+        "segmentation: vertex " + std::to_string(v) + " is pinned twice");
+    }
+    is_pin[v] = 1;
+  }
+  for (const int v : pins)
+  {
+    int best = -1;
+    double best_d = kInf;
+    for (std::size_t i = 0; i < sites.size(); ++i)
+    {
+      if (sites[i] == v)
+      {
+        best = static_cast<int>(i);
+        break;
+      }
+      const double d = (mesh.points[sites[i]] - mesh.points[v]).squaredNorm();
+      if (!pinned[i] && !is_pin[sites[i]] && comp[sites[i]] == comp[v] && d < best_d)
+      {
+        best_d = d;
+        best = static_cast<int>(i);
+      }
+    }
+    if (best < 0)
+    {
+      sites.push_back(v);
+      pinned.push_back(1);
+    }
+    else
+    {
+      sites[best] = v;
+      pinned[best] = 1;
+    }
+  }
+  return pinned;
+}
+
 double cvt_energy(const TriMesh& mesh, const std::vector<double>& weight,
   const std::vector<int>& sites, const std::vector<int>& label)
 {
@@ -847,6 +902,7 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
   const int num_comp = vertex_components(mesh, comp);
   std::vector<int> sites =
     initial_sites(mesh.points, weight, area, comp, num_comp, options.sites, options.seed);
+  const std::vector<char> pinned = pin_sites(mesh, comp, options.pinned_sites, sites);
 
   const FastMarching marching(mesh, topo);
   FastMarchingResult fm = marching.run(sites);
@@ -857,7 +913,14 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
   {
     if (!stalled)
     {
-      const std::vector<int> moved = lloyd_step(mesh, weight, sites, fm.source);
+      std::vector<int> moved = lloyd_step(mesh, weight, sites, fm.source);
+      for (std::size_t i = 0; i < pinned.size(); ++i)
+      {
+        if (pinned[i])
+        {
+          moved[i] = sites[i];
+        }
+      }
       // Sites that move, largest decrease of their region's energy (under the current
       // labelling) first.
       std::vector<std::pair<double, int>> gain;

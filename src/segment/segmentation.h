@@ -49,6 +49,11 @@ struct SegmentationOptions
   /// the move provably keeps both segments' connectivity and Euler characteristic. Departs from
   /// the pure nearest-site labelling of eq. 6 at segment borders only.
   bool clean_borders = true;
+  /// Pinned sites (vertex indices, distinct, used; may be empty, the default): each replaces the
+  /// drawn initial site nearest to it on its component (so the number of sites stays
+  /// options.sites; a pinned site with no drawn site on its component is added) and never moves
+  /// in the Lloyd iterations. The remesher pins sites at the tips its first result missed.
+  std::vector<int> pinned_sites;
   /// Cap on the rounds of site insertion that make every segment a disk (>= 1; default 64).
   int max_split_rounds = 64;
   ProgressCallback progress;
