@@ -260,7 +260,9 @@ int segment_to_target(RemeshPipeline& p, const RemeshSettings& s, int sites, lon
       ? predicted_unshared_vertices(sides_per_patch(p.patches->GetOutput()), s.levels)
       : predicted_refined_vertices(to_trimesh(p.patches->GetOutput()), s.levels);
     const double ratio = double(target) / double(std::max(1L, predicted));
-    const double err = std::abs(std::log(ratio));
+    // Falling short of the target costs more than overshooting it: too few segments on a
+    // shape with thin parts cut them off (dino at 10%: 4 sites and 23% Hausdorff).
+    const double err = std::abs(std::log(ratio)) * (ratio > 1.0 ? 1.5 : 1.0);
     if (best_sites < 0 || err < best_err)
     {
       best_sites = sites;
