@@ -1,4 +1,5 @@
 #include "mesh/topology.h"
+#include "quality/quality.h"
 #include "stitch/relax.h"
 #include "remesh/remesh.h"
 #include "stitch/stitch.h"
@@ -229,4 +230,147 @@ TEST(Prediction, LoopVertexCounts)
   EXPECT_EQ(predicted_unshared_vertices({ 6 }, 1), 19);
   EXPECT_EQ(predicted_unshared_vertices({ 6, 6 }, 2), 122);
   EXPECT_EQ(initial_sites_for_target(1200, 1), 100);
+}
+
+namespace
+{
+double mesh_min_angle(const TriMesh& m)
+{
+  double worst = 180.0;
+  for (const Face& f : m.faces)
+  {
+    worst = std::min(worst, triangle_min_angle(m.points[f[0]], m.points[f[1]], m.points[f[2]]));
+  }
+  return worst;
+}
+} // namespace
+
+TEST(Repair, MovesAnInteriorSliverVertexBack)
+{
+  // A 6 x 6 grid (all triangles 45-45-90) with interior vertex (3, 3) pushed almost onto its
+  // neighbour (4, 3): its triangles become needles and caps under 10 degrees.
+  const TriMesh input = test::grid(6, 6);
+  TriMesh m = input;
+  const int v = 3 * 7 + 3;
+  m.points[v] = Vec3(3.85 / 6, 3.05 / 6, 0.0);
+  ASSERT_LT(mesh_min_angle(m), 10.0);
+  const std::vector<Face> faces = m.faces;
+  const SurfaceProjector surface(input);
+  const RepairResult r = repair_bad_triangles(m, surface);
+  EXPECT_GE(r.bad_before, 4);
+  EXPECT_EQ(r.bad_after, 0);
+  EXPECT_GE(mesh_min_angle(m), 30.0);
+  EXPECT_NEAR(r.min_angle_after, mesh_min_angle(m), 1e-9);
+  EXPECT_EQ(r.flips, 0) << "vertex moves alone repair this; no flip may cost regularity";
+  EXPECT_EQ(m.faces, faces);
+  for (const Vec3& p : m.points)
+  {
+    EXPECT_NEAR(p.z(), 0.0, 1e-12) << "vertices stay on the input plane";
+  }
+}
+
+TEST(Repair, BoundaryVertexSlidesAlongTheBoundary)
+{
+  // Boundary vertex (3, 0) moved along the boundary next to (4, 0): its triangles degenerate.
+  // It may only slide along y = 0 (the input boundary).
+  const TriMesh input = test::grid(6, 6);
+  TriMesh m = input;
+  m.points[3] = Vec3(3.9 / 6, 0.0, 0.0);
+  ASSERT_LT(mesh_min_angle(m), 10.0);
+  const SurfaceProjector surface(input);
+  const RepairResult r = repair_bad_triangles(m, surface);
+  EXPECT_EQ(r.bad_after, 0);
+  EXPECT_GE(mesh_min_angle(m), 30.0);
+  EXPECT_NEAR(m.points[3].y(), 0.0, 1e-12);
+  EXPECT_NEAR(m.points[3].z(), 0.0, 1e-12);
+  EXPECT_LT(m.points[3].x(), 3.6 / 6);
+}
+
+TEST(Repair, FixedVerticesStayAndBadParametersThrow)
+{
+  const TriMesh input = test::grid(6, 6);
+  TriMesh m = input;
+  const int v = 3 * 7 + 3;
+  m.points[v] = Vec3(3.85 / 6, 3.05 / 6, 0.0);
+  const SurfaceProjector surface(input);
+  RepairOptions o;
+  o.fixed.assign(m.points.size(), 0);
+  o.fixed[v] = 1;
+  o.flips = false;
+  const Vec3 p = m.points[v];
+  const RepairResult r = repair_bad_triangles(m, surface, o);
+  EXPECT_EQ(m.points[v], p);
+  EXPECT_GT(r.min_angle_after, r.min_angle_before) << "the neighbours still move";
+  o.fixed.resize(3);
+  EXPECT_THROW(repair_bad_triangles(m, surface, o), InvalidParameter);
+  RepairOptions bad_angle;
+  bad_angle.target_angle = 70;
+  EXPECT_THROW(repair_bad_triangles(m, surface, bad_angle), InvalidParameter);
+}
+
+TEST(Repair, CurvedSurfaceVerticesStayOnTheSurface)
+{
+  // Icosphere (642 vertices) with one vertex dragged along the surface next to a neighbour;
+  // after the repair every moved vertex lies on the input sphere mesh and no triangle is bad.
+  const TriMesh input = test::icosphere(3);
+  TriMesh m = input;
+  const Topology topo(m);
+  const int v = 100;
+  const int w = *topo.neighbors_begin(v);
+  const SurfaceProjector surface(input);
+  m.points[v] = surface.onto_surface(m.points[w] + 0.1 * (m.points[v] - m.points[w])).point;
+  ASSERT_LT(mesh_min_angle(m), 15.0);
+  const RepairResult r = repair_bad_triangles(m, surface);
+  EXPECT_GT(r.moves, 0);
+  EXPECT_GE(r.min_angle_after, 30.0);
+  const ClosestPointQuery q(input);
+  for (const Vec3& p : m.points)
+  {
+    EXPECT_LT(std::sqrt(q.closest(p).distance2), 1e-9);
+  }
+}
+
+TEST(Flip, ValencePenaltyKeepsRegularVertices)
+{
+  // Regular grid (interior valence 6); vertex (3, 2) pushed next to the diagonal (2,2)-(3,3)
+  // makes a cap whose flip raises the angle but turns four valence-6 vertices into 5, 5, 7, 7.
+  auto make = [] {
+    TriMesh m = test::grid(6, 6);
+    m.points[2 * 7 + 3] = Vec3(2.6 / 6, 2.45 / 6, 0.0);
+    return m;
+  };
+  TriMesh free_flip = make();
+  FlipOptions o;
+  o.max_min_angle = 30;
+  EXPECT_GE(flip_bad_edges(free_flip, o), 1);
+  EXPECT_GE(Topology(free_flip).find_edge(2 * 7 + 3, 3 * 7 + 2), 0);
+  TriMesh kept = make();
+  o.valence_penalty = 100;
+  EXPECT_EQ(flip_bad_edges(kept, o), 0);
+  EXPECT_EQ(kept.faces, make().faces);
+}
+
+TEST(Degenerate, CentroidIsProjectedOntoTheSurface)
+{
+  // A vertex of an icosphere placed on the midpoint of the opposite edge of one of its
+  // triangles: a zero-area triangle. Without a surface the fix leaves the vertex at the flat
+  // centroid of its neighbours (inside the sphere); with it, back on the input surface.
+  const TriMesh input = test::icosphere(2);
+  auto make = [&] {
+    TriMesh m = input;
+    const Face f = m.faces[0];
+    m.points[f[0]] = 0.5 * (m.points[f[1]] + m.points[f[2]]);
+    return m;
+  };
+  const int v = input.faces[0][0];
+  TriMesh flat = make();
+  EXPECT_GE(fix_degenerate_triangles(flat), 1);
+  const ClosestPointQuery q(input);
+  EXPECT_GT(std::sqrt(q.closest(flat.points[v]).distance2), 1e-3);
+  TriMesh on = make();
+  const SurfaceProjector surface(input);
+  EXPECT_GE(fix_degenerate_triangles(on, &surface), 1);
+  EXPECT_LT(std::sqrt(q.closest(on.points[v]).distance2), 1e-9);
+  const Face& f = on.faces[0];
+  EXPECT_GT((on.points[f[1]] - on.points[f[0]]).cross(on.points[f[2]] - on.points[f[0]]).norm(), 1e-6);
 }

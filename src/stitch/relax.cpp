@@ -398,7 +398,16 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
       const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
       const double before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
       const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
-      if (after < before + options.min_gain)
+      double needed = options.min_gain;
+      if (options.valence_penalty > 0)
+      {
+        auto dev = [&](int v, int val) { return std::abs(val - (on_boundary[v] ? 4 : 6)); };
+        const int delta = dev(a, valence[a] - 1) + dev(b, valence[b] - 1) + dev(c, valence[c] + 1) +
+          dev(d, valence[d] + 1) - dev(a, valence[a]) - dev(b, valence[b]) - dev(c, valence[c]) -
+          dev(d, valence[d]);
+        needed += options.valence_penalty * std::max(0, delta);
+      }
+      if (after < before + needed)
       {
         continue;
       }
@@ -429,6 +438,207 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
     }
   }
   return flips;
+}
+
+RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  const RepairOptions& options)
+{
+  if (!(options.target_angle > 0 && options.target_angle < 60))
+  {
+    throw InvalidParameter("repair target angle must be in (0, 60) degrees");
+  }
+  if (options.rounds < 0)
+  {
+    throw InvalidParameter("repair rounds must be >= 0");
+  }
+  if (!options.fixed.empty() && options.fixed.size() != mesh.points.size())
+  {
+    throw InvalidParameter("repair: `fixed` must be empty or have one entry per vertex");
+  }
+  RepairResult result;
+  const double T = options.target_angle;
+  auto tri_min = [&](const Face& t) {
+    return triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+  };
+  auto count_bad = [&](double& worst) {
+    int n = 0;
+    worst = 180.0;
+    for (const Face& t : mesh.faces)
+    {
+      const double a = tri_min(t);
+      worst = std::min(worst, a);
+      n += a < T ? 1 : 0;
+    }
+    return n;
+  };
+  result.bad_before = count_bad(result.min_angle_before);
+  result.bad_after = result.bad_before;
+  result.min_angle_after = result.min_angle_before;
+  const int nv = mesh.num_vertices();
+  for (int round = 0; round < options.rounds && result.bad_after > 0; ++round)
+  {
+    const Topology topo(mesh);
+    const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
+    std::vector<char> bad(nv, 0);
+    for (const Face& t : mesh.faces)
+    {
+      if (tri_min(t) < T)
+      {
+        for (int v : t)
+        {
+          bad[v] = 1;
+        }
+      }
+    }
+    int round_moves = 0;
+    std::vector<Vec3> old_n;
+    std::vector<double> old_facing;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (!bad[v] || !topo.is_used(v) || (!options.fixed.empty() && options.fixed[v]))
+      {
+        continue;
+      }
+      const bool boundary = topo.is_boundary_vertex(v);
+      if (boundary && (bnb[v][0] < 0 || bnb[v][1] < 0 || !surface.has_boundary()))
+      {
+        continue;
+      }
+      const Vec3 start = mesh.points[v];
+      const Vec3 n_surf = surface.onto_surface(start).normal;
+      old_n.clear();
+      old_facing.clear();
+      double mean_edge = 0;
+      for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+      {
+        mean_edge += (mesh.points[*w] - start).norm();
+      }
+      mean_edge /= std::max(1, topo.valence(v));
+      for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+      {
+        const Vec3 n = face_normal(mesh, mesh.faces[*f]);
+        const double len = n.norm();
+        old_n.push_back(n);
+        old_facing.push_back(len > 0 ? n.dot(n_surf) / len : -1.0);
+      }
+      // Score of v's ring: (smallest angle, sum of squared deficits); `ok` false on a fold.
+      auto score = [&](double& worst, double& energy) {
+        worst = 180.0;
+        energy = 0.0;
+        int k = 0;
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f, ++k)
+        {
+          const Vec3 n = face_normal(mesh, mesh.faces[*f]);
+          const double nl = n.norm();
+          if (!(nl > 1e-12 * mean_edge * mean_edge))
+          {
+            return false; // zero area
+          }
+          // No large turn of a triangle (one of zero area before has no direction to keep).
+          const double len = nl * old_n[k].norm();
+          if (old_n[k].norm() > 1e-12 * mean_edge * mean_edge && n.dot(old_n[k]) < 0.3 * len)
+          {
+            return false;
+          }
+          const double facing = n.dot(n_surf) / nl;
+          if (facing < 0.2 && facing < old_facing[k] - 1e-9)
+          {
+            return false;
+          }
+          const double a = tri_min(mesh.faces[*f]);
+          worst = std::min(worst, a);
+          energy += a < T ? (T - a) * (T - a) : 0.0;
+        }
+        return true;
+      };
+      double best_worst, best_energy;
+      if (!score(best_worst, best_energy))
+      {
+        best_worst = -1.0; // already folded: any unfolding position is better
+        best_energy = 1e300;
+      }
+      // Search directions: 8 in the tangent plane, or both ways along the boundary.
+      std::vector<Vec3> dirs;
+      if (boundary)
+      {
+        for (int s = 0; s < 2; ++s)
+        {
+          const Vec3 d = mesh.points[bnb[v][s]] - start;
+          if (d.norm() > 0)
+          {
+            dirs.push_back(d.normalized());
+          }
+        }
+      }
+      else
+      {
+        const Vec3 e1 = n_surf.unitOrthogonal();
+        const Vec3 e2 = n_surf.cross(e1);
+        for (int k = 0; k < 8; ++k)
+        {
+          const double phi = k * M_PI / 4;
+          dirs.push_back(std::cos(phi) * e1 + std::sin(phi) * e2);
+        }
+      }
+      Vec3 best = start;
+      double h = 0.25 * mean_edge;
+      for (int it = 0; it < 16 && h > 0.01 * mean_edge; ++it)
+      {
+        Vec3 cand_best = best;
+        bool improved = false;
+        for (const Vec3& d : dirs)
+        {
+          const Vec3 x = best + h * d;
+          mesh.points[v] = boundary ? surface.onto_boundary(x) : surface.onto_surface(x).point;
+          double w, e;
+          if (!score(w, e))
+          {
+            continue;
+          }
+          const bool better = (w > best_worst + 1e-6 && e <= best_energy + 1e-9) ||
+            (w >= std::min(best_worst, T) - 1e-9 && e < best_energy - 1e-6);
+          if (better)
+          {
+            best_worst = w;
+            best_energy = e;
+            cand_best = mesh.points[v];
+            improved = true;
+          }
+        }
+        if (improved)
+        {
+          best = cand_best;
+        }
+        else
+        {
+          h *= 0.5;
+        }
+      }
+      mesh.points[v] = best;
+      if (best != start)
+      {
+        ++round_moves;
+      }
+    }
+    result.moves += round_moves;
+    int round_flips = 0;
+    if (options.flips)
+    {
+      FlipOptions fo;
+      fo.max_min_angle = T;
+      fo.min_gain = options.flip_gain;
+      fo.valence_penalty = options.valence_penalty;
+      fo.passes = 1;
+      round_flips = flip_bad_edges(mesh, fo);
+      result.flips += round_flips;
+    }
+    result.bad_after = count_bad(result.min_angle_after);
+    if (round_moves == 0 && round_flips == 0)
+    {
+      break;
+    }
+  }
+  return result;
 }
 
 } // namespace srmesh

@@ -66,6 +66,9 @@ struct FlipOptions
   double min_gain = 1.0;
   /// Passes over the bad triangles (default 3).
   int passes = 3;
+  /// Extra gain (degrees) a flip needs per unit it adds to the valence deviation sum
+  /// |valence - 6| (boundary |valence - 4|) of its four vertices. Default 0 (not used).
+  double valence_penalty = 0.0;
 };
 
 /// Flips interior edges of badly shaped triangles when the flip raises the smallest angle of
@@ -81,6 +84,44 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options = {});
 /// connectivity. Boundary vertices are left alone. Returns the number of vertices moved.
 int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
   double max_min_angle = 20.0, int passes = 4);
+
+struct RepairOptions
+{
+  /// Triangles whose smallest angle is below this (degrees) are repaired. Default 30 (the
+  /// acceptance bound of issue 5 counts triangles under 30 degrees).
+  double target_angle = 30.0;
+  /// Rounds of (vertex moves, then valence-aware flips). Default 6.
+  int rounds = 6;
+  /// Edge flips between the vertex moves. A flip must raise the smaller smallest angle of
+  /// the pair by `flip_gain` degrees plus `valence_penalty` degrees per unit it adds to the
+  /// valence deviation sum |valence - 6| (boundary: |valence - 4|) of its four vertices, so
+  /// flips among regular vertices are only taken for very bad triangles. Defaults 1 and 6.
+  bool flips = true;
+  double flip_gain = 1.0;
+  double valence_penalty = 6.0;
+  /// Vertices that must not move (e.g. snapped onto missed input points); size 0 or mesh size.
+  std::vector<char> fixed;
+};
+
+struct RepairResult
+{
+  int moves = 0;        ///< accepted vertex moves
+  int flips = 0;        ///< edges flipped
+  int bad_before = 0;   ///< triangles under target_angle before
+  int bad_after = 0;    ///< and after
+  double min_angle_before = 180.0;
+  double min_angle_after = 180.0;
+};
+
+/// Local repair of badly shaped triangles, meant as the very last step: every vertex of a
+/// triangle whose smallest angle is below `target_angle` moves, by a pattern search in the
+/// tangent plane of the input surface (boundary vertices: along the input boundary), to the
+/// position that minimises sum max(0, target - smallest angle)^2 over its triangles without
+/// lowering their smallest angle or folding a triangle against the surface; rounds of moves
+/// alternate with valence-aware flips (see RepairOptions). The moved vertex is projected onto
+/// the input, so the approximation error hardly changes. Deterministic.
+RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  const RepairOptions& options = {});
 
 /// Relaxes `mesh` in place against `surface`. Boundary vertices of `mesh` slide along the
 /// input's boundary. Deterministic (Gauss-Seidel order = vertex order).

@@ -136,7 +136,7 @@ void check_submesh(const Submesh& s)
 // projected onto a straight stretch of the input boundary between two boundary vertices) gets
 // its interior vertices moved to the centroid of their neighbours, off the surface by a
 // fraction of an edge. Returns the number of vertices moved.
-int fix_degenerate_triangles(TriMesh& mesh)
+int fix_degenerate_triangles(TriMesh& mesh, const SurfaceProjector* surface)
 {
   const double diag = bounding_box_diagonal(mesh.points);
   const double tiny = 1e-10 * diag * diag;
@@ -164,7 +164,24 @@ int fix_degenerate_triangles(TriMesh& mesh)
         {
           c += mesh.points[*w];
         }
-        mesh.points[v] = c / std::max(1, topo.valence(v));
+        c /= std::max(1, topo.valence(v));
+        mesh.points[v] = c;
+        if (surface)
+        {
+          // Back onto the surface when that leaves every triangle of v a non-zero area (an
+          // unprojected centroid can be far off a strongly curved surface).
+          const Vec3 on = surface->onto_surface(c).point;
+          mesh.points[v] = on;
+          for (const int* g = topo.vertex_faces_begin(v); g != topo.vertex_faces_end(v); ++g)
+          {
+            const Face& t = mesh.faces[*g];
+            if ((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]).norm() <= tiny)
+            {
+              mesh.points[v] = c;
+              break;
+            }
+          }
+        }
         ++moved;
         break;
       }
@@ -470,8 +487,16 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     last.max_min_angle = std::min(last.max_min_angle, 10.0);
     result.flips += flip_bad_edges(out, last);
     optimize_bad_triangles(out, projector, 20.0, 4);
+    // Then the local repair of every triangle still under 30 degrees (docs/stitching-repair.md).
+    RepairOptions repair;
+    repair.fixed = result.snap.moved;
+    if (repair.fixed.size() != out.points.size())
+    {
+      repair.fixed.clear();
+    }
+    result.repair = repair_bad_triangles(out, projector, repair);
   }
-  result.unprojected_fixes = fix_degenerate_triangles(out);
+  result.unprojected_fixes = fix_degenerate_triangles(out, &projector);
   report_progress(options.progress, 1.0);
   return result;
 }

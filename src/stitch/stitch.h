@@ -49,6 +49,7 @@ struct StitchResult
   int relax_rejected_moves = 0;
   int flips = 0;                  ///< edges flipped to improve bad triangles
   SnapResult snap;
+  RepairResult repair;            ///< the last local repair of bad triangles
   int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
 };
 
@@ -63,8 +64,9 @@ struct StitchResult
 std::vector<Face> qr_strip(const std::vector<int>& a, const std::vector<int>& b);
 
 /// Moves an interior vertex of every zero-area triangle (2 x area <= 1e-10 diag^2) to the
-/// centroid of its neighbours; returns the number of moves.
-int fix_degenerate_triangles(TriMesh& mesh);
+/// centroid of its neighbours, projected onto `surface` when given and when that leaves its
+/// triangles a non-zero area; returns the number of moves.
+int fix_degenerate_triangles(TriMesh& mesh, const SurfaceProjector* surface = nullptr);
 
 /// Merges the submeshes into one mesh with the input's topology. Throws ProcessingError when
 /// the submeshes do not fit together (never returns a broken mesh).
