@@ -374,3 +374,52 @@ TEST(Degenerate, CentroidIsProjectedOntoTheSurface)
   const Face& f = on.faces[0];
   EXPECT_GT((on.points[f[1]] - on.points[f[0]]).cross(on.points[f[2]] - on.points[f[0]]).norm(), 1e-6);
 }
+
+TEST(FarEdges, EdgeAcrossAGrooveIsReplaced)
+{
+  // Input: a grid with a V groove along x = 0.5 (depth 0.3, walls from x = 0.1 and x = 0.9
+  // with slope 0.75). Output: two triangles whose
+  // shared edge (0.1, 0.5) - (0.9, 0.5) bridges the groove; the other diagonal runs along
+  // the groove bottom. The flip (or a split onto the groove) must bring the edges closer.
+  TriMesh input = test::grid(8, 8);
+  for (Vec3& p : input.points)
+  {
+    p.z() = -0.3 * std::max(0.0, 1.0 - std::abs(p.x() - 0.5) / 0.4);
+  }
+  // Two more triangles give the ends of the bridging edge valence 4 (boundary), so it may
+  // lose an edge.
+  TriMesh m;
+  m.points = { { 0.1, 0.5, 0.0 }, { 0.9, 0.5, 0.0 }, { 0.5, 0.1, -0.3 }, { 0.5, 0.9, -0.3 },
+    { 0.05, 0.05, 0.0 }, { 0.95, 0.95, 0.0 } };
+  m.faces = { { 0, 1, 3 }, { 1, 0, 2 }, { 2, 0, 4 }, { 3, 1, 5 } };
+  const SurfaceProjector surface(input);
+  auto edge_error = [&](int a, int b) {
+    double e = 0;
+    for (double s : { 0.25, 0.5, 0.75 })
+    {
+      const Vec3 x = m.points[a] + s * (m.points[b] - m.points[a]);
+      e = std::max(e, (surface.onto_surface(x).point - x).norm());
+    }
+    return e;
+  };
+  ASSERT_GT(edge_error(0, 1), 0.1);
+  ASSERT_LT(edge_error(2, 3), 1e-9);
+  std::vector<int> data = { 7, 9, 11, 13 };
+  FarEdgeOptions o;
+  const FarEdgeResult r = flip_far_edges(m, surface, o, &data);
+  EXPECT_EQ(r.flips, 1);
+  EXPECT_EQ(r.splits, 0);
+  EXPECT_EQ(data.size(), m.faces.size());
+  const Topology t(m);
+  EXPECT_LT(t.find_edge(0, 1), 0) << "the bridging edge is gone";
+  EXPECT_GE(t.find_edge(2, 3), 0) << "the edge along the groove bottom replaced it";
+  EXPECT_TRUE(t.is_manifold());
+  EXPECT_TRUE(t.is_consistently_oriented(m));
+  EXPECT_EQ(t.euler_characteristic(), 1);
+  // Disabled: nothing changes.
+  TriMesh same = m;
+  FarEdgeOptions off;
+  off.threshold = 0;
+  EXPECT_EQ(flip_far_edges(same, surface, off).flips, 0);
+  EXPECT_EQ(same.faces, m.faces);
+}

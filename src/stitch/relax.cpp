@@ -372,8 +372,25 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
   for (int pass = 0; pass < options.passes; ++pass)
   {
     int pass_flips = 0;
+    // Bad triangles, worst first (the flip budget goes to the worst).
+    std::vector<std::pair<double, int>> order;
     for (int f = 0; f < nf; ++f)
     {
+      const Face& t = mesh.faces[f];
+      const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+      if (a < options.max_min_angle)
+      {
+        order.emplace_back(a, f);
+      }
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& entry : order)
+    {
+      if (options.max_flips >= 0 && flips + pass_flips >= options.max_flips)
+      {
+        break;
+      }
+      const int f = entry.second;
       const Face t = mesh.faces[f];
       const Vec3 &p0 = mesh.points[t[0]], &p1 = mesh.points[t[1]], &p2 = mesh.points[t[2]];
       if (triangle_min_angle(p0, p1, p2) >= options.max_min_angle)
@@ -411,6 +428,23 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
       {
         continue;
       }
+      if (options.surface)
+      {
+        auto error = [&](const Vec3& p, const Vec3& q) {
+          double e = 0;
+          for (double s : { 0.25, 0.5, 0.75 })
+          {
+            const Vec3 x = p + s * (q - p);
+            e = std::max(e, (options.surface->onto_surface(x).point - x).norm());
+          }
+          return e;
+        };
+        const double e_new = error(pc, pd);
+        if (e_new > options.max_error && e_new > error(pa, pb))
+        {
+          continue;
+        }
+      }
       // No fold: the new triangles face the way the old pair did.
       const Vec3 n_old = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
       const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
@@ -440,7 +474,46 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
   return flips;
 }
 
+namespace
+{
+RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
+  const RepairOptions& options);
+} // namespace
+
 RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  const RepairOptions& options)
+{
+  RepairResult result = repair_rounds(mesh, surface, options);
+  if (result.min_angle_after < options.floor_angle && options.floor_angle > 0)
+  {
+    // Last resort for the few triangles still under the floor: snapped vertices may move,
+    // flips ignore valences and the edge error, towards a lower target.
+    RepairOptions last = options;
+    last.fixed.clear();
+    last.valence_penalty = 0;
+    last.max_edge_error = 0;
+    last.target_angle = std::min(options.target_angle, options.floor_angle + 5.0);
+    last.crease_angle = 0;
+    const RepairResult r = repair_rounds(mesh, surface, last);
+    result.moves += r.moves;
+    result.flips += r.flips;
+    result.floor_rounds_used = true;
+    double worst = 180.0;
+    result.bad_after = 0;
+    for (const Face& t : mesh.faces)
+    {
+      const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+      worst = std::min(worst, a);
+      result.bad_after += a < options.target_angle ? 1 : 0;
+    }
+    result.min_angle_after = worst;
+  }
+  return result;
+}
+
+namespace
+{
+RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
   const RepairOptions& options)
 {
   if (!(options.target_angle > 0 && options.target_angle < 60))
@@ -475,6 +548,7 @@ RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface
   result.bad_after = result.bad_before;
   result.min_angle_after = result.min_angle_before;
   const int nv = mesh.num_vertices();
+  const int flip_budget = std::max(10, static_cast<int>(options.max_flip_fraction * nv));
   for (int round = 0; round < options.rounds && result.bad_after > 0; ++round)
   {
     const Topology topo(mesh);
@@ -506,6 +580,31 @@ RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface
       }
       const Vec3 start = mesh.points[v];
       const Vec3 n_surf = surface.onto_surface(start).normal;
+      if (options.crease_angle > 0)
+      {
+        // Vertices on a sharp crease (CAD edges) stay: the tangent plane is not defined there
+        // and a move off the crease costs more error than the angle gains.
+        const double cos_crease = std::cos(options.crease_angle * M_PI / 180.0);
+        bool crease = false;
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v) && !crease; ++f)
+        {
+          const Vec3 nf = face_normal(mesh, mesh.faces[*f]);
+          for (const int* g = f + 1; g != topo.vertex_faces_end(v); ++g)
+          {
+            const Vec3 ng = face_normal(mesh, mesh.faces[*g]);
+            const double len = nf.norm() * ng.norm();
+            if (len > 0 && nf.dot(ng) < cos_crease * len)
+            {
+              crease = true;
+              break;
+            }
+          }
+        }
+        if (crease)
+        {
+          continue;
+        }
+      }
       old_n.clear();
       old_facing.clear();
       double mean_edge = 0;
@@ -547,7 +646,9 @@ RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface
           }
           const double a = tri_min(mesh.faces[*f]);
           worst = std::min(worst, a);
-          energy += a < T ? (T - a) * (T - a) : 0.0;
+          // Squared deficit under the target, plus a small pull of every triangle towards
+          // equilateral so good triangles are not spent on the bad ones.
+          energy += (a < T ? (T - a) * (T - a) : 0.0) + 0.02 * (60.0 - a);
         }
         return true;
       };
@@ -629,6 +730,12 @@ RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface
       fo.min_gain = options.flip_gain;
       fo.valence_penalty = options.valence_penalty;
       fo.passes = 1;
+      fo.max_flips = std::max(0, flip_budget - result.flips);
+      if (options.max_edge_error > 0)
+      {
+        fo.surface = &surface;
+        fo.max_error = options.max_edge_error * bounding_box_diagonal(surface.surface().points);
+      }
       round_flips = flip_bad_edges(mesh, fo);
       result.flips += round_flips;
     }
@@ -640,5 +747,7 @@ RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface
   }
   return result;
 }
+
+} // namespace
 
 } // namespace srmesh

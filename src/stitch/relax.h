@@ -69,6 +69,12 @@ struct FlipOptions
   /// Extra gain (degrees) a flip needs per unit it adds to the valence deviation sum
   /// |valence - 6| (boundary |valence - 4|) of its four vertices. Default 0 (not used).
   double valence_penalty = 0.0;
+  /// When set, a flip may not make the new edge run farther from this surface (largest
+  /// distance of its points at 1/4, 1/2, 3/4) than max(`max_error`, the old edge's).
+  const SurfaceProjector* surface = nullptr;
+  double max_error = 0.0;
+  /// At most this many flips in all (worst triangles first); -1: no limit (default).
+  int max_flips = -1;
 };
 
 /// Flips interior edges of badly shaped triangles when the flip raises the smallest angle of
@@ -101,6 +107,19 @@ struct RepairOptions
   double valence_penalty = 6.0;
   /// Vertices that must not move (e.g. snapped onto missed input points); size 0 or mesh size.
   std::vector<char> fixed;
+  /// Flips may not make an edge run farther than this from the input (fraction of the
+  /// input's bounding-box diagonal) unless the old one did. Default 0.004 (see FlipOptions).
+  double max_edge_error = 0.004;
+  /// When a triangle is still under this (degrees) after the rounds, more rounds follow with
+  /// `fixed` ignored, no valence penalty and no edge-error bound, towards min(target,
+  /// floor + 5). Default 12 (issue 5 requires 10). 0 disables.
+  double floor_angle = 12.0;
+  /// Flips in all, at most this fraction of the vertex count (at least 10): a mesh with many
+  /// bad triangles (CAD creases) keeps its regularity. Default 0.01.
+  double max_flip_fraction = 0.01;
+  /// Vertices whose triangles' normals differ by more than this (degrees) lie on a sharp
+  /// crease and are not moved. Default 60; 0 disables.
+  double crease_angle = 60.0;
 };
 
 struct RepairResult
@@ -111,6 +130,7 @@ struct RepairResult
   int bad_after = 0;    ///< and after
   double min_angle_before = 180.0;
   double min_angle_after = 180.0;
+  bool floor_rounds_used = false; ///< the last-resort rounds ran
 };
 
 /// Local repair of badly shaped triangles, meant as the very last step: every vertex of a

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numeric>
 #include <thread>
+#include <cstdint>
+#include <unordered_map>
 
 namespace srmesh
 {
@@ -142,6 +144,235 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
     result.snapped += pass_snaps;
     result.moved = moved;
     if (pass_snaps == 0)
+    {
+      break;
+    }
+  }
+  return result;
+}
+
+FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
+  const FarEdgeOptions& options, std::vector<int>* face_data)
+{
+  FarEdgeResult result;
+  if (options.threshold <= 0 || options.passes <= 0 || mesh.faces.empty())
+  {
+    return result;
+  }
+  if (face_data && face_data->size() != mesh.faces.size())
+  {
+    throw InvalidParameter("far-edge flips: face data must have one entry per face");
+  }
+  if (!(options.max_ratio > 0 && options.max_ratio <= 1))
+  {
+    throw InvalidParameter("far-edge flips: max_ratio must be in (0, 1]");
+  }
+  const double tau = options.threshold * bounding_box_diagonal(surface.surface().points);
+  auto key = [](int a, int b) {
+    return (static_cast<std::uint64_t>(std::max(a, b)) << 32) | static_cast<std::uint64_t>(std::min(a, b));
+  };
+  auto edge_error = [&](int a, int b) {
+    double e = 0;
+    for (double s : { 0.25, 0.5, 0.75 })
+    {
+      const Vec3 p = mesh.points[a] + s * (mesh.points[b] - mesh.points[a]);
+      e = std::max(e, (surface.onto_surface(p).point - p).norm());
+    }
+    return e;
+  };
+  auto third = [&](int f, int a, int b) {
+    for (int v : mesh.faces[f])
+    {
+      if (v != a && v != b)
+      {
+        return v;
+      }
+    }
+    return -1;
+  };
+  const int budget = std::max(10, static_cast<int>(options.max_operation_fraction * mesh.faces.size()));
+  for (int pass = 0; pass < options.passes; ++pass)
+  {
+    // Edge -> its two faces; valences and boundary flags.
+    std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;
+    edge_faces.reserve(3 * mesh.faces.size());
+    std::vector<int> valence(mesh.points.size(), 0);
+    for (int f = 0; f < mesh.num_faces(); ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+        auto it = edge_faces.find(key(a, b));
+        if (it == edge_faces.end())
+        {
+          edge_faces.emplace(key(a, b), std::array<int, 2>{ f, -1 });
+          ++valence[a];
+          ++valence[b];
+        }
+        else
+        {
+          it->second[1] = it->second[1] < 0 ? f : -2;
+        }
+      }
+    }
+    std::vector<char> on_boundary(mesh.points.size(), 0);
+    std::vector<std::pair<double, std::uint64_t>> far;
+    for (const auto& kv : edge_faces)
+    {
+      const int a = static_cast<int>(kv.first & 0xffffffffu), b = static_cast<int>(kv.first >> 32);
+      if (kv.second[1] == -1)
+      {
+        on_boundary[a] = on_boundary[b] = 1;
+      }
+    }
+    for (const auto& kv : edge_faces)
+    {
+      if (kv.second[1] < 0)
+      {
+        continue;
+      }
+      const int a = static_cast<int>(kv.first & 0xffffffffu), b = static_cast<int>(kv.first >> 32);
+      const double e = edge_error(a, b);
+      if (e > tau)
+      {
+        far.emplace_back(e, kv.first);
+      }
+    }
+    std::sort(far.begin(), far.end(), [](const auto& x, const auto& y) {
+      return x.first > y.first || (x.first == y.first && x.second < y.second);
+    });
+    std::vector<char> touched(mesh.faces.size(), 0);
+    int pass_flips = 0;
+    for (const auto& cand : far)
+    {
+      if (result.flips + result.splits >= budget)
+      {
+        break;
+      }
+      auto it = edge_faces.find(cand.second);
+      if (it == edge_faces.end() || it->second[1] < 0)
+      {
+        continue;
+      }
+      const int f = it->second[0], g = it->second[1];
+      if (touched[f] || touched[g])
+      {
+        continue; // one flip per face and pass: the edge map stays simple
+      }
+      // Orient: f = (a, b, c) in its own order, g uses (b, a).
+      int k = 0;
+      const int lo = static_cast<int>(cand.second & 0xffffffffu);
+      const int hi = static_cast<int>(cand.second >> 32);
+      for (; k < 3; ++k)
+      {
+        const int x = mesh.faces[f][k], y = mesh.faces[f][(k + 1) % 3];
+        if ((x == lo && y == hi) || (x == hi && y == lo))
+        {
+          break;
+        }
+      }
+      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3], c = mesh.faces[f][(k + 2) % 3];
+      const int d = third(g, a, b);
+      if (d < 0 || d == c)
+      {
+        continue;
+      }
+      // A new triangle (p, q, r) must face the surface's way.
+      auto faces_surface = [&](const Vec3& p, const Vec3& q, const Vec3& r) {
+        const Vec3 n = (q - p).cross(r - p);
+        const double len = n.norm();
+        return len > 0 && n.dot(surface.onto_surface((p + q + r) / 3).normal) > 0.2 * len;
+      };
+      const Vec3 pa = mesh.points[a], pb = mesh.points[b], pc = mesh.points[c], pd = mesh.points[d];
+      bool flip_ok = !edge_faces.count(key(c, d)) && valence[a] > (on_boundary[a] ? 3 : 4) &&
+        valence[b] > (on_boundary[b] ? 3 : 4) && edge_error(c, d) <= options.max_ratio * cand.first;
+      if (flip_ok)
+      {
+        const double before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
+        const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
+        const Vec3 n_f = (pb - pa).cross(pc - pa), n_g = (pa - pb).cross(pd - pb);
+        const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
+        flip_ok = after >= options.min_angle && n1.dot(n_f + n_g) > 0 &&
+          n2.dot(n_f + n_g) > 0 && faces_surface(pa, pd, pc) && faces_surface(pd, pb, pc);
+      }
+      if (!flip_ok)
+      {
+        if (!options.split)
+        {
+          continue;
+        }
+        // Split at the surface point nearest the middle: (a, b, c) -> (a, m, c), (m, b, c);
+        // (b, a, d) -> (b, m, d), (m, a, d).
+        const Vec3 pm = surface.onto_surface(0.5 * (pa + pb)).point;
+        auto error = [&](const Vec3& p, const Vec3& q) {
+          double e = 0;
+          for (double t : { 0.25, 0.5, 0.75 })
+          {
+            const Vec3 x = p + t * (q - p);
+            e = std::max(e, (surface.onto_surface(x).point - x).norm());
+          }
+          return e;
+        };
+        // No half may turn over against the triangle it is cut from (the middle moves onto
+        // the surface, so the halves tilt, e.g. into a groove).
+        const Vec3 n_f = (pb - pa).cross(pc - pa), n_g = (pa - pb).cross(pd - pb);
+        auto keeps = [&](const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& n_old) {
+          const Vec3 n = (q - p).cross(r - p);
+          return n.dot(n_old) > 0.1 * n.norm() * n_old.norm();
+        };
+        const double split_min = std::min({ triangle_min_angle(pa, pm, pc), triangle_min_angle(pm, pb, pc),
+          triangle_min_angle(pb, pm, pd), triangle_min_angle(pm, pa, pd) });
+        if (split_min < options.min_angle ||
+          std::max(error(pa, pm), error(pm, pb)) * options.split_gain > cand.first ||
+          !keeps(pa, pm, pc, n_f) || !keeps(pm, pb, pc, n_f) || !keeps(pb, pm, pd, n_g) ||
+          !keeps(pm, pa, pd, n_g))
+        {
+          continue;
+        }
+        const int m = static_cast<int>(mesh.points.size());
+        mesh.points.push_back(pm);
+        valence.push_back(4);
+        on_boundary.push_back(0);
+        ++valence[c];
+        ++valence[d];
+        edge_faces.erase(it);
+        mesh.faces[f] = { a, m, c };
+        mesh.faces[g] = { b, m, d };
+        mesh.faces.push_back({ m, b, c });
+        mesh.faces.push_back({ m, a, d });
+        if (face_data)
+        {
+          face_data->push_back((*face_data)[f]);
+          face_data->push_back((*face_data)[g]);
+        }
+        touched[f] = touched[g] = 1;
+        touched.push_back(1);
+        touched.push_back(1);
+        ++result.splits;
+        ++pass_flips;
+        continue;
+      }
+      edge_faces.erase(it);
+      edge_faces.emplace(key(c, d), std::array<int, 2>{ f, g });
+      for (auto& x : edge_faces[key(b, c)])
+      {
+        x = x == f ? g : x;
+      }
+      for (auto& x : edge_faces[key(a, d)])
+      {
+        x = x == g ? f : x;
+      }
+      mesh.faces[f] = { a, d, c };
+      mesh.faces[g] = { d, b, c };
+      --valence[a];
+      --valence[b];
+      ++valence[c];
+      ++valence[d];
+      touched[f] = touched[g] = 1;
+      ++result.flips;
+      ++pass_flips;
+    }
+    if (pass_flips == 0)
     {
       break;
     }

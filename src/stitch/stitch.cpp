@@ -487,12 +487,16 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     last.max_min_angle = std::min(last.max_min_angle, 10.0);
     result.flips += flip_bad_edges(out, last);
     optimize_bad_triangles(out, projector, 20.0, 4);
-    // Then the local repair of every triangle still under 30 degrees (docs/stitching-repair.md).
+    // Edges cutting across grooves and ridges of the input, then the local repair of every
+    // triangle still under 30 degrees (docs/stitching-repair.md).
+    const FarEdgeResult far = flip_far_edges(out, projector, options.far_edges, &result.face_segment);
+    result.far_edge_flips = far.flips;
+    result.far_edge_splits = far.splits;
     RepairOptions repair;
     repair.fixed = result.snap.moved;
-    if (repair.fixed.size() != out.points.size())
+    if (!repair.fixed.empty())
     {
-      repair.fixed.clear();
+      repair.fixed.resize(out.points.size(), 0); // vertices added by splits may move
     }
     result.repair = repair_bad_triangles(out, projector, repair);
   }

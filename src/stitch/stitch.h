@@ -36,6 +36,8 @@ struct StitchOptions
   FlipOptions flips;
   /// Last: snap vertices onto input points the surface misses (see snap_to_missed_points).
   SnapOptions snap;
+  /// With `flip`: error-driven flips of edges far from the input (see flip_far_edges).
+  FarEdgeOptions far_edges;
   ProgressCallback progress;
 };
 
@@ -50,6 +52,8 @@ struct StitchResult
   int flips = 0;                  ///< edges flipped to improve bad triangles
   SnapResult snap;
   RepairResult repair;            ///< the last local repair of bad triangles
+  int far_edge_flips = 0;         ///< edges flipped because they ran far from the input
+  int far_edge_splits = 0;        ///< and split (one vertex each)
   int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
 };
 
