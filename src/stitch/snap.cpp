@@ -22,6 +22,9 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
     return result;
   }
   const double tau = options.threshold * bounding_box_diagonal(input.points);
+  const double tau_partial = options.partial_threshold * bounding_box_diagonal(input.points);
+  const double partial_angle = options.min_angle;
+  const ClosestPointQuery in_query(input);
   const Topology topo(mesh);
   const Topology in_topo(input);
   const int n_in = input.num_vertices();
@@ -110,29 +113,74 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
           before.push_back(triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
           before_n.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
         }
-        mesh.points[best] = target;
-        bool ok = true;
-        int k = 0;
-        for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f, ++k)
-        {
-          const Face& t = mesh.faces[*f];
-          const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
-          const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
-          // No triangle may turn over (tips and groove bottoms make steep but unfolded ones).
-          const double len = n.norm() * before_n[k].norm();
-          const double turn = len > 0 ? n.dot(before_n[k]) / len : -1.0;
-          if ((a < options.min_angle && a < before[k]) || turn < 0.1)
+        // Does `best` at x keep its triangles well shaped and unturned?
+        auto acceptable = [&](const Vec3& x, double min_angle) {
+          mesh.points[best] = x;
+          int k = 0;
+          for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f, ++k)
           {
-            ok = false;
-            break;
+            const Face& t = mesh.faces[*f];
+            const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+            const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+            // No triangle may turn over (tips and groove bottoms make steep but unfolded ones).
+            const double len = n.norm() * before_n[k].norm();
+            const double turn = len > 0 ? n.dot(before_n[k]) / len : -1.0;
+            if ((a < min_angle && a < before[k]) || turn < 0.1)
+            {
+              mesh.points[best] = old;
+              return false;
+            }
           }
-        }
-        if (ok)
+          return true;
+        };
+        // A partial move leaves the vertex off the surface: its triangles may not run farther
+        // from the input than the point is missed by now (or the partial threshold).
+        const double ring_bound = std::max(tau_partial, 0.75 * dist[p]);
+        auto ring_close = [&] {
+          for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
+          {
+            const Face& t = mesh.faces[*f];
+            for (const Vec3& x : { Vec3((mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3),
+                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[0]])),
+                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[1]])),
+                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[2]])) })
+            {
+              if (in_query.closest(x).distance2 > ring_bound * ring_bound)
+              {
+                return false;
+              }
+            }
+          }
+          return true;
+        };
+        if (acceptable(target, options.min_angle))
         {
           moved[best] = 1;
           ++pass_snaps;
           done = true;
           break;
+        }
+        if (tried == 1 && options.partial_threshold > 0 && dist[p] > tau_partial)
+        {
+          // The nearest candidate cannot reach the point: move it as far towards it as the
+          // shape bounds allow (bisection on the fraction of the way), when that is at
+          // least a quarter of the way.
+          double lo = 0.0, hi = 1.0;
+          for (int it = 0; it < 8; ++it)
+          {
+            const double mid = 0.5 * (lo + hi);
+            const bool ok = acceptable(old + mid * (target - old), partial_angle) && ring_close();
+            (ok ? lo : hi) = mid;
+          }
+          mesh.points[best] = old;
+          if (lo >= 0.25 && acceptable(old + lo * (target - old), partial_angle))
+          {
+            moved[best] = 1;
+            ++pass_snaps;
+            ++result.partial;
+            done = true;
+            break;
+          }
         }
         mesh.points[best] = old;
       }

@@ -25,6 +25,12 @@ struct SnapOptions
   int candidates = 6;
   /// Passes (distances are measured again after each). Default 3.
   int passes = 3;
+  /// When no candidate can be moved onto a missed point farther than this (fraction of the
+  /// diagonal), the nearest one moves part of the way (as far as the angle and turn bounds
+  /// allow with a smallest angle of max(min_angle, 20), at least a quarter, and its triangles
+  /// within this distance of the input). Default 0.012 (1.2 %; issue 5 allows 1.5 %). 0
+  /// disables.
+  double partial_threshold = 0.012;
   /// Worker threads for the distance queries.
   int threads = 2;
 };
@@ -33,6 +39,7 @@ struct SnapResult
 {
   int snapped = 0;           ///< vertices moved onto an input point
   int rejected = 0;          ///< candidates whose snap would have made bad triangles
+  int partial = 0;           ///< of the snapped, moved only part of the way
   double max_distance_before = 0; ///< largest input-vertex distance to the output, before
   double max_distance_after = 0;  ///< and after (absolute units)
   std::vector<char> moved;        ///< per output vertex: snapped

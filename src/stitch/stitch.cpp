@@ -482,7 +482,8 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   {
     // Last repairs of the few triangles still badly shaped: flips of the worst only (under
     // 10 degrees: flipping more after snapping costs regularity), then vertex moves that
-    // maximise the smallest angle around the bad ones.
+    // maximise the smallest angle around the bad ones (these may move snapped vertices back
+    // onto the surface when their triangles are under 20 degrees).
     FlipOptions last = options.flips;
     last.max_min_angle = std::min(last.max_min_angle, 10.0);
     result.flips += flip_bad_edges(out, last);
