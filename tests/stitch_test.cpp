@@ -423,3 +423,27 @@ TEST(FarEdges, EdgeAcrossAGrooveIsReplaced)
   EXPECT_EQ(flip_far_edges(same, surface, off).flips, 0);
   EXPECT_EQ(same.faces, m.faces);
 }
+
+TEST(Snap, PartialMoveTowardsASteepSpike)
+{
+  // A spike of height 2 over a 1/8 grid: snapping a vertex onto its tip would stand its
+  // triangles almost on edge (turn bound), so the nearest vertex moves only part of the way;
+  // with partial moves disabled nothing moves.
+  TriMesh input = test::grid(8, 8);
+  input.points[4 * 9 + 4].z() = 2.0;
+  SnapOptions options;
+  options.threshold = 0.01;
+  options.min_angle = 5.0;
+  options.partial_threshold = 0.0;
+  TriMesh full = test::grid(8, 8);
+  const SnapResult none = snap_to_missed_points(full, input, options);
+  EXPECT_EQ(none.snapped, 0);
+  options.partial_threshold = 0.01;
+  TriMesh part = test::grid(8, 8);
+  const SnapResult r = snap_to_missed_points(part, input, options);
+  EXPECT_GE(r.partial, 1);
+  EXPECT_GE(r.snapped, r.partial);
+  EXPECT_GT(part.points[4 * 9 + 4].z(), 0.5);
+  EXPECT_LT(part.points[4 * 9 + 4].z(), 2.0);
+  EXPECT_LT(r.max_distance_after, 0.75 * r.max_distance_before);
+}
