@@ -77,6 +77,10 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
     int pass_snaps = 0;
     for (int p : order)
     {
+      if (options.max_snaps >= 0 && result.snapped + pass_snaps >= options.max_snaps)
+      {
+        break;
+      }
       const Vec3& target = input.points[p];
       // Candidates: the vertices of the face the input point projects to and their
       // neighbours, nearest first; the first whose move keeps its triangles well shaped wins.
@@ -93,6 +97,14 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
       cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
       int tried = 0;
       bool done = false;
+      // Phase 0: full snaps of the candidates; phase 1: a partial move of the nearest one.
+      for (int phase = 0; phase < 2 && !done; ++phase)
+      {
+      if (phase == 1 && !(options.partial_threshold > 0 && dist[p] > tau_partial))
+      {
+        break;
+      }
+      tried = 0;
       for (const auto& cand : cands)
       {
         const int best = cand.second;
@@ -153,14 +165,14 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
           }
           return true;
         };
-        if (acceptable(target, options.min_angle))
+        if (phase == 0 && acceptable(target, options.min_angle))
         {
           moved[best] = 1;
           ++pass_snaps;
           done = true;
           break;
         }
-        if (tried == 1 && options.partial_threshold > 0 && dist[p] > tau_partial)
+        if (phase == 1)
         {
           // The nearest candidate cannot reach the point: move it as far towards it as the
           // shape bounds allow (bisection on the fraction of the way), when that is at
@@ -181,8 +193,11 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
             done = true;
             break;
           }
+          mesh.points[best] = old;
+          break; // only the nearest candidate
         }
         mesh.points[best] = old;
+      }
       }
       if (!done)
       {

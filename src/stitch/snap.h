@@ -31,6 +31,8 @@ struct SnapOptions
   /// within this distance of the input). Default 0.012 (1.2 %; issue 5 allows 1.5 %). 0
   /// disables.
   double partial_threshold = 0.012;
+  /// At most this many snaps in all (farthest points first); -1: no limit (default).
+  int max_snaps = -1;
   /// Worker threads for the distance queries.
   int threads = 2;
 };

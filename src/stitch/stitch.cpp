@@ -500,6 +500,35 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
       repair.fixed.resize(out.points.size(), 0); // vertices added by splits may move
     }
     result.repair = repair_bad_triangles(out, projector, repair);
+    if (options.second_snap && options.snap.threshold > 0)
+    {
+      // The repaired rings leave room: snap once more the points still missed by more than
+      // the partial threshold, at most 0.5 % of the vertices (at least 5; a partially snapped
+      // vertex may go farther), then repair around the new snaps.
+      SnapOptions second = options.snap;
+      second.threshold = std::max(second.threshold, second.partial_threshold);
+      second.max_snaps = std::max(5, out.num_vertices() / 200);
+      const SnapResult again = snap_to_missed_points(out, input, second);
+      if (again.snapped > 0)
+      {
+        result.snap.snapped += again.snapped;
+        result.snap.partial += again.partial;
+        result.snap.max_distance_after = again.max_distance_after;
+        for (std::size_t v = 0; v < again.moved.size() && v < repair.fixed.size(); ++v)
+        {
+          repair.fixed[v] = repair.fixed[v] || again.moved[v];
+        }
+        if (repair.fixed.empty())
+        {
+          repair.fixed = again.moved;
+        }
+        const RepairResult r2 = repair_bad_triangles(out, projector, repair);
+        result.repair.moves += r2.moves;
+        result.repair.flips += r2.flips;
+        result.repair.bad_after = r2.bad_after;
+        result.repair.min_angle_after = r2.min_angle_after;
+      }
+    }
   }
   result.unprojected_fixes = fix_degenerate_triangles(out, &projector);
   report_progress(options.progress, 1.0);

@@ -38,6 +38,10 @@ struct StitchOptions
   SnapOptions snap;
   /// With `flip`: error-driven flips of edges far from the input (see flip_far_edges).
   FarEdgeOptions far_edges;
+  /// With `flip`: after the repair, snap the points still missed by more than
+  /// `snap.partial_threshold` once more (at most 0.5 % of the vertices) and repair again.
+  /// Default on.
+  bool second_snap = true;
   ProgressCallback progress;
 };
 
