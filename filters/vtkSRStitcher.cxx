@@ -90,6 +90,10 @@ int vtkSRStitcher::RequestData(
     add_count(output->GetFieldData(), "CornerFaces", r.corner_faces);
     add_count(output->GetFieldData(), "Flips", r.flips);
     add_count(output->GetFieldData(), "SnappedVertices", r.snap.snapped);
+    add_count(output->GetFieldData(), "FarEdgeFlips", r.far_edge_flips);
+    add_count(output->GetFieldData(), "FarEdgeSplits", r.far_edge_splits);
+    add_count(output->GetFieldData(), "RepairMoves", r.repair.moves);
+    add_count(output->GetFieldData(), "RepairFlips", r.repair.flips);
   }
   catch (const srmesh::Error& e)
   {

@@ -17,11 +17,13 @@
  * connectivity improves the triangle shapes (RelaxationIterations sweeps); edges of the few
  * badly shaped triangles are flipped, input points the result misses (narrow grooves, tips,
  * creases) pull the nearest vertex onto themselves (snapping), and the last bad triangles are
- * repaired by vertex moves.
+ * repaired by vertex moves, edges far from the input are flipped or split, and every triangle
+ * under 30 degrees gets a local repair (docs/stitching-repair.md).
  *
  * Output: one manifold triangle mesh with the input's Euler characteristic and boundary loops,
  * cell array `SegmentId` (-1 for strip and corner faces), field arrays `MergedVertices`,
- * `StripFaces`, `CornerFaces`, `Flips`, `SnappedVertices`.
+ * `StripFaces`, `CornerFaces`, `Flips`, `SnappedVertices`, `FarEdgeFlips`, `FarEdgeSplits`
+ * (each split adds one vertex and two faces), `RepairMoves`, `RepairFlips`.
  */
 #ifndef vtkSRStitcher_h
 #define vtkSRStitcher_h

@@ -146,8 +146,14 @@ TEST(Remesh, TwoLevelsFourTimesTheTriangles)
   const cli::RemeshPipeline one = cli::run_remesh(in, s);
   s.levels = 2;
   const cli::RemeshPipeline two = cli::run_remesh(in, s);
-  // Same segmentation and layout; every patch triangle is split in four once more.
-  EXPECT_EQ(two.result()->GetNumberOfPolys(), 4 * one.result()->GetNumberOfPolys());
+  // Same segmentation and layout; every patch triangle is split in four once more. The
+  // stitcher's error-driven edge splits (two faces each) come on top.
+  auto splits = [](const cli::RemeshPipeline& p) {
+    return static_cast<vtkIdType>(
+      p.stitcher->GetOutput()->GetFieldData()->GetArray("FarEdgeSplits")->GetTuple1(0));
+  };
+  EXPECT_EQ(two.result()->GetNumberOfPolys() - 2 * splits(two),
+    4 * (one.result()->GetNumberOfPolys() - 2 * splits(one)));
 }
 
 TEST(Remesh, PaperStripsAreValidAndOnTarget)
