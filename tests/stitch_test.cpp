@@ -447,3 +447,35 @@ TEST(Snap, PartialMoveTowardsASteepSpike)
   EXPECT_LT(part.points[4 * 9 + 4].z(), 2.0);
   EXPECT_LT(r.max_distance_after, 0.75 * r.max_distance_before);
 }
+
+TEST(Repair, FixedRadiusLetsAPinnedVertexShiftALittle)
+{
+  // The sliver vertex of the interior test is pinned (as a snapped vertex would be), and its
+  // neighbours too, so only it could repair its triangles: with fixed_radius 0 it stays, with
+  // 0.2 it shifts at most a fifth of its mean edge and the smallest angle rises.
+  const TriMesh input = test::grid(6, 6);
+  TriMesh m = input;
+  const int v = 3 * 7 + 3;
+  m.points[v] = Vec3(3.7 / 6, 3.1 / 6, 0.02);
+  const SurfaceProjector surface(input);
+  RepairOptions o;
+  o.flips = false;
+  o.floor_angle = 0;
+  o.fixed.assign(m.points.size(), 1);
+  TriMesh stay = m;
+  repair_bad_triangles(stay, surface, o);
+  EXPECT_EQ(stay.points, m.points);
+  const Topology topo(m);
+  double mean_edge = 0;
+  for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+  {
+    mean_edge += (m.points[*w] - m.points[v]).norm();
+  }
+  mean_edge /= topo.valence(v);
+  o.fixed_radius = 0.2;
+  const RepairResult r = repair_bad_triangles(m, surface, o);
+  EXPECT_GT(r.moves, 0);
+  EXPECT_GT(r.min_angle_after, r.min_angle_before + 1.0);
+  EXPECT_LE((m.points[v] - stay.points[v]).norm(), 0.2 * mean_edge + 1e-12);
+  EXPECT_NEAR(m.points[v].z(), 0.02, 1e-12) << "moved in the tangent plane, not projected";
+}

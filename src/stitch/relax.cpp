@@ -569,12 +569,17 @@ RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
     std::vector<double> old_facing;
     for (int v = 0; v < nv; ++v)
     {
-      if (!bad[v] || !topo.is_used(v) || (!options.fixed.empty() && options.fixed[v]))
+      const bool pinned = !options.fixed.empty() && options.fixed[v];
+      if (!bad[v] || !topo.is_used(v) || (pinned && !(options.fixed_radius > 0)))
       {
         continue;
       }
       const bool boundary = topo.is_boundary_vertex(v);
       if (boundary && (bnb[v][0] < 0 || bnb[v][1] < 0 || !surface.has_boundary()))
+      {
+        continue;
+      }
+      if (pinned && boundary)
       {
         continue;
       }
@@ -682,7 +687,7 @@ RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
         }
       }
       Vec3 best = start;
-      double h = 0.25 * mean_edge;
+      double h = (pinned ? std::min(0.25, 0.5 * options.fixed_radius) : 0.25) * mean_edge;
       for (int it = 0; it < 16 && h > 0.01 * mean_edge; ++it)
       {
         Vec3 cand_best = best;
@@ -690,7 +695,20 @@ RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
         for (const Vec3& d : dirs)
         {
           const Vec3 x = best + h * d;
-          mesh.points[v] = boundary ? surface.onto_boundary(x) : surface.onto_surface(x).point;
+          if (pinned)
+          {
+            // A fixed vertex (on a snapped point, off the surface) may only shift a little in
+            // the tangent plane, without projection.
+            if ((x - start).norm() > options.fixed_radius * mean_edge)
+            {
+              continue;
+            }
+            mesh.points[v] = x;
+          }
+          else
+          {
+            mesh.points[v] = boundary ? surface.onto_boundary(x) : surface.onto_surface(x).point;
+          }
           double w, e;
           if (!score(w, e))
           {

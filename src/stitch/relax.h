@@ -107,6 +107,9 @@ struct RepairOptions
   double valence_penalty = 6.0;
   /// Vertices that must not move (e.g. snapped onto missed input points); size 0 or mesh size.
   std::vector<char> fixed;
+  /// When > 0, a `fixed` vertex may still shift this far (fraction of its mean edge length)
+  /// per round in the tangent plane, without projection onto the surface. Default 0.
+  double fixed_radius = 0.0;
   /// Flips may not make an edge run farther than this from the input (fraction of the
   /// input's bounding-box diagonal) unless the old one did. Default 0.004 (see FlipOptions).
   double max_edge_error = 0.004;

@@ -522,6 +522,9 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
         {
           repair.fixed = again.moved;
         }
+        // This time the snapped vertices may shift a little (a fifth of their mean edge) in
+        // their tangent plane: the triangles around snapped tips get repaired too.
+        repair.fixed_radius = 0.2;
         const RepairResult r2 = repair_bad_triangles(out, projector, repair);
         result.repair.moves += r2.moves;
         result.repair.flips += r2.flips;
