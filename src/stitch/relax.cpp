@@ -372,8 +372,25 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
   for (int pass = 0; pass < options.passes; ++pass)
   {
     int pass_flips = 0;
+    // Bad triangles, worst first (the flip budget goes to the worst).
+    std::vector<std::pair<double, int>> order;
     for (int f = 0; f < nf; ++f)
     {
+      const Face& t = mesh.faces[f];
+      const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+      if (a < options.max_min_angle)
+      {
+        order.emplace_back(a, f);
+      }
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& entry : order)
+    {
+      if (options.max_flips >= 0 && flips + pass_flips >= options.max_flips)
+      {
+        break;
+      }
+      const int f = entry.second;
       const Face t = mesh.faces[f];
       const Vec3 &p0 = mesh.points[t[0]], &p1 = mesh.points[t[1]], &p2 = mesh.points[t[2]];
       if (triangle_min_angle(p0, p1, p2) >= options.max_min_angle)
@@ -398,9 +415,35 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
       const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
       const double before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
       const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
-      if (after < before + options.min_gain)
+      double needed = options.min_gain;
+      if (options.valence_penalty > 0)
+      {
+        auto dev = [&](int v, int val) { return std::abs(val - (on_boundary[v] ? 4 : 6)); };
+        const int delta = dev(a, valence[a] - 1) + dev(b, valence[b] - 1) + dev(c, valence[c] + 1) +
+          dev(d, valence[d] + 1) - dev(a, valence[a]) - dev(b, valence[b]) - dev(c, valence[c]) -
+          dev(d, valence[d]);
+        needed += options.valence_penalty * std::max(0, delta);
+      }
+      if (after < before + needed)
       {
         continue;
+      }
+      if (options.surface)
+      {
+        auto error = [&](const Vec3& p, const Vec3& q) {
+          double e = 0;
+          for (double s : { 0.25, 0.5, 0.75 })
+          {
+            const Vec3 x = p + s * (q - p);
+            e = std::max(e, (options.surface->onto_surface(x).point - x).norm());
+          }
+          return e;
+        };
+        const double e_new = error(pc, pd);
+        if (e_new > options.max_error && e_new > error(pa, pb))
+        {
+          continue;
+        }
       }
       // No fold: the new triangles face the way the old pair did.
       const Vec3 n_old = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
@@ -430,5 +473,299 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
   }
   return flips;
 }
+
+namespace
+{
+RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
+  const RepairOptions& options);
+} // namespace
+
+RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  const RepairOptions& options)
+{
+  RepairResult result = repair_rounds(mesh, surface, options);
+  if (result.min_angle_after < options.floor_angle && options.floor_angle > 0)
+  {
+    // Last resort for the few triangles still under the floor: snapped vertices may move,
+    // flips ignore valences and the edge error, towards a lower target.
+    RepairOptions last = options;
+    last.fixed.clear();
+    last.valence_penalty = 0;
+    last.max_edge_error = 0;
+    last.target_angle = std::min(options.target_angle, options.floor_angle + 5.0);
+    last.crease_angle = 0;
+    const RepairResult r = repair_rounds(mesh, surface, last);
+    result.moves += r.moves;
+    result.flips += r.flips;
+    result.floor_rounds_used = true;
+    double worst = 180.0;
+    result.bad_after = 0;
+    for (const Face& t : mesh.faces)
+    {
+      const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+      worst = std::min(worst, a);
+      result.bad_after += a < options.target_angle ? 1 : 0;
+    }
+    result.min_angle_after = worst;
+  }
+  return result;
+}
+
+namespace
+{
+RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
+  const RepairOptions& options)
+{
+  if (!(options.target_angle > 0 && options.target_angle < 60))
+  {
+    throw InvalidParameter("repair target angle must be in (0, 60) degrees");
+  }
+  if (options.rounds < 0)
+  {
+    throw InvalidParameter("repair rounds must be >= 0");
+  }
+  if (!options.fixed.empty() && options.fixed.size() != mesh.points.size())
+  {
+    throw InvalidParameter("repair: `fixed` must be empty or have one entry per vertex");
+  }
+  RepairResult result;
+  const double T = options.target_angle;
+  auto tri_min = [&](const Face& t) {
+    return triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+  };
+  auto count_bad = [&](double& worst) {
+    int n = 0;
+    worst = 180.0;
+    for (const Face& t : mesh.faces)
+    {
+      const double a = tri_min(t);
+      worst = std::min(worst, a);
+      n += a < T ? 1 : 0;
+    }
+    return n;
+  };
+  result.bad_before = count_bad(result.min_angle_before);
+  result.bad_after = result.bad_before;
+  result.min_angle_after = result.min_angle_before;
+  const int nv = mesh.num_vertices();
+  const int flip_budget = std::max(10, static_cast<int>(options.max_flip_fraction * nv));
+  for (int round = 0; round < options.rounds && result.bad_after > 0; ++round)
+  {
+    const Topology topo(mesh);
+    const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
+    std::vector<char> bad(nv, 0);
+    for (const Face& t : mesh.faces)
+    {
+      if (tri_min(t) < T)
+      {
+        for (int v : t)
+        {
+          bad[v] = 1;
+        }
+      }
+    }
+    int round_moves = 0;
+    std::vector<Vec3> old_n;
+    std::vector<double> old_facing;
+    for (int v = 0; v < nv; ++v)
+    {
+      const bool pinned = !options.fixed.empty() && options.fixed[v];
+      if (!bad[v] || !topo.is_used(v) || (pinned && !(options.fixed_radius > 0)))
+      {
+        continue;
+      }
+      const bool boundary = topo.is_boundary_vertex(v);
+      if (boundary && (bnb[v][0] < 0 || bnb[v][1] < 0 || !surface.has_boundary()))
+      {
+        continue;
+      }
+      if (pinned && boundary)
+      {
+        continue;
+      }
+      const Vec3 start = mesh.points[v];
+      const Vec3 n_surf = surface.onto_surface(start).normal;
+      if (options.crease_angle > 0)
+      {
+        // Vertices on a sharp crease (CAD edges) stay: the tangent plane is not defined there
+        // and a move off the crease costs more error than the angle gains.
+        const double cos_crease = std::cos(options.crease_angle * M_PI / 180.0);
+        bool crease = false;
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v) && !crease; ++f)
+        {
+          const Vec3 nf = face_normal(mesh, mesh.faces[*f]);
+          for (const int* g = f + 1; g != topo.vertex_faces_end(v); ++g)
+          {
+            const Vec3 ng = face_normal(mesh, mesh.faces[*g]);
+            const double len = nf.norm() * ng.norm();
+            if (len > 0 && nf.dot(ng) < cos_crease * len)
+            {
+              crease = true;
+              break;
+            }
+          }
+        }
+        if (crease)
+        {
+          continue;
+        }
+      }
+      old_n.clear();
+      old_facing.clear();
+      double mean_edge = 0;
+      for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+      {
+        mean_edge += (mesh.points[*w] - start).norm();
+      }
+      mean_edge /= std::max(1, topo.valence(v));
+      for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+      {
+        const Vec3 n = face_normal(mesh, mesh.faces[*f]);
+        const double len = n.norm();
+        old_n.push_back(n);
+        old_facing.push_back(len > 0 ? n.dot(n_surf) / len : -1.0);
+      }
+      // Score of v's ring: (smallest angle, sum of squared deficits); `ok` false on a fold.
+      auto score = [&](double& worst, double& energy) {
+        worst = 180.0;
+        energy = 0.0;
+        int k = 0;
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f, ++k)
+        {
+          const Vec3 n = face_normal(mesh, mesh.faces[*f]);
+          const double nl = n.norm();
+          if (!(nl > 1e-12 * mean_edge * mean_edge))
+          {
+            return false; // zero area
+          }
+          // No large turn of a triangle (one of zero area before has no direction to keep).
+          const double len = nl * old_n[k].norm();
+          if (old_n[k].norm() > 1e-12 * mean_edge * mean_edge && n.dot(old_n[k]) < 0.3 * len)
+          {
+            return false;
+          }
+          const double facing = n.dot(n_surf) / nl;
+          if (facing < 0.2 && facing < old_facing[k] - 1e-9)
+          {
+            return false;
+          }
+          const double a = tri_min(mesh.faces[*f]);
+          worst = std::min(worst, a);
+          // Squared deficit under the target, plus a small pull of every triangle towards
+          // equilateral so good triangles are not spent on the bad ones.
+          energy += (a < T ? (T - a) * (T - a) : 0.0) + 0.02 * (60.0 - a);
+        }
+        return true;
+      };
+      double best_worst, best_energy;
+      if (!score(best_worst, best_energy))
+      {
+        best_worst = -1.0; // already folded: any unfolding position is better
+        best_energy = 1e300;
+      }
+      // Search directions: 8 in the tangent plane, or both ways along the boundary.
+      std::vector<Vec3> dirs;
+      if (boundary)
+      {
+        for (int s = 0; s < 2; ++s)
+        {
+          const Vec3 d = mesh.points[bnb[v][s]] - start;
+          if (d.norm() > 0)
+          {
+            dirs.push_back(d.normalized());
+          }
+        }
+      }
+      else
+      {
+        const Vec3 e1 = n_surf.unitOrthogonal();
+        const Vec3 e2 = n_surf.cross(e1);
+        for (int k = 0; k < 8; ++k)
+        {
+          const double phi = k * M_PI / 4;
+          dirs.push_back(std::cos(phi) * e1 + std::sin(phi) * e2);
+        }
+      }
+      Vec3 best = start;
+      double h = (pinned ? std::min(0.25, 0.5 * options.fixed_radius) : 0.25) * mean_edge;
+      for (int it = 0; it < 16 && h > 0.01 * mean_edge; ++it)
+      {
+        Vec3 cand_best = best;
+        bool improved = false;
+        for (const Vec3& d : dirs)
+        {
+          const Vec3 x = best + h * d;
+          if (pinned)
+          {
+            // A fixed vertex (on a snapped point, off the surface) may only shift a little in
+            // the tangent plane, without projection.
+            if ((x - start).norm() > options.fixed_radius * mean_edge)
+            {
+              continue;
+            }
+            mesh.points[v] = x;
+          }
+          else
+          {
+            mesh.points[v] = boundary ? surface.onto_boundary(x) : surface.onto_surface(x).point;
+          }
+          double w, e;
+          if (!score(w, e))
+          {
+            continue;
+          }
+          const bool better = (w > best_worst + 1e-6 && e <= best_energy + 1e-9) ||
+            (w >= std::min(best_worst, T) - 1e-9 && e < best_energy - 1e-6);
+          if (better)
+          {
+            best_worst = w;
+            best_energy = e;
+            cand_best = mesh.points[v];
+            improved = true;
+          }
+        }
+        if (improved)
+        {
+          best = cand_best;
+        }
+        else
+        {
+          h *= 0.5;
+        }
+      }
+      mesh.points[v] = best;
+      if (best != start)
+      {
+        ++round_moves;
+      }
+    }
+    result.moves += round_moves;
+    int round_flips = 0;
+    if (options.flips)
+    {
+      FlipOptions fo;
+      fo.max_min_angle = T;
+      fo.min_gain = options.flip_gain;
+      fo.valence_penalty = options.valence_penalty;
+      fo.passes = 1;
+      fo.max_flips = std::max(0, flip_budget - result.flips);
+      if (options.max_edge_error > 0)
+      {
+        fo.surface = &surface;
+        fo.max_error = options.max_edge_error * bounding_box_diagonal(surface.surface().points);
+      }
+      round_flips = flip_bad_edges(mesh, fo);
+      result.flips += round_flips;
+    }
+    result.bad_after = count_bad(result.min_angle_after);
+    if (round_moves == 0 && round_flips == 0)
+    {
+      break;
+    }
+  }
+  return result;
+}
+
+} // namespace
 
 } // namespace srmesh

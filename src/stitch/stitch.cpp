@@ -136,7 +136,7 @@ void check_submesh(const Submesh& s)
 // projected onto a straight stretch of the input boundary between two boundary vertices) gets
 // its interior vertices moved to the centroid of their neighbours, off the surface by a
 // fraction of an edge. Returns the number of vertices moved.
-int fix_degenerate_triangles(TriMesh& mesh)
+int fix_degenerate_triangles(TriMesh& mesh, const SurfaceProjector* surface)
 {
   const double diag = bounding_box_diagonal(mesh.points);
   const double tiny = 1e-10 * diag * diag;
@@ -164,7 +164,24 @@ int fix_degenerate_triangles(TriMesh& mesh)
         {
           c += mesh.points[*w];
         }
-        mesh.points[v] = c / std::max(1, topo.valence(v));
+        c /= std::max(1, topo.valence(v));
+        mesh.points[v] = c;
+        if (surface)
+        {
+          // Back onto the surface when that leaves every triangle of v a non-zero area (an
+          // unprojected centroid can be far off a strongly curved surface).
+          const Vec3 on = surface->onto_surface(c).point;
+          mesh.points[v] = on;
+          for (const int* g = topo.vertex_faces_begin(v); g != topo.vertex_faces_end(v); ++g)
+          {
+            const Face& t = mesh.faces[*g];
+            if ((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]).norm() <= tiny)
+            {
+              mesh.points[v] = c;
+              break;
+            }
+          }
+        }
         ++moved;
         break;
       }
@@ -465,13 +482,58 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   {
     // Last repairs of the few triangles still badly shaped: flips of the worst only (under
     // 10 degrees: flipping more after snapping costs regularity), then vertex moves that
-    // maximise the smallest angle around the bad ones.
+    // maximise the smallest angle around the bad ones (these may move snapped vertices back
+    // onto the surface when their triangles are under 20 degrees).
     FlipOptions last = options.flips;
     last.max_min_angle = std::min(last.max_min_angle, 10.0);
     result.flips += flip_bad_edges(out, last);
     optimize_bad_triangles(out, projector, 20.0, 4);
+    // Edges cutting across grooves and ridges of the input, then the local repair of every
+    // triangle still under 30 degrees (docs/stitching-repair.md).
+    const FarEdgeResult far = flip_far_edges(out, projector, options.far_edges, &result.face_segment);
+    result.far_edge_flips = far.flips;
+    result.far_edge_splits = far.splits;
+    RepairOptions repair;
+    repair.fixed = result.snap.moved;
+    if (!repair.fixed.empty())
+    {
+      repair.fixed.resize(out.points.size(), 0); // vertices added by splits may move
+    }
+    result.repair = repair_bad_triangles(out, projector, repair);
+    if (options.second_snap && options.snap.threshold > 0)
+    {
+      // The repaired rings leave room: snap once more the points still missed by more than
+      // the partial threshold, at most 0.5 % of the vertices (at least 5; a partially snapped
+      // vertex may go farther), then repair around the new snaps.
+      SnapOptions second = options.snap;
+      second.threshold = std::max(second.threshold, second.partial_threshold);
+      second.max_snaps = std::max(5, out.num_vertices() / 200);
+      const SnapResult again = snap_to_missed_points(out, input, second);
+      if (again.snapped > 0)
+      {
+        result.snap.snapped += again.snapped;
+        result.snap.partial += again.partial;
+        result.snap.max_distance_after = again.max_distance_after;
+        for (std::size_t v = 0; v < again.moved.size() && v < repair.fixed.size(); ++v)
+        {
+          repair.fixed[v] = repair.fixed[v] || again.moved[v];
+        }
+        if (repair.fixed.empty())
+        {
+          repair.fixed = again.moved;
+        }
+        // This time the snapped vertices may shift a little (a fifth of their mean edge) in
+        // their tangent plane: the triangles around snapped tips get repaired too.
+        repair.fixed_radius = 0.2;
+        const RepairResult r2 = repair_bad_triangles(out, projector, repair);
+        result.repair.moves += r2.moves;
+        result.repair.flips += r2.flips;
+        result.repair.bad_after = r2.bad_after;
+        result.repair.min_angle_after = r2.min_angle_after;
+      }
+    }
   }
-  result.unprojected_fixes = fix_degenerate_triangles(out);
+  result.unprojected_fixes = fix_degenerate_triangles(out, &projector);
   report_progress(options.progress, 1.0);
   return result;
 }

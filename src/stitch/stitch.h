@@ -36,6 +36,12 @@ struct StitchOptions
   FlipOptions flips;
   /// Last: snap vertices onto input points the surface misses (see snap_to_missed_points).
   SnapOptions snap;
+  /// With `flip`: error-driven flips of edges far from the input (see flip_far_edges).
+  FarEdgeOptions far_edges;
+  /// With `flip`: after the repair, snap the points still missed by more than
+  /// `snap.partial_threshold` once more (at most 0.5 % of the vertices) and repair again.
+  /// Default on.
+  bool second_snap = true;
   ProgressCallback progress;
 };
 
@@ -49,6 +55,9 @@ struct StitchResult
   int relax_rejected_moves = 0;
   int flips = 0;                  ///< edges flipped to improve bad triangles
   SnapResult snap;
+  RepairResult repair;            ///< the last local repair of bad triangles
+  int far_edge_flips = 0;         ///< edges flipped because they ran far from the input
+  int far_edge_splits = 0;        ///< and split (one vertex each)
   int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
 };
 
@@ -63,8 +72,9 @@ struct StitchResult
 std::vector<Face> qr_strip(const std::vector<int>& a, const std::vector<int>& b);
 
 /// Moves an interior vertex of every zero-area triangle (2 x area <= 1e-10 diag^2) to the
-/// centroid of its neighbours; returns the number of moves.
-int fix_degenerate_triangles(TriMesh& mesh);
+/// centroid of its neighbours, projected onto `surface` when given and when that leaves its
+/// triangles a non-zero area; returns the number of moves.
+int fix_degenerate_triangles(TriMesh& mesh, const SurfaceProjector* surface = nullptr);
 
 /// Merges the submeshes into one mesh with the input's topology. Throws ProcessingError when
 /// the submeshes do not fit together (never returns a broken mesh).
