@@ -122,6 +122,7 @@ int remesh_main(int argc, char** argv)
   settings.snap_threshold = snap;
   settings.repair = !no_repair;
   settings.pin_threshold = pin;
+  settings.keep_stages = !stages.empty();
   settings.density_floor = density_floor;
   settings.density_exponent = density_exponent;
   settings.density_clamp = density_clamp;

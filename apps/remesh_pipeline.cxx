@@ -302,17 +302,22 @@ int run_after_curvature(RemeshPipeline& p, const RemeshSettings& s, int sites, l
 // a needle). Pinning a site at each such tip puts a patch centre on it. Up to two rounds: the
 // input vertices still missed by more than the threshold are thinned (no two closer than two
 // output edges), pinned (with the earlier pins), and the stages after the curvature run again
-// with the site count corrected towards the target. A round is kept when it misses less
-// (one-sided Hausdorff, input vertices to the output) and its vertex count is within 10% of
-// the target (or no farther from it than the first pass); otherwise the best result's settings run again so every stage's output belongs
-// to the kept result.
+// with the site count corrected towards the target. A round is kept when it lowers the
+// two-sided Hausdorff distance by a tenth, costs at most 0.01 of Qavg, and its vertex count is
+// within 10% of the target (or no farther from it than the first pass); otherwise the best
+// result's settings run again so every stage's output belongs to the kept result.
 void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
 {
   const TriMesh input = to_trimesh(p.clean->GetOutput());
   const double diag = bounding_box_diagonal(input.points);
   std::vector<int> pins, best_pins;
   int best_sites = p.sites;
-  double best = -1.0;
+  double best = -1.0, best_qavg = 0.0;
+  vtkSmartPointer<vtkPolyData> kept;
+  // A pinned pass is tried when the first result's two-sided Hausdorff distance is above 1.2%
+  // of the diagonal, and kept when it lowers that distance by a tenth or more while the mean
+  // triangle quality drops by at most 0.01 (pins pull patch centres off their centroids).
+  constexpr double kPinWorthwhile = 0.012;
   bool last_is_best = true;
   // Vertex-count tolerance of a pinned result: 10% of the target, or the first pass's own
   // deviation when the target was out of reach (thin parts need more segments than asked).
@@ -348,6 +353,11 @@ void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
       if (!missed.vertices.empty())
       {
         best = hausdorff(current);
+        best_qavg = compute_quality(current).q_avg;
+      }
+      if (best <= kPinWorthwhile)
+      {
+        break;
       }
     }
     std::vector<int> next = pins;
@@ -374,18 +384,32 @@ void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
       ids->InsertNextId(v);
     }
     p.segmentation->SetPinnedSites(ids);
+    if (last_is_best)
+    {
+      // A copy: the stitcher refills the same output object when it runs again.
+      kept = vtkSmartPointer<vtkPolyData>::New();
+      kept->DeepCopy(p.final_mesh);
+    }
     last_is_best = false;
     try
     {
       const int sites = run_after_curvature(p, s, p.sites, target);
       const long n = p.final_mesh->GetNumberOfPoints();
-      const double after = hausdorff(to_trimesh(p.final_mesh));
-      if (after < best && (target <= 0 || std::abs(double(n) - double(target)) <= tolerance))
+      const TriMesh result = to_trimesh(p.final_mesh);
+      const double after = hausdorff(result);
+      const double qavg = compute_quality(result).q_avg;
+      if (after < 0.9 * best && qavg >= best_qavg - 0.01 &&
+        (target <= 0 || std::abs(double(n) - double(target)) <= tolerance))
       {
         best = after;
+        best_qavg = qavg;
         best_pins = pins;
         best_sites = sites;
         last_is_best = true;
+      }
+      else
+      {
+        break; // more pins on top of a pass that did not help will not either
       }
     }
     catch (const Failure&)
@@ -393,7 +417,11 @@ void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
       break;
     }
   }
-  if (!last_is_best)
+  if (!last_is_best && !s.keep_stages)
+  {
+    p.final_mesh = kept;
+  }
+  else if (!last_is_best)
   {
     auto ids = vtkSmartPointer<vtkIdList>::New();
     for (const int v : best_pins)

@@ -36,6 +36,10 @@ struct RemeshSettings
   /// segmentation and later stages run again; the second result is kept when its one-sided
   /// Hausdorff distance is smaller and its vertex count still on target. 0 = one pass.
   double pin_threshold = 0.009;
+  /// The filters' outputs must belong to the kept result (write_stages() will be called): a
+  /// rejected pinned pass is then undone by running the kept settings again; otherwise only
+  /// the kept result is (the default, cheaper).
+  bool keep_stages = false;
   double density_floor = -1, density_exponent = -1, density_clamp = -1; ///< < 0: default
   bool progress_bars = false; ///< per-stage bars on stderr
   bool report = true;         ///< cleaning report and warnings on stderr
