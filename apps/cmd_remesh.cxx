@@ -46,6 +46,8 @@ void print_help()
 "  --snap-threshold T   snap vertices onto input points farther than T x bbox diagonal\n"
        "                       from the result (default 0.008; 0 = off)\n"
        "  --no-repair          no edge flips / vertex moves for the last bad triangles\n"
+       "  --no-features        do not keep sharp creases (feature lines) on the output\n"
+       "  --feature-angle A    dihedral angle (degrees) of a feature edge (default 45)\n"
        "  --stats FILE.json    write the statistics of `srmesh stats OUT --ref IN --json`\n"
        "  --render FILE.png    write a picture of the result (needs X: run under xvfb-run -a)\n"
        "  --keep-stages DIR    write clean.vtp, curvature.vtp, segments.vtp, patches.vtp,\n"
@@ -55,7 +57,7 @@ void print_help()
 
 int remesh_main(int argc, char** argv)
 {
-  srmesh::cli::Args args("remesh", argc, argv, { "quiet", "no-repair" });
+  srmesh::cli::Args args("remesh", argc, argv, { "quiet", "no-repair", "no-features" });
   if (args.help())
   {
     print_help();
@@ -84,6 +86,8 @@ int remesh_main(int argc, char** argv)
   const int relax = static_cast<int>(args.get_int("relax-iterations", 10, 0, 1000));
   const double snap = args.get_double("snap-threshold", 0.008, 0.0, 1.0);
   const bool no_repair = args.flag("no-repair");
+  const bool no_features = args.flag("no-features");
+  const double feature_angle = args.get_double("feature-angle", 45.0, 1.0, 179.0);
   const double density_floor = args.get_double("density-floor", -1.0, 0.0, 1e6);
   const double density_exponent = args.get_double("density-exponent", -1.0, 0.001, 100.0);
   const double density_clamp = args.get_double("density-clamp", -1.0, 0.001, 1e6);
@@ -117,6 +121,8 @@ int remesh_main(int argc, char** argv)
   settings.relax_iterations = relax;
   settings.snap_threshold = snap;
   settings.repair = !no_repair;
+  settings.features = !no_features;
+  settings.feature_angle = feature_angle;
   settings.density_floor = density_floor;
   settings.density_exponent = density_exponent;
   settings.density_clamp = density_clamp;

@@ -305,6 +305,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   p.stitcher->SetRelaxationIterations(s.relax_iterations);
   p.stitcher->SetSnapThreshold(s.snap_threshold);
   p.stitcher->SetRepairBadTriangles(s.repair);
+  p.stitcher->SetPreserveFeatures(s.features);
+  p.stitcher->SetFeatureAngle(s.feature_angle);
 
   timed_run(p.curvature, "curvature", s.progress_bars, p.stage_seconds[1]);
   // Sites: exactly `sites`, or calibrated to the target: segment with the first guess,

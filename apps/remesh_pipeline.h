@@ -31,6 +31,8 @@ struct RemeshSettings
   int relax_iterations = 10;
   double snap_threshold = 0.008; ///< fraction of the bbox diagonal; 0 = no snapping
   bool repair = true;            ///< flips + last repairs of bad triangles
+  bool features = true;          ///< keep sharp creases (stitch/features.h)
+  double feature_angle = 45.0;   ///< dihedral angle of a feature edge, degrees
   double density_floor = -1, density_exponent = -1, density_clamp = -1; ///< < 0: default
   bool progress_bars = false; ///< per-stage bars on stderr
   bool report = true;         ///< cleaning report and warnings on stderr

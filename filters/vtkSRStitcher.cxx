@@ -41,6 +41,8 @@ void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SnapThreshold: " << this->SnapThreshold << "\n";
   os << indent << "SnapMinAngle: " << this->SnapMinAngle << "\n";
   os << indent << "RepairBadTriangles: " << (this->RepairBadTriangles ? "On" : "Off") << "\n";
+  os << indent << "PreserveFeatures: " << (this->PreserveFeatures ? "On" : "Off") << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
 }
 
 namespace
@@ -81,6 +83,8 @@ int vtkSRStitcher::RequestData(
     options.snap.threshold = this->SnapThreshold;
     options.snap.min_angle = this->SnapMinAngle;
     options.flip = this->RepairBadTriangles != 0;
+    options.features.enabled = this->PreserveFeatures != 0;
+    options.features.angle = this->FeatureAngle;
     options.progress = srmesh::bridge::progress_for(this);
     const srmesh::StitchResult r = srmesh::stitch_submeshes(input, layout, submeshes, options);
     output->ShallowCopy(srmesh::bridge::to_polydata(r.mesh));
@@ -90,6 +94,8 @@ int vtkSRStitcher::RequestData(
     add_count(output->GetFieldData(), "CornerFaces", r.corner_faces);
     add_count(output->GetFieldData(), "Flips", r.flips);
     add_count(output->GetFieldData(), "SnappedVertices", r.snap.snapped);
+    add_count(output->GetFieldData(), "FeatureChains", r.feature_chains);
+    add_count(output->GetFieldData(), "FeatureVertices", r.feature_vertices);
   }
   catch (const srmesh::Error& e)
   {

@@ -87,6 +87,18 @@ public:
   vtkBooleanMacro(RepairBadTriangles, vtkTypeBool);
   ///@}
 
+  ///@{
+  /// Feature preservation (CAD meshes): input edges whose face normals differ by more than
+  /// FeatureAngle degrees form feature lines; output edge chains are put onto them and the
+  /// relaxation keeps every other vertex on its side of the crease (docs/features.md).
+  /// Defaults: on, 45 degrees.
+  vtkSetMacro(PreserveFeatures, vtkTypeBool);
+  vtkGetMacro(PreserveFeatures, vtkTypeBool);
+  vtkBooleanMacro(PreserveFeatures, vtkTypeBool);
+  vtkSetClampMacro(FeatureAngle, double, 1.0, 179.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
   /// Convenience: set the layout (port 1) and the input surface (port 2).
   void SetLayoutConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
@@ -105,6 +117,8 @@ protected:
   double SnapThreshold = 0.008;
   double SnapMinAngle = 15.0;
   vtkTypeBool RepairBadTriangles = 1;
+  vtkTypeBool PreserveFeatures = 1;
+  double FeatureAngle = 45.0;
 
 private:
   vtkSRStitcher(const vtkSRStitcher&) = delete;

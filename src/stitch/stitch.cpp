@@ -433,6 +433,12 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     }
   }
   report_progress(options.progress, 0.3);
+  if (options.project && finish_with_features(out, input, projector, options, result))
+  {
+    result.unprojected_fixes = fix_degenerate_triangles(out);
+    report_progress(options.progress, 1.0);
+    return result;
+  }
   RelaxOptions relax = options.relax;
   if (options.progress)
   {

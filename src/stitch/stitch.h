@@ -2,6 +2,7 @@
 #pragma once
 
 #include "patch/patch_layout.h"
+#include "stitch/features.h"
 #include "stitch/relax.h"
 #include "stitch/snap.h"
 
@@ -36,6 +37,9 @@ struct StitchOptions
   FlipOptions flips;
   /// Last: snap vertices onto input points the surface misses (see snap_to_missed_points).
   SnapOptions snap;
+  /// Feature lines (sharp creases) of the input are reproduced by output edge chains and the
+  /// relaxation keeps to them (see stitch/features.h, docs/features.md). Default on.
+  FeatureOptions features;
   ProgressCallback progress;
 };
 
@@ -50,6 +54,9 @@ struct StitchResult
   int flips = 0;                  ///< edges flipped to improve bad triangles
   SnapResult snap;
   int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
+  int feature_chains = 0;         ///< input feature lines reproduced by an output edge chain
+  int feature_chains_skipped = 0; ///< feature lines too short or without an output path
+  int feature_vertices = 0;       ///< output vertices on feature lines (corners included)
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`
