@@ -335,7 +335,8 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
   for (std::size_t c = 0; c < lines.chains.size(); ++c)
   {
     chain_len[c] = polyline_length(input, lines.chains[c]);
-    if (chain_len[c] >= options.min_chain_edges * h)
+    if (chain_len[c] >= options.min_chain_edges * h &&
+      static_cast<int>(lines.chains[c].size()) - 1 >= options.min_chain_input_edges)
     {
       order.push_back(static_cast<int>(c));
     }
@@ -385,15 +386,27 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
   };
 
   std::unordered_set<std::uint64_t> locked; // output edges along feature lines
-  const double corridor = options.corridor * h;
+  // Narrow corridors first, so every path hugs its own line and leaves the vertices near a
+  // close parallel line to that line's path; chains without a path are tried again wider.
+  std::vector<char> done(lines.chains.size(), 0);
+  const double widths[3] = { std::min(0.6, options.corridor), std::min(1.0, options.corridor),
+    options.corridor };
+  for (int pass = 0; pass < 3; ++pass)
+  {
+  const bool last_pass = pass == 2;
+  const double corridor = widths[pass] * h;
   for (int c : order)
   {
+    if (done[c])
+    {
+      continue;
+    }
     const std::vector<int>& chain = lines.chains[c];
     const int s = map_corner(chain.front());
     const int t = map_corner(chain.back());
     if (s < 0 || t < 0 || s == t)
     {
-      ++fc.chains_skipped; if (std::getenv("SRMESH_FEATURE_DEBUG")) std::fprintf(stderr, "  corner fail chain %d s %d t %d len %.3f\n", c, s, t, chain_len[c]);
+      fc.chains_skipped += last_pass; if (last_pass && std::getenv("SRMESH_FEATURE_DEBUG")) std::fprintf(stderr, "  corner fail chain %d s %d t %d len %.3f\n", c, s, t, chain_len[c]);
       continue;
     }
     // Dijkstra in the corridor; edge cost = length x (1 + 2 (d(u) + d(v)) / h).
@@ -414,6 +427,7 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     cost[s] = 0;
     queue.push({ 0.0, s });
     bool reached = false;
+    int blocked = 0, outside = 0;
     while (!queue.empty())
     {
       const auto [cu, u] = queue.top();
@@ -432,6 +446,7 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
         const int v = *w;
         if (v != t && fc.kind[v] != FeatureConstraints::Smooth)
         {
+          ++blocked;
           continue;
         }
         if (locked.count(edge_key(u, v)))
@@ -441,6 +456,7 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
         const double dv = line_d(v);
         if (dv > corridor)
         {
+          ++outside;
           continue;
         }
         const double len = (mesh.points[u] - mesh.points[v]).norm();
@@ -456,7 +472,7 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     }
     if (!reached)
     {
-      ++fc.chains_skipped; if (std::getenv("SRMESH_FEATURE_DEBUG")) std::fprintf(stderr, "  no path chain %d len %.3f\n", c, chain_len[c]);
+      fc.chains_skipped += last_pass; if (last_pass && std::getenv("SRMESH_FEATURE_DEBUG")) std::fprintf(stderr, "  no path chain %d len %.3f: %zu reached, %d blocked, %d outside; s %d t %d, d(t) %.3f h %.3f\n", c, chain_len[c], cost.size(), blocked, outside, s, t, line_d(t), h);
       continue;
     }
     std::vector<int> path{ t };
@@ -517,8 +533,21 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
       fc.line_edges.push_back({ clean[i - 1], clean[i] });
     }
     ++fc.chains_found;
+    done[c] = 1;
+  }
   }
 
+  if (std::getenv("SRMESH_FEATURE_DEBUG"))
+  {
+    for (const Face& t : mesh.faces)
+    {
+      const double q = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+      if (q < 1.0)
+      {
+        std::fprintf(stderr, "  placed degenerate %.3g: kinds %d %d %d chains %d %d %d ids %d %d %d\n", q, fc.kind[t[0]], fc.kind[t[1]], fc.kind[t[2]], fc.chain[t[0]], fc.chain[t[1]], fc.chain[t[2]], t[0], t[1], t[2]);
+      }
+    }
+  }
   // Smooth regions: output faces joined across unlocked edges; each component takes the
   // input region most of its faces project onto.
   const int nf = mesh.num_faces();
@@ -574,21 +603,27 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     if (r < 0)
     {
       // A component that spans several input regions (a feature line without an output
-      // path): the vertex's own faces decide when they agree.
-      r = face_region[f0];
+      // path): the region most of the vertex's own faces project onto.
+      std::unordered_map<int, int> local;
+      int best_n = 0;
       for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
       {
-        if (face_region[*f] != r)
+        const int n = ++local[face_region[*f]];
+        if (n > best_n || (n == best_n && face_region[*f] < r))
         {
-          r = -1;
-          break;
+          best_n = n;
+          r = face_region[*f];
         }
       }
     }
-    if (r >= 0 && (features.onto_region(r, mesh.points[v]) - mesh.points[v]).norm() <= 0.5 * h)
+    if (r < 0 || (features.onto_region(r, mesh.points[v]) - mesh.points[v]).norm() > 0.5 * h)
     {
-      fc.region[v] = r;
+      // Far from that region: the region of the vertex's own closest input point.
+      int hit = -1;
+      features.onto_region(-1, mesh.points[v], nullptr, &hit);
+      r = lines.face_region[hit];
     }
+    fc.region[v] = r;
   }
   return fc;
 }
@@ -631,9 +666,28 @@ bool constrained_move(const TriMesh& mesh, const Topology& topo,
   }
   if (fc.kind[v] == FeatureConstraints::OnLine)
   {
+    // Along the line towards the centroid of all neighbours (both sides' vertices count, so
+    // the triangles on either side are not skewed), mixed with the midpoint of the two line
+    // neighbours (even spacing along the line).
     const auto& ln = fc.line_neighbors[v];
-    const Vec3 target = 0.5 * (mesh.points[ln[0]] + mesh.points[ln[1]]);
+    const Vec3 mid = 0.5 * (mesh.points[ln[0]] + mesh.points[ln[1]]);
+    Vec3 centroid = Vec3::Zero();
+    int n = 0;
+    for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w, ++n)
+    {
+      centroid += mesh.points[*w];
+    }
+    centroid /= std::max(1, n);
+    static const double mix = std::getenv("SRF_MIX") ? std::atof(std::getenv("SRF_MIX")) : 0.5;
+    const Vec3 target = mix * centroid + (1 - mix) * mid;
     moved = features.onto_chain(fc.chain[v], old + t * (target - old));
+    // Never slide onto (or past) a line neighbour.
+    const double span = (mesh.points[ln[0]] - old).norm() + (mesh.points[ln[1]] - old).norm();
+    if ((moved - mesh.points[ln[0]]).norm() < 0.15 * span ||
+      (moved - mesh.points[ln[1]]).norm() < 0.15 * span)
+    {
+      return false;
+    }
     return true;
   }
   if (topo.is_boundary_vertex(v))
@@ -676,6 +730,11 @@ int relax_with_features(TriMesh& mesh, const SurfaceProjector& surface,
   const int nv = mesh.num_vertices();
   int rejected = 0;
   std::vector<Vec3> before_n;
+  std::vector<double> before_q;
+  auto tri_min = [&](int f) {
+    const Face& t = mesh.faces[f];
+    return triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+  };
   for (int it = 0; it < iterations; ++it)
   {
     for (int v = 0; v < nv; ++v)
@@ -691,9 +750,11 @@ int relax_with_features(TriMesh& mesh, const SurfaceProjector& surface,
       }
       const Vec3 old = mesh.points[v];
       before_n.clear();
+      before_q.clear();
       for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
       {
         before_n.push_back(unit_normal(mesh, mesh.faces[*f]));
+        before_q.push_back(tri_min(*f));
       }
       mesh.points[v] = moved;
       bool ok = true;
@@ -701,6 +762,12 @@ int relax_with_features(TriMesh& mesh, const SurfaceProjector& surface,
       for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f, ++k)
       {
         const Vec3 after = unit_normal(mesh, mesh.faces[*f]);
+        const double q = tri_min(*f);
+        if (q < 5.0 && q < before_q[k])
+        {
+          ok = false; // never make a sliver worse
+          break;
+        }
         if (n_surface.squaredNorm() > 0)
         {
           // Smooth vertex: face the surface's way, or no worse than before.
@@ -789,6 +856,7 @@ int flip_with_features(TriMesh& mesh, const FeatureConstraints& fc, double max_m
       }
     }
   };
+  static const double valence_gain = std::getenv("SRF_VG") ? std::atof(std::getenv("SRF_VG")) : 0.0;
   int flips = 0;
   for (int pass = 0; pass < passes; ++pass)
   {
@@ -823,6 +891,15 @@ int flip_with_features(TriMesh& mesh, const FeatureConstraints& fc, double max_m
       const double before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
       const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
       if (after < before + min_gain)
+      {
+        continue;
+      }
+      // Keep the valences regular: a flip that makes them less regular (sum of |valence - 6|
+      // over the four vertices, boundary vertices aiming at 4) must gain a lot.
+      auto dev = [&](int v, int val) { return std::abs(val - (on_boundary[v] ? 4 : 6)); };
+      const int dev_before = dev(a, valence[a]) + dev(b, valence[b]) + dev(c, valence[c]) + dev(d, valence[d]);
+      const int dev_after = dev(a, valence[a] - 1) + dev(b, valence[b] - 1) + dev(c, valence[c] + 1) + dev(d, valence[d] + 1);
+      if (dev_after > dev_before && after < before + valence_gain)
       {
         continue;
       }
@@ -934,6 +1011,50 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
           best = x;
         }
       }
+      // Also towards the apex of the equilateral triangle over the opposite edge of v's worst
+      // triangle (a sliver whose apex lies on, or near, a feature line is lifted off it).
+      if (fc.kind[v] == FeatureConstraints::Smooth && !topo.is_boundary_vertex(v))
+      {
+        int worst = -1;
+        double worst_q = 180.0;
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+        {
+          const double q = tri_min(*f);
+          if (q < worst_q)
+          {
+            worst_q = q;
+            worst = *f;
+          }
+        }
+        const Face& t = mesh.faces[worst];
+        const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+        const Vec3& a = mesh.points[t[(k + 1) % 3]];
+        const Vec3& b = mesh.points[t[(k + 2) % 3]];
+        const Vec3 mid = 0.5 * (a + b);
+        Vec3 n_here;
+        features.onto_region(fc.region[v], old, &n_here);
+        Vec3 up = n_here.cross(b - a); // in the tangent plane, perpendicular to ab
+        if (up.dot(old - mid) < 0)
+        {
+          up = -up;
+        }
+        if (up.norm() > 0)
+        {
+          const Vec3 apex = mid + (std::sqrt(3.0) / 2.0) * (b - a).norm() * up.normalized();
+          for (double s : { 0.25, 0.5, 0.75, 1.0 })
+          {
+            const Vec3 x = features.onto_region(fc.region[v], old + s * (apex - old));
+            mesh.points[v] = x;
+            const double q = ring_quality(v);
+            mesh.points[v] = old;
+            if (q > best_q + 1e-6)
+            {
+              best_q = q;
+              best = x;
+            }
+          }
+        }
+      }
       mesh.points[v] = best;
       if (best != old)
       {
@@ -989,13 +1110,43 @@ bool finish_with_features(TriMesh& out, const TriMesh& input, const SurfaceProje
   }
   result.feature_vertices = static_cast<int>(
     std::count_if(fc.kind.begin(), fc.kind.end(), [](char k) { return k != FeatureConstraints::Smooth; }));
+  if (const char* dump = std::getenv("SRMESH_FEATURE_DUMP"))
+  {
+    if (FILE* f = std::fopen(dump, "w"))
+    {
+      for (int v = 0; v < out.num_vertices(); ++v)
+      {
+        std::fprintf(f, "%d %d %d\n", fc.kind[v], fc.chain[v], fc.region[v]);
+      }
+      std::fclose(f);
+    }
+  }
   const int iters = options.relax.iterations;
   const double step = options.relax.step;
+  auto probe = [&](const char* what) {
+    if (!std::getenv("SRMESH_FEATURE_DEBUG"))
+    {
+      return;
+    }
+    int n = 0;
+    for (const Face& t : out.faces)
+    {
+      n += triangle_min_angle(out.points[t[0]], out.points[t[1]], out.points[t[2]]) < 1.0;
+    }
+    std::fprintf(stderr, "  after %s: %d triangles under 1 degree\n", what, n);
+  };
   report_progress(options.progress, 0.4);
   result.relax_rejected_moves += relax_with_features(out, projector, fp, fc, iters, step);
+  probe("relax");
+  static const double apex = std::getenv("SRF_APEX") ? std::atof(std::getenv("SRF_APEX")) : 130.0;
+  if (absorb_flat_apexes(out, fp, fc, apex) > 0)
+  {
+    result.relax_rejected_moves += relax_with_features(out, projector, fp, fc, std::max(1, iters / 2), step);
+  }
   if (options.flip)
   {
-    result.flips = flip_with_features(out, fc, options.flips.max_min_angle, options.flips.min_gain,
+    const double flip_angle = std::getenv("SRF_FLIP") ? std::atof(std::getenv("SRF_FLIP")) : options.flips.max_min_angle;
+    result.flips = flip_with_features(out, fc, flip_angle, options.flips.min_gain,
       options.flips.passes);
     if (result.flips > 0)
     {
@@ -1003,37 +1154,193 @@ bool finish_with_features(TriMesh& out, const TriMesh& input, const SurfaceProje
         relax_with_features(out, projector, fp, fc, std::max(1, iters / 2), step);
     }
   }
+  probe("flip");
   report_progress(options.progress, 0.8);
-  // Snapping may move any vertex; constrained ones are put back on their line afterwards.
+  // Snapping may move any vertex: constrained ones go back, and a smooth one snapped onto
+  // an input point so close to a feature line that a triangle becomes a sliver goes back too.
+  const std::vector<Vec3> before_snap = out.points;
   result.snap = snap_to_missed_points(out, input, options.snap);
   std::vector<char> fixed = result.snap.moved;
-  for (int v = 0; v < out.num_vertices(); ++v)
+  if (result.snap.snapped > 0)
   {
-    if (fc.kind[v] == FeatureConstraints::Corner)
+    const Topology topo(out);
+    for (int v = 0; v < out.num_vertices(); ++v)
     {
-      out.points[v] = fc.corner_position[v];
+      if (!fixed.empty() && fixed[v] && fc.kind[v] != FeatureConstraints::Smooth)
+      {
+        out.points[v] = before_snap[v];
+        fixed[v] = 0;
+        --result.snap.snapped;
+      }
     }
-    else if (fc.kind[v] == FeatureConstraints::OnLine)
+    for (int v = 0; v < out.num_vertices(); ++v)
     {
-      out.points[v] = fp.onto_chain(fc.chain[v], out.points[v]);
-    }
-    if (!fixed.empty() && fc.kind[v] != FeatureConstraints::Smooth)
-    {
-      fixed[v] = 0;
+      if (fixed.empty() || !fixed[v])
+      {
+        continue;
+      }
+      bool undo = false;
+      for (const int* f = topo.vertex_faces_begin(v); !undo && f != topo.vertex_faces_end(v); ++f)
+      {
+        const Face& t = out.faces[*f];
+        undo = triangle_min_angle(out.points[t[0]], out.points[t[1]], out.points[t[2]]) < 10.0;
+      }
+      if (undo)
+      {
+        out.points[v] = before_snap[v];
+        fixed[v] = 0;
+        --result.snap.snapped;
+      }
     }
   }
+  probe("snap");
   if (result.snap.snapped > 0)
   {
     result.relax_rejected_moves +=
       relax_with_features(out, projector, fp, fc, std::max(1, iters / 2), step, fixed);
   }
+  probe("relax 2");
   if (options.flip)
   {
     result.flips += flip_with_features(out, fc, std::min(options.flips.max_min_angle, 10.0),
       options.flips.min_gain, options.flips.passes);
-    optimize_with_features(out, projector, fp, fc, 20.0, 4);
+    absorb_flat_apexes(out, fp, fc, apex);
+    const double opt_angle = std::getenv("SRF_OPT") ? std::atof(std::getenv("SRF_OPT")) : 30.0;
+    const int opt_passes = std::getenv("SRF_OPTP") ? std::atoi(std::getenv("SRF_OPTP")) : 8;
+    optimize_with_features(out, projector, fp, fc, opt_angle, opt_passes);
+  }
+  if (std::getenv("SRMESH_FEATURE_DEBUG"))
+  {
+    for (const Face& t : out.faces)
+    {
+      const double q = triangle_min_angle(out.points[t[0]], out.points[t[1]], out.points[t[2]]);
+      if (q < 1.0)
+      {
+        std::fprintf(stderr, "  degenerate-ish %.3g: kinds %d %d %d chains %d %d %d\n", q, fc.kind[t[0]], fc.kind[t[1]], fc.kind[t[2]], fc.chain[t[0]], fc.chain[t[1]], fc.chain[t[2]]);
+      }
+    }
   }
   return true;
+}
+
+} // namespace srmesh
+
+namespace srmesh
+{
+
+int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
+  double min_apex_angle)
+{
+  // Face of every directed edge, to find the triangles on both sides of a line edge.
+  std::unordered_map<std::uint64_t, int> directed;
+  auto dkey = [](int a, int b) {
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+  };
+  for (int f = 0; f < mesh.num_faces(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      directed[dkey(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3])] = f;
+    }
+  }
+  std::unordered_set<std::uint64_t> edges;
+  for (const Face& t : mesh.faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      edges.insert(edge_key(t[k], t[(k + 1) % 3]));
+    }
+  }
+  std::vector<int> valence(mesh.points.size(), 0);
+  for (std::uint64_t e : edges)
+  {
+    ++valence[e & 0xffffffffu];
+    ++valence[e >> 32];
+  }
+  auto third = [&](int f, int a, int b) {
+    for (int v : mesh.faces[f])
+    {
+      if (v != a && v != b)
+      {
+        return v;
+      }
+    }
+    return -1;
+  };
+  const double cos_limit = std::cos(min_apex_angle * kPi / 180.0);
+  int absorbed = 0;
+  for (std::size_t i = 0; i < fc.line_edges.size(); ++i)
+  {
+    const int l1 = fc.line_edges[i][0], l2 = fc.line_edges[i][1];
+    for (int side = 0; side < 2; ++side)
+    {
+      const int a = side ? l2 : l1, b = side ? l1 : l2;
+      auto it = directed.find(dkey(a, b));
+      auto jt = directed.find(dkey(b, a));
+      if (it == directed.end() || jt == directed.end())
+      {
+        continue;
+      }
+      const int f = it->second, g = jt->second;
+      const int c = third(f, a, b), d = third(g, a, b);
+      if (c < 0 || d < 0 || fc.kind[c] != FeatureConstraints::Smooth || edges.count(edge_key(c, d)) ||
+        valence[a] <= 3 || valence[b] <= 3)
+      {
+        continue;
+      }
+      const Vec3 u = (mesh.points[a] - mesh.points[c]).normalized();
+      const Vec3 w = (mesh.points[b] - mesh.points[c]).normalized();
+      if (u.dot(w) > cos_limit)
+      {
+        continue; // apex angle below the limit
+      }
+      // Flip ab -> cd and put c on the line between a and b.
+      const int chain = fc.chain[a] >= 0 ? fc.chain[a] : fc.chain[b];
+      const int ch = chain >= 0 ? chain : -1;
+      if (ch < 0)
+      {
+        continue; // an edge between two corners: no chain to put c on
+      }
+      mesh.faces[f] = { a, d, c };
+      mesh.faces[g] = { d, b, c };
+      for (int k = 0; k < 3; ++k)
+      {
+        directed[dkey(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3])] = f;
+        directed[dkey(mesh.faces[g][k], mesh.faces[g][(k + 1) % 3])] = g;
+      }
+      directed.erase(dkey(a, b));
+      directed.erase(dkey(b, a));
+      edges.erase(edge_key(a, b));
+      edges.insert(edge_key(c, d));
+      --valence[a];
+      --valence[b];
+      ++valence[c];
+      ++valence[d];
+      mesh.points[c] = features.onto_chain(ch, mesh.points[c]);
+      fc.kind[c] = FeatureConstraints::OnLine;
+      fc.chain[c] = ch;
+      fc.region[c] = -1;
+      fc.line_neighbors[c] = { a, b };
+      for (int x : { a, b })
+      {
+        if (fc.kind[x] == FeatureConstraints::OnLine)
+        {
+          for (int& y : fc.line_neighbors[x])
+          {
+            if (y == (x == a ? b : a))
+            {
+              y = c;
+            }
+          }
+        }
+      }
+      fc.line_edges[i] = { a, c };
+      fc.line_edges.push_back({ c, b });
+      ++absorbed;
+      break;
+    }
+  }
+  return absorbed;
 }
 
 } // namespace srmesh

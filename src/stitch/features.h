@@ -54,6 +54,9 @@ struct FeatureOptions
   /// Chains shorter than this many mean output edge lengths are ignored (noise on scans).
   /// Default 1.
   double min_chain_edges = 1.0;
+  /// Chains of fewer input edges than this are ignored (isolated sharp edges of scans).
+  /// Default 4.
+  int min_chain_input_edges = 4;
   /// The output path of a chain may stay at most this many mean edge lengths from it.
   /// Default 1.5.
   double corridor = 1.5;
@@ -129,6 +132,12 @@ int flip_with_features(TriMesh& mesh, const FeatureConstraints& constraints,
 int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
   const FeatureProjector& features,
   const FeatureConstraints& constraints, double max_min_angle = 20.0, int passes = 4);
+
+/// A smooth vertex whose angle in a triangle over a line edge (a, b) exceeds `min_apex_angle`
+/// degrees lies almost on the line: the edge is flipped away and the vertex joins the line
+/// between a and b. Returns the number of such vertices.
+int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
+  double min_apex_angle = 130.0);
 
 /// The stitcher's last steps (relax, flip, relax, snap, repair) with feature constraints, for a
 /// stitched mesh `out` already projected onto `input`. Returns false (and leaves `out`
