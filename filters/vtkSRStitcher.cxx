@@ -95,7 +95,7 @@ int vtkSRStitcher::RequestData(
     add_count(output->GetFieldData(), "Flips", r.flips);
     add_count(output->GetFieldData(), "SnappedVertices", r.snap.snapped);
     add_count(output->GetFieldData(), "FeatureChains", r.feature_chains);
-    add_count(output->GetFieldData(), "FeatureVertices", r.feature_vertices);
+    add_count(output->GetFieldData(), "FeatureVertices", r.features_used ? r.feature_vertices : 0);
   }
   catch (const srmesh::Error& e)
   {

@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -342,7 +340,7 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     }
     else
     {
-      ++fc.chains_skipped; if (std::getenv("SRMESH_FEATURE_DEBUG")) std::fprintf(stderr, "  short chain %zu len %.3f h %.3f\n", c, chain_len[c], h);
+      ++fc.chains_skipped;
     }
   }
   std::sort(order.begin(), order.end(), [&](int a, int b) { return chain_len[a] > chain_len[b]; });
@@ -406,7 +404,7 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     const int t = map_corner(chain.back());
     if (s < 0 || t < 0 || s == t)
     {
-      fc.chains_skipped += last_pass; if (last_pass && std::getenv("SRMESH_FEATURE_DEBUG")) std::fprintf(stderr, "  corner fail chain %d s %d t %d len %.3f\n", c, s, t, chain_len[c]);
+      fc.chains_skipped += last_pass;
       continue;
     }
     // Dijkstra in the corridor; edge cost = length x (1 + 2 (d(u) + d(v)) / h).
@@ -427,7 +425,6 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     cost[s] = 0;
     queue.push({ 0.0, s });
     bool reached = false;
-    int blocked = 0, outside = 0;
     while (!queue.empty())
     {
       const auto [cu, u] = queue.top();
@@ -446,7 +443,6 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
         const int v = *w;
         if (v != t && fc.kind[v] != FeatureConstraints::Smooth)
         {
-          ++blocked;
           continue;
         }
         if (locked.count(edge_key(u, v)))
@@ -456,7 +452,6 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
         const double dv = line_d(v);
         if (dv > corridor)
         {
-          ++outside;
           continue;
         }
         const double len = (mesh.points[u] - mesh.points[v]).norm();
@@ -472,7 +467,7 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     }
     if (!reached)
     {
-      fc.chains_skipped += last_pass; if (last_pass && std::getenv("SRMESH_FEATURE_DEBUG")) std::fprintf(stderr, "  no path chain %d len %.3f: %zu reached, %d blocked, %d outside; s %d t %d, d(t) %.3f h %.3f\n", c, chain_len[c], cost.size(), blocked, outside, s, t, line_d(t), h);
+      fc.chains_skipped += last_pass;
       continue;
     }
     std::vector<int> path{ t };
@@ -537,17 +532,6 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
   }
   }
 
-  if (std::getenv("SRMESH_FEATURE_DEBUG"))
-  {
-    for (const Face& t : mesh.faces)
-    {
-      const double q = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
-      if (q < 1.0)
-      {
-        std::fprintf(stderr, "  placed degenerate %.3g: kinds %d %d %d chains %d %d %d ids %d %d %d\n", q, fc.kind[t[0]], fc.kind[t[1]], fc.kind[t[2]], fc.chain[t[0]], fc.chain[t[1]], fc.chain[t[2]], t[0], t[1], t[2]);
-      }
-    }
-  }
   // Smooth regions: output faces joined across unlocked edges; each component takes the
   // input region most of its faces project onto.
   const int nf = mesh.num_faces();
@@ -660,6 +644,16 @@ bool constrained_move(const TriMesh& mesh, const Topology& topo,
 {
   const Vec3& old = mesh.points[v];
   normal = Vec3::Zero();
+  auto near_line = [&](int x) {
+    for (const int* w = topo.neighbors_begin(x); w != topo.neighbors_end(x); ++w)
+    {
+      if (fc.kind[*w] != FeatureConstraints::Smooth)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   if (fc.kind[v] == FeatureConstraints::Corner)
   {
     return false;
@@ -678,8 +672,7 @@ bool constrained_move(const TriMesh& mesh, const Topology& topo,
       centroid += mesh.points[*w];
     }
     centroid /= std::max(1, n);
-    static const double mix = std::getenv("SRF_MIX") ? std::atof(std::getenv("SRF_MIX")) : 0.5;
-    const Vec3 target = mix * centroid + (1 - mix) * mid;
+    const Vec3 target = 0.5 * (centroid + mid);
     moved = features.onto_chain(fc.chain[v], old + t * (target - old));
     // Never slide onto (or past) a line neighbour.
     const double span = (mesh.points[ln[0]] - old).norm() + (mesh.points[ln[1]] - old).norm();
@@ -709,6 +702,28 @@ bool constrained_move(const TriMesh& mesh, const Topology& topo,
   target /= std::max(1, n);
   Vec3 here_n;
   features.onto_region(fc.region[v], old, &here_n);
+  if (near_line(v))
+  {
+    // Next to a feature line: the mean of the apexes of equilateral triangles over the
+    // opposite edges of v's triangles (each on v's side of its edge, in the tangent plane).
+    Vec3 apex_mean = Vec3::Zero();
+    int m = 0;
+    for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f, ++m)
+    {
+      const Face& tri = mesh.faces[*f];
+      const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+      const Vec3& a = mesh.points[tri[(k + 1) % 3]];
+      const Vec3& b = mesh.points[tri[(k + 2) % 3]];
+      Vec3 up = here_n.cross(b - a);
+      const double len = up.norm();
+      if (len > 0)
+      {
+        up /= len;
+      }
+      apex_mean += 0.5 * (a + b) + (std::sqrt(3.0) / 2.0) * (b - a).norm() * up;
+    }
+    target = 0.5 * (target + apex_mean / std::max(1, m)); // half way: measured best on fandisk
+  }
   Vec3 d = target - old;
   d -= d.dot(here_n) * here_n;
   moved = features.onto_region(fc.region[v], old + t * d, &normal);
@@ -856,7 +871,6 @@ int flip_with_features(TriMesh& mesh, const FeatureConstraints& fc, double max_m
       }
     }
   };
-  static const double valence_gain = std::getenv("SRF_VG") ? std::atof(std::getenv("SRF_VG")) : 0.0;
   int flips = 0;
   for (int pass = 0; pass < passes; ++pass)
   {
@@ -894,21 +908,13 @@ int flip_with_features(TriMesh& mesh, const FeatureConstraints& fc, double max_m
       {
         continue;
       }
-      // Keep the valences regular: a flip that makes them less regular (sum of |valence - 6|
-      // over the four vertices, boundary vertices aiming at 4) must gain a lot.
-      auto dev = [&](int v, int val) { return std::abs(val - (on_boundary[v] ? 4 : 6)); };
-      const int dev_before = dev(a, valence[a]) + dev(b, valence[b]) + dev(c, valence[c]) + dev(d, valence[d]);
-      const int dev_after = dev(a, valence[a] - 1) + dev(b, valence[b] - 1) + dev(c, valence[c] + 1) + dev(d, valence[d] + 1);
-      if (dev_after > dev_before && after < before + valence_gain)
-      {
-        continue;
-      }
       const Vec3 n_old = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
       const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
-      // Stricter than a plain fold test: the new pair must be nearly flat, so an edge is never
-      // flipped across a crease.
-      if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 ||
-        n1.dot(n2) <= 0.7 * n1.norm() * n2.norm())
+      // Near a line stricter than a plain fold test: the new pair must be nearly flat, so an
+      // edge is never flipped across a crease.
+      const bool near_line = constrained(a) || constrained(b) || constrained(c) || constrained(d);
+      if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 || n1.dot(n2) <= 0 ||
+        (near_line && n1.dot(n2) <= 0.7 * n1.norm() * n2.norm()))
       {
         continue;
       }
@@ -1011,6 +1017,24 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
           best = x;
         }
       }
+      // A line vertex also tries a few places between its two line neighbours.
+      if (fc.kind[v] == FeatureConstraints::OnLine)
+      {
+        const auto& ln = fc.line_neighbors[v];
+        for (double s : { 0.3, 0.4, 0.5, 0.6, 0.7 })
+        {
+          const Vec3 x = features.onto_chain(fc.chain[v],
+            (1 - s) * mesh.points[ln[0]] + s * mesh.points[ln[1]]);
+          mesh.points[v] = x;
+          const double q = ring_quality(v);
+          mesh.points[v] = old;
+          if (q > best_q + 1e-6)
+          {
+            best_q = q;
+            best = x;
+          }
+        }
+      }
       // Also towards the apex of the equilateral triangle over the opposite edge of v's worst
       // triangle (a sliver whose apex lies on, or near, a feature line is lifted off it).
       if (fc.kind[v] == FeatureConstraints::Smooth && !topo.is_boundary_vertex(v))
@@ -1098,54 +1122,18 @@ bool finish_with_features(TriMesh& out, const TriMesh& input, const SurfaceProje
     return false;
   }
   out = std::move(work);
-  if (std::getenv("SRMESH_FEATURE_DEBUG"))
-  {
-    int unrestricted = 0;
-    for (int v = 0; v < out.num_vertices(); ++v)
-    {
-      unrestricted += fc.kind[v] == FeatureConstraints::Smooth && fc.region[v] < 0;
-    }
-    std::fprintf(stderr, "features: %d feature edges, %zu chains, %d regions; %d found, %d skipped, %d unrestricted smooth vertices\n",
-      lines.num_feature_edges, lines.chains.size(), lines.num_regions, fc.chains_found, fc.chains_skipped, unrestricted);
-  }
-  result.feature_vertices = static_cast<int>(
-    std::count_if(fc.kind.begin(), fc.kind.end(), [](char k) { return k != FeatureConstraints::Smooth; }));
-  if (const char* dump = std::getenv("SRMESH_FEATURE_DUMP"))
-  {
-    if (FILE* f = std::fopen(dump, "w"))
-    {
-      for (int v = 0; v < out.num_vertices(); ++v)
-      {
-        std::fprintf(f, "%d %d %d\n", fc.kind[v], fc.chain[v], fc.region[v]);
-      }
-      std::fclose(f);
-    }
-  }
+  result.feature_vertices = static_cast<int>(std::count_if(fc.kind.begin(), fc.kind.end(),
+    [](char k) { return k != FeatureConstraints::Smooth; }));
   const int iters = options.relax.iterations;
   const double step = options.relax.step;
-  auto probe = [&](const char* what) {
-    if (!std::getenv("SRMESH_FEATURE_DEBUG"))
-    {
-      return;
-    }
-    int n = 0;
-    for (const Face& t : out.faces)
-    {
-      n += triangle_min_angle(out.points[t[0]], out.points[t[1]], out.points[t[2]]) < 1.0;
-    }
-    std::fprintf(stderr, "  after %s: %d triangles under 1 degree\n", what, n);
-  };
-  report_progress(options.progress, 0.4);
   result.relax_rejected_moves += relax_with_features(out, projector, fp, fc, iters, step);
-  probe("relax");
-  static const double apex = std::getenv("SRF_APEX") ? std::atof(std::getenv("SRF_APEX")) : 130.0;
-  if (absorb_flat_apexes(out, fp, fc, apex) > 0)
+  if (absorb_flat_apexes(out, fp, fc) > 0)
   {
     result.relax_rejected_moves += relax_with_features(out, projector, fp, fc, std::max(1, iters / 2), step);
   }
   if (options.flip)
   {
-    const double flip_angle = std::getenv("SRF_FLIP") ? std::atof(std::getenv("SRF_FLIP")) : options.flips.max_min_angle;
+    const double flip_angle = std::max(options.flips.max_min_angle, fo.flip_angle);
     result.flips = flip_with_features(out, fc, flip_angle, options.flips.min_gain,
       options.flips.passes);
     if (result.flips > 0)
@@ -1154,8 +1142,6 @@ bool finish_with_features(TriMesh& out, const TriMesh& input, const SurfaceProje
         relax_with_features(out, projector, fp, fc, std::max(1, iters / 2), step);
     }
   }
-  probe("flip");
-  report_progress(options.progress, 0.8);
   // Snapping may move any vertex: constrained ones go back, and a smooth one snapped onto
   // an input point so close to a feature line that a triangle becomes a sliver goes back too.
   const std::vector<Vec3> before_snap = out.points;
@@ -1193,32 +1179,17 @@ bool finish_with_features(TriMesh& out, const TriMesh& input, const SurfaceProje
       }
     }
   }
-  probe("snap");
   if (result.snap.snapped > 0)
   {
     result.relax_rejected_moves +=
       relax_with_features(out, projector, fp, fc, std::max(1, iters / 2), step, fixed);
   }
-  probe("relax 2");
   if (options.flip)
   {
     result.flips += flip_with_features(out, fc, std::min(options.flips.max_min_angle, 10.0),
       options.flips.min_gain, options.flips.passes);
-    absorb_flat_apexes(out, fp, fc, apex);
-    const double opt_angle = std::getenv("SRF_OPT") ? std::atof(std::getenv("SRF_OPT")) : 30.0;
-    const int opt_passes = std::getenv("SRF_OPTP") ? std::atoi(std::getenv("SRF_OPTP")) : 8;
-    optimize_with_features(out, projector, fp, fc, opt_angle, opt_passes);
-  }
-  if (std::getenv("SRMESH_FEATURE_DEBUG"))
-  {
-    for (const Face& t : out.faces)
-    {
-      const double q = triangle_min_angle(out.points[t[0]], out.points[t[1]], out.points[t[2]]);
-      if (q < 1.0)
-      {
-        std::fprintf(stderr, "  degenerate-ish %.3g: kinds %d %d %d chains %d %d %d\n", q, fc.kind[t[0]], fc.kind[t[1]], fc.kind[t[2]], fc.chain[t[0]], fc.chain[t[1]], fc.chain[t[2]]);
-      }
-    }
+    absorb_flat_apexes(out, fp, fc);
+    optimize_with_features(out, projector, fp, fc, fo.repair_angle, 8);
   }
   return true;
 }
@@ -1341,6 +1312,58 @@ int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureC
     }
   }
   return absorbed;
+}
+
+} // namespace srmesh
+
+namespace srmesh
+{
+
+FinishScore score_finish(const TriMesh& input, const TriMesh& mesh)
+{
+  FinishScore s;
+  double q_sum = 0;
+  int under_30 = 0;
+  s.min_angle = 180.0;
+  for (const Face& f : mesh.faces)
+  {
+    const Vec3 &a = mesh.points[f[0]], &b = mesh.points[f[1]], &c = mesh.points[f[2]];
+    q_sum += triangle_quality(a, b, c);
+    const double m = triangle_min_angle(a, b, c);
+    s.min_angle = std::min(s.min_angle, m);
+    under_30 += m < 30.0;
+  }
+  const double nf = std::max<std::size_t>(1, mesh.faces.size());
+  s.mean_quality = q_sum / nf;
+  s.pct_under_30 = 100.0 * under_30 / nf;
+  const ClosestPointQuery q(mesh);
+  double d2 = 0;
+  for (const Vec3& p : input.points)
+  {
+    d2 = std::max(d2, q.closest(p).distance2);
+  }
+  const double diag = bounding_box_diagonal(input.points);
+  s.max_distance_pct = diag > 0 ? 100.0 * std::sqrt(d2) / diag : 0.0;
+  s.failures = (s.mean_quality < 0.85) + (s.min_angle < 10.0) + (s.pct_under_30 > 2.0) +
+    (s.max_distance_pct > 1.5);
+  return s;
+}
+
+bool prefer_features(const FinishScore& feat, const FinishScore& plain)
+{
+  if (feat.failures != plain.failures)
+  {
+    return feat.failures < plain.failures;
+  }
+  if (feat.max_distance_pct < 0.8 * plain.max_distance_pct)
+  {
+    return true;
+  }
+  if (plain.max_distance_pct < 0.8 * feat.max_distance_pct)
+  {
+    return false;
+  }
+  return feat.mean_quality >= plain.mean_quality;
 }
 
 } // namespace srmesh

@@ -60,6 +60,11 @@ struct FeatureOptions
   /// The output path of a chain may stay at most this many mean edge lengths from it.
   /// Default 1.5.
   double corridor = 1.5;
+  /// Edge flips after the first relaxation improve triangles whose smallest angle is below
+  /// max(this, StitchOptions::flips.max_min_angle) degrees. Default 30.
+  double flip_angle = 30.0;
+  /// The last vertex moves improve triangles whose smallest angle is below this. Default 30.
+  double repair_angle = 30.0;
 };
 
 /// The output's vertices constrained by the feature lines.
@@ -138,6 +143,24 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
 /// between a and b. Returns the number of such vertices.
 int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
   double min_apex_angle = 130.0);
+
+/// How good a finished mesh is, in the terms of the project's acceptance targets: mean shape
+/// quality (target >= 0.85), smallest angle (>= 10 degrees), share of triangles with a smallest
+/// angle under 30 degrees (<= 2 %) and the largest distance from an input vertex to the mesh
+/// (<= 1.5 % of the input's bounding-box diagonal); `failures` counts the targets missed.
+struct FinishScore
+{
+  double mean_quality = 0;
+  double min_angle = 0;
+  double pct_under_30 = 0;
+  double max_distance_pct = 0;
+  int failures = 0;
+};
+FinishScore score_finish(const TriMesh& input, const TriMesh& mesh);
+/// The feature-preserving finish is kept over the ordinary one when it misses fewer targets;
+/// on a tie when its distance is clearly (20 %) smaller, else unless the ordinary one's is
+/// clearly smaller, else when its mean quality is not lower.
+bool prefer_features(const FinishScore& feat, const FinishScore& plain);
 
 /// The stitcher's last steps (relax, flip, relax, snap, repair) with feature constraints, for a
 /// stitched mesh `out` already projected onto `input`. Returns false (and leaves `out`

@@ -433,12 +433,14 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     }
   }
   report_progress(options.progress, 0.3);
-  if (options.project && finish_with_features(out, input, projector, options, result))
-  {
-    result.unprojected_fixes = fix_degenerate_triangles(out);
-    report_progress(options.progress, 1.0);
-    return result;
-  }
+  // Feature-preserving finish (stitch/features.h) on a copy; the ordinary one below runs too
+  // and the better of the two is kept (prefer_features).
+  StitchResult featured;
+  featured.mesh = out;
+  const bool have_featured =
+    options.project && finish_with_features(featured.mesh, input, projector, options, featured);
+  result.feature_chains = featured.feature_chains;
+  result.feature_chains_skipped = featured.feature_chains_skipped;
   RelaxOptions relax = options.relax;
   if (options.progress)
   {
@@ -478,6 +480,22 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     optimize_bad_triangles(out, projector, 20.0, 4);
   }
   result.unprojected_fixes = fix_degenerate_triangles(out);
+  if (have_featured)
+  {
+    featured.unprojected_fixes = fix_degenerate_triangles(featured.mesh);
+    const FinishScore fs = score_finish(input, featured.mesh);
+    const FinishScore ps = score_finish(input, out);
+    if (prefer_features(fs, ps))
+    {
+      out = std::move(featured.mesh);
+      result.relax_rejected_moves = featured.relax_rejected_moves;
+      result.flips = featured.flips;
+      result.snap = featured.snap;
+      result.unprojected_fixes = featured.unprojected_fixes;
+      result.feature_vertices = featured.feature_vertices;
+      result.features_used = true;
+    }
+  }
   report_progress(options.progress, 1.0);
   return result;
 }

@@ -57,6 +57,7 @@ struct StitchResult
   int feature_chains = 0;         ///< input feature lines reproduced by an output edge chain
   int feature_chains_skipped = 0; ///< feature lines too short or without an output path
   int feature_vertices = 0;       ///< output vertices on feature lines (corners included)
+  bool features_used = false;     ///< the feature-preserving finish was kept (prefer_features)
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`
