@@ -746,9 +746,17 @@ int relax_with_features(TriMesh& mesh, const SurfaceProjector& surface,
   int rejected = 0;
   std::vector<Vec3> before_n;
   std::vector<double> before_q;
+  // Smallest angle, computed only when it may be under 11 degrees (altitude over the longest
+  // edge below 0.2 of it; else atan(0.2) bounds it from below): the guard below needs no more.
   auto tri_min = [&](int f) {
     const Face& t = mesh.faces[f];
-    return triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+    const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
+    const double l2 = std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+    if ((b - a).cross(c - a).norm() >= 0.2 * l2)
+    {
+      return 90.0;
+    }
+    return triangle_min_angle(a, b, c);
   };
   for (int it = 0; it < iterations; ++it)
   {
