@@ -10,7 +10,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <tuple>
 
@@ -199,7 +198,6 @@ TEST(FeatureConstraints, ReproduceTheCreasesOfABox)
   optimize_with_features(feat, projector, fp, fc, 30.0, 8);
   const double feat_error = max_distance_from(input, feat);
 
-  std::printf("box: plain %.4f, features %.4f (diag %.3f), min angle %.2f, %d found\n", plain_error, feat_error, diag, min_angle(feat), fc.chains_found);
   EXPECT_GT(plain_error, 0.02 * diag) << "the ordinary relaxation cuts the box's corners";
   EXPECT_LT(feat_error, 0.004 * diag) << "the feature lines are followed";
   // Every corner of the box is an output vertex, exactly.
@@ -269,4 +267,39 @@ TEST(FeatureConstraints, FinishDeclinesSmoothInput)
   EXPECT_EQ(out.points, before.points);
   options.features.enabled = false;
   EXPECT_FALSE(finish_with_features(out, box(4), SurfaceProjector(box(4)), options, result));
+}
+
+TEST(FeatureSelection, ScoreOfAKnownMesh)
+{
+  const TriMesh b = box(4);
+  const FinishScore s = score_finish(b, b);
+  EXPECT_NEAR(s.max_distance_pct, 0.0, 1e-12);
+  EXPECT_NEAR(s.min_angle, 45.0, 1e-9);       // right isosceles triangles
+  EXPECT_NEAR(s.pct_under_30, 0.0, 1e-12);
+  const double q = (6.0 / std::sqrt(3.0)) * (1.0 / (2.0 + std::sqrt(2.0))) / std::sqrt(2.0);
+  EXPECT_NEAR(s.mean_quality, q, 1e-9);
+  EXPECT_GE(s.failures, 1); // Qavg 0.72 < 0.85
+}
+
+TEST(FeatureSelection, Rules)
+{
+  FinishScore feat, plain;
+  feat.mean_quality = plain.mean_quality = 0.86;
+  feat.max_distance_pct = plain.max_distance_pct = 1.0;
+  feat.failures = 1;
+  plain.failures = 2;
+  EXPECT_TRUE(prefer_features(feat, plain)) << "fewer targets missed";
+  feat.failures = 3;
+  EXPECT_FALSE(prefer_features(feat, plain));
+  feat.failures = plain.failures;
+  feat.mean_quality = 0.80;
+  feat.max_distance_pct = 0.7;
+  EXPECT_TRUE(prefer_features(feat, plain)) << "tie: distance 30 % smaller";
+  feat.mean_quality = 0.90;
+  feat.max_distance_pct = 1.15;
+  EXPECT_FALSE(prefer_features(feat, plain)) << "tie: distance 15 % larger";
+  feat.max_distance_pct = 1.05;
+  EXPECT_TRUE(prefer_features(feat, plain)) << "tie, close distances: better quality";
+  feat.mean_quality = 0.85;
+  EXPECT_FALSE(prefer_features(feat, plain));
 }

@@ -389,12 +389,18 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
   std::vector<char> done(lines.chains.size(), 0);
   const double widths[3] = { std::min(0.6, options.corridor), std::min(1.0, options.corridor),
     options.corridor };
+  std::vector<std::pair<int, int>> tries; // (pass, chain), pass by pass
   for (int pass = 0; pass < 3; ++pass)
   {
-  const bool last_pass = pass == 2;
-  const double corridor = widths[pass] * h;
-  for (int c : order)
+    for (int c : order)
+    {
+      tries.emplace_back(pass, c);
+    }
+  }
+  for (const auto& [pass, c] : tries)
   {
+    const bool last_pass = pass == 2;
+    const double corridor = widths[pass] * h;
     if (done[c])
     {
       continue;
@@ -529,7 +535,6 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     }
     ++fc.chains_found;
     done[c] = 1;
-  }
   }
 
   // Smooth regions: output faces joined across unlocked edges; each component takes the
@@ -1352,8 +1357,19 @@ FinishScore score_finish(const TriMesh& input, const TriMesh& mesh)
   }
   const double diag = bounding_box_diagonal(input.points);
   s.max_distance_pct = diag > 0 ? 100.0 * std::sqrt(d2) / diag : 0.0;
+  const Topology topo(mesh);
+  int used = 0, regular = 0;
+  for (int v = 0; v < topo.num_vertices(); ++v)
+  {
+    if (topo.is_used(v))
+    {
+      ++used;
+      regular += topo.valence(v) == (topo.is_boundary_vertex(v) ? 4 : 6);
+    }
+  }
+  s.regular_pct = used > 0 ? 100.0 * regular / used : 0.0;
   s.failures = (s.mean_quality < 0.85) + (s.min_angle < 10.0) + (s.pct_under_30 > 2.0) +
-    (s.max_distance_pct > 1.5);
+    (s.max_distance_pct > 1.5) + (s.regular_pct < 70.0);
   return s;
 }
 
@@ -1367,7 +1383,7 @@ bool prefer_features(const FinishScore& feat, const FinishScore& plain)
   {
     return true;
   }
-  if (plain.max_distance_pct < 0.8 * feat.max_distance_pct)
+  if (feat.max_distance_pct > 1.1 * plain.max_distance_pct)
   {
     return false;
   }

@@ -146,20 +146,22 @@ int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureC
 
 /// How good a finished mesh is, in the terms of the project's acceptance targets: mean shape
 /// quality (target >= 0.85), smallest angle (>= 10 degrees), share of triangles with a smallest
-/// angle under 30 degrees (<= 2 %) and the largest distance from an input vertex to the mesh
-/// (<= 1.5 % of the input's bounding-box diagonal); `failures` counts the targets missed.
+/// angle under 30 degrees (<= 2 %), the largest distance from an input vertex to the mesh
+/// (<= 1.5 % of the input's bounding-box diagonal) and regular vertices (>= 70 %); `failures`
+/// counts the targets missed.
 struct FinishScore
 {
   double mean_quality = 0;
   double min_angle = 0;
   double pct_under_30 = 0;
   double max_distance_pct = 0;
+  double regular_pct = 0;
   int failures = 0;
 };
 FinishScore score_finish(const TriMesh& input, const TriMesh& mesh);
 /// The feature-preserving finish is kept over the ordinary one when it misses fewer targets;
-/// on a tie when its distance is clearly (20 %) smaller, else unless the ordinary one's is
-/// clearly smaller, else when its mean quality is not lower.
+/// on a tie when its distance is 20 % smaller, not when it is 10 % larger, else when its mean
+/// quality is not lower.
 bool prefer_features(const FinishScore& feat, const FinishScore& plain);
 
 /// The stitcher's last steps (relax, flip, relax, snap, repair) with feature constraints, for a
