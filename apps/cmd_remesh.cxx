@@ -45,6 +45,9 @@ void print_help()
        "  --relax-iterations R tangential relaxation sweeps after stitching (default 10)\n"
 "  --snap-threshold T   snap vertices onto input points farther than T x bbox diagonal\n"
        "                       from the result (default 0.008; 0 = off)\n"
+       "  --pin-threshold P    when input points lie farther than P x bbox diagonal from the\n"
+       "                       result, pin sites there and run again (up to twice; kept only\n"
+       "                       when it misses less; default 0.009; 0 = one pass)\n"
        "  --no-repair          no edge flips / vertex moves for the last bad triangles\n"
        "  --no-features        do not keep sharp creases (feature lines) on the output\n"
        "  --feature-angle A    dihedral angle (degrees) of a feature edge (default 45)\n"
@@ -85,6 +88,7 @@ int remesh_main(int argc, char** argv)
   }
   const int relax = static_cast<int>(args.get_int("relax-iterations", 10, 0, 1000));
   const double snap = args.get_double("snap-threshold", 0.008, 0.0, 1.0);
+  const double pin = args.get_double("pin-threshold", 0.009, 0.0, 1.0);
   const bool no_repair = args.flag("no-repair");
   const bool no_features = args.flag("no-features");
   const double feature_angle = args.get_double("feature-angle", 45.0, 1.0, 179.0);
@@ -123,6 +127,7 @@ int remesh_main(int argc, char** argv)
   settings.repair = !no_repair;
   settings.features = !no_features;
   settings.feature_angle = feature_angle;
+  settings.pin_threshold = pin;
   settings.density_floor = density_floor;
   settings.density_exponent = density_exponent;
   settings.density_clamp = density_clamp;
