@@ -187,10 +187,15 @@ TEST(Remesh, EveryStageImprovesWhatItIsFor)
 // ears at 30%): it is kept only when the two-sided Hausdorff distance drops.
 TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
 {
+  // Feature preservation off in both runs: with it the first pass already misses less on this
+  // mesh (docs/features.md) and the pin pass has little left to do; this test is about pinning.
   cli::RemeshSettings one_pass;
   one_pass.pin_threshold = 0.0;
+  one_pass.features = false;
+  cli::RemeshSettings two_pass;
+  two_pass.features = false;
   const RemeshRun a = remesh("max_planck_decimated.obj", 1580, one_pass);
-  const RemeshRun b = remesh("max_planck_decimated.obj", 1580);
+  const RemeshRun b = remesh("max_planck_decimated.obj", 1580, two_pass);
   EXPECT_EQ(a.pipeline.pinned, 0);
   EXPECT_GT(b.pipeline.pinned, 0);
   EXPECT_GT(b.pipeline.missed_before, 0.009);
