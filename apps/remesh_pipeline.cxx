@@ -316,7 +316,8 @@ void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
   vtkSmartPointer<vtkPolyData> kept;
   // A pinned pass is tried when the first result's two-sided Hausdorff distance is above 1.2%
   // of the diagonal, and kept when it lowers that distance by a tenth or more while the mean
-  // triangle quality drops by at most 0.01 (pins pull patch centres off their centroids).
+  // triangle quality drops by at most 0.01, or 0.03 when the distance was over 1.5% (pins pull
+  // patch centres off their centroids).
   constexpr double kPinWorthwhile = 0.012;
   bool last_is_best = true;
   // Vertex-count tolerance of a pinned result: 10% of the target, or the first pass's own
@@ -398,7 +399,9 @@ void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
       const TriMesh result = to_trimesh(p.final_mesh);
       const double after = hausdorff(result);
       const double qavg = compute_quality(result).q_avg;
-      if (after < 0.9 * best && qavg >= best_qavg - 0.01 &&
+      // Far off (over 1.5%: a limb cut off) a little more quality may go.
+      const double qavg_cost = best > 0.015 ? 0.03 : 0.01;
+      if (after < 0.9 * best && qavg >= best_qavg - qavg_cost &&
         (target <= 0 || std::abs(double(n) - double(target)) <= tolerance))
       {
         best = after;
@@ -520,6 +523,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   p.stitcher->SetRelaxationIterations(s.relax_iterations);
   p.stitcher->SetSnapThreshold(s.snap_threshold);
   p.stitcher->SetRepairBadTriangles(s.repair);
+  p.stitcher->SetPreserveFeatures(s.features);
+  p.stitcher->SetFeatureAngle(s.feature_angle);
 
   timed_run(p.curvature, "curvature", s.progress_bars, p.stage_seconds[1]);
   // Sites: exactly `sites`, or calibrated to the target: segment with the first guess,

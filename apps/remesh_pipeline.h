@@ -31,6 +31,8 @@ struct RemeshSettings
   int relax_iterations = 10;
   double snap_threshold = 0.008; ///< fraction of the bbox diagonal; 0 = no snapping
   bool repair = true;            ///< flips + last repairs of bad triangles
+  bool features = true;          ///< keep sharp creases (stitch/features.h)
+  double feature_angle = 45.0;   ///< dihedral angle of a feature edge, degrees
   /// Second pass for missed tips: when input vertices lie farther than this (fraction of the
   /// bbox diagonal) from the first result, sites are pinned at the farthest of them and the
   /// segmentation and later stages run again; the second result is kept when its one-sided

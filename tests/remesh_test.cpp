@@ -193,17 +193,17 @@ TEST(Remesh, EveryStageImprovesWhatItIsFor)
 // ears at 30%): it is kept only when the two-sided Hausdorff distance drops.
 TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
 {
+  // The dinosaur at 30%: the first layout cuts fingers and the tail tip (4.5% of the diagonal).
   cli::RemeshSettings one_pass;
   one_pass.pin_threshold = 0.0;
-  const RemeshRun a = remesh("max_planck_decimated.obj", 1580, one_pass);
-  const RemeshRun b = remesh("max_planck_decimated.obj", 1580);
+  const RemeshRun a = remesh("dino.ply", 1175, one_pass);
+  const RemeshRun b = remesh("dino.ply", 1175);
   EXPECT_EQ(a.pipeline.pinned, 0);
   EXPECT_GT(b.pipeline.pinned, 0);
-  EXPECT_GT(b.pipeline.missed_before, 0.009);
+  EXPECT_GT(b.pipeline.missed_before, 0.02);
   expect_same_topology(b);
-  expect_near_target(b, 1580);
-  EXPECT_LT(b.quality->GetHausdorffPctDiag(), a.quality->GetHausdorffPctDiag() - 0.1);
-  EXPECT_LE(b.quality->GetHausdorffPctDiag(), 1.5);
+  expect_near_target(b, 1175);
+  EXPECT_LT(b.quality->GetHausdorffPctDiag(), 0.7 * a.quality->GetHausdorffPctDiag());
 }
 
 TEST(Remesh, ImpossibleTargetIsAUsageError)

@@ -450,6 +450,17 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     }
   }
   report_progress(options.progress, 0.3);
+  // Feature-preserving finish (stitch/features.h) on a copy; the ordinary one below runs too
+  // and the better of the two is kept (prefer_features).
+  StitchResult featured;
+  featured.mesh = out;
+  const bool have_featured =
+    options.project && finish_with_features(featured.mesh, input, projector, options, featured);
+  result.feature_chains = featured.feature_chains;
+  result.feature_chains_skipped = featured.feature_chains_skipped;
+  // The ordinary finish may split edges (flip_far_edges extends face_segment); the feature
+  // finish keeps the faces, so it gets the segments as they are now.
+  std::vector<int> segments_before_finish = result.face_segment;
   RelaxOptions relax = options.relax;
   if (options.progress)
   {
@@ -534,6 +545,26 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     }
   }
   result.unprojected_fixes = fix_degenerate_triangles(out, &projector);
+  if (have_featured)
+  {
+    featured.unprojected_fixes = fix_degenerate_triangles(featured.mesh, &projector);
+    const FinishScore fs = score_finish(input, featured.mesh);
+    const FinishScore ps = score_finish(input, out);
+    if (prefer_features(fs, ps))
+    {
+      out = std::move(featured.mesh);
+      result.face_segment = std::move(segments_before_finish); // the feature finish adds no faces
+      result.relax_rejected_moves = featured.relax_rejected_moves;
+      result.flips = featured.flips;
+      result.snap = featured.snap;
+      result.repair = featured.repair;
+      result.far_edge_flips = 0;
+      result.far_edge_splits = 0;
+      result.unprojected_fixes = featured.unprojected_fixes;
+      result.feature_vertices = featured.feature_vertices;
+      result.features_used = true;
+    }
+  }
   report_progress(options.progress, 1.0);
   return result;
 }

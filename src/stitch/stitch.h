@@ -2,6 +2,7 @@
 #pragma once
 
 #include "patch/patch_layout.h"
+#include "stitch/features.h"
 #include "stitch/relax.h"
 #include "stitch/snap.h"
 
@@ -42,6 +43,9 @@ struct StitchOptions
   /// `snap.partial_threshold` once more (at most 0.5 % of the vertices) and repair again.
   /// Default on.
   bool second_snap = true;
+  /// Feature lines (sharp creases) of the input are reproduced by output edge chains and the
+  /// relaxation keeps to them (see stitch/features.h, docs/features.md). Default on.
+  FeatureOptions features;
   ProgressCallback progress;
 };
 
@@ -59,6 +63,10 @@ struct StitchResult
   int far_edge_flips = 0;         ///< edges flipped because they ran far from the input
   int far_edge_splits = 0;        ///< and split (one vertex each)
   int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
+  int feature_chains = 0;         ///< input feature lines reproduced by an output edge chain
+  int feature_chains_skipped = 0; ///< feature lines too short or without an output path
+  int feature_vertices = 0;       ///< output vertices on feature lines (corners included)
+  bool features_used = false;     ///< the feature-preserving finish was kept (prefer_features)
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`
