@@ -6,6 +6,8 @@
 #include <cstring>
 #include <iostream>
 
+#include <malloc.h>
+
 namespace
 {
 void print_help()
@@ -24,6 +26,13 @@ void print_help()
 
 int main(int argc, char** argv)
 {
+  // Every stage allocates and frees arrays of tens of MB on a large mesh (topologies, trees,
+  // conversions). With glibc's default dynamic mmap threshold each of them is a fresh mapping
+  // that is page-faulted in and zeroed again; at half a million vertices that was a large part
+  // of the run (docs/speed.md). Blocks up to 32 MB (the largest threshold glibc accepts) now
+  // come from the heap, and freed memory is kept for reuse instead of being trimmed.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
   // Filters report errors through events the commands turn into one line of their own; VTK's
   // console output is silenced (not GlobalWarningDisplayOff: that would disable the events).
   srmesh::cli::quiet_vtk_output();

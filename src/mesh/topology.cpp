@@ -1,6 +1,8 @@
 #include "mesh/topology.h"
 
 #include <algorithm>
+#include <limits>
+#include <string>
 #include <numeric>
 
 namespace srmesh
@@ -11,62 +13,82 @@ Topology::Topology(const TriMesh& mesh)
 {
   const int nf = mesh.num_faces();
   const int nv = num_vertices_;
-  // Half-edges sorted by (min, max) give unique undirected edges.
-  struct HalfEdge
+  if (nf > std::numeric_limits<int>::max() / 3)
   {
-    int a, b, face, k;
-  };
-  std::vector<HalfEdge> he;
-  he.reserve(3 * static_cast<std::size_t>(nf));
+    throw InvalidInput("the mesh has too many triangles (" + std::to_string(nf) + ")");
+  }
+  // Undirected edges ordered by (a, b) = (min, max), the faces of an edge in generation order
+  // (face, corner). The half-edges are bucketed by a (one counting pass; the generation order
+  // is kept inside each bucket), then every bucket, a handful of entries, is sorted by b with a
+  // stable insertion sort. Same order as a full sort by (a, b, face, corner), in O(F + V) with
+  // one pass over 8-byte entries.
+  std::vector<int> start(static_cast<std::size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
   {
+    const Face& t = mesh.faces[f];
     for (int k = 0; k < 3; ++k)
     {
-      int u = mesh.faces[f][k], w = mesh.faces[f][(k + 1) % 3];
+      const int u = t[k], w = t[k == 2 ? 0 : k + 1];
       if (u < 0 || u >= nv || w < 0 || w >= nv)
       {
         throw InvalidInput("triangle " + std::to_string(f) + " has an invalid point index");
       }
-      he.push_back({ std::min(u, w), std::max(u, w), f, k });
+      ++start[std::min(u, w) + 1];
     }
   }
-  // Ordered by (a, b, face): two stable counting sorts (LSD radix on b, then a) keep the
-  // generation order (face, corner) among equal keys; O(F + V) instead of the comparison sort
-  // that dominated building the topology of large meshes.
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  struct Entry
   {
-    std::vector<HalfEdge> tmp(he.size());
-    std::vector<int> start(static_cast<std::size_t>(nv) + 1);
-    auto counting_pass = [&](const std::vector<HalfEdge>& from, std::vector<HalfEdge>& to,
-                           int HalfEdge::*key) {
-      std::fill(start.begin(), start.end(), 0);
-      for (const HalfEdge& h : from)
+    int b, corner; // corner = 3 face + k
+  };
+  std::vector<Entry> he(3 * static_cast<std::size_t>(nf));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+    {
+      const Face& t = mesh.faces[f];
+      for (int k = 0; k < 3; ++k)
       {
-        ++start[h.*key + 1];
+        const int u = t[k], w = t[k == 2 ? 0 : k + 1];
+        he[fill[std::min(u, w)]++] = { std::max(u, w), 3 * f + k };
       }
-      std::partial_sum(start.begin(), start.end(), start.begin());
-      for (const HalfEdge& h : from)
-      {
-        to[start[h.*key]++] = h;
-      }
-    };
-    counting_pass(he, tmp, &HalfEdge::b);
-    counting_pass(tmp, he, &HalfEdge::a);
+    }
   }
   face_edges_.assign(nf, { -1, -1, -1 });
+  edge_vertices_.reserve(he.size() / 2 + 16);
+  edge_face_.resize(he.size());
+  edge_face_offset_.reserve(he.size() / 2 + 17);
   edge_face_offset_.push_back(0);
-  for (std::size_t i = 0; i < he.size();)
+  int next_face = 0;
+  for (int a = 0; a < nv; ++a)
   {
-    std::size_t j = i;
-    const int e = static_cast<int>(edge_vertices_.size());
-    edge_vertices_.push_back({ he[i].a, he[i].b });
-    while (j < he.size() && he[j].a == he[i].a && he[j].b == he[i].b)
+    Entry* first = he.data() + start[a];
+    Entry* last = he.data() + start[a + 1];
+    for (Entry* i = first + 1; i < last; ++i)
     {
-      face_edges_[he[j].face][he[j].k] = e;
-      edge_face_.push_back(he[j].face);
-      ++j;
+      const Entry x = *i;
+      Entry* j = i;
+      while (j > first && (j - 1)->b > x.b)
+      {
+        *j = *(j - 1);
+        --j;
+      }
+      *j = x;
     }
-    edge_face_offset_.push_back(static_cast<int>(edge_face_.size()));
-    i = j;
+    for (Entry* i = first; i < last;)
+    {
+      const int e = static_cast<int>(edge_vertices_.size());
+      edge_vertices_.push_back({ a, i->b });
+      Entry* j = i;
+      while (j < last && j->b == i->b)
+      {
+        face_edges_[j->corner / 3][j->corner % 3] = e;
+        edge_face_[next_face++] = j->corner / 3;
+        ++j;
+      }
+      edge_face_offset_.push_back(next_face);
+      i = j;
+    }
   }
   // Vertex -> faces.
   vf_offset_.assign(nv + 1, 0);
