@@ -12,6 +12,8 @@
 
 #include <vtkPolyData.h>
 
+#include <malloc.h>
+
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -41,6 +43,8 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "usage: speed_parts_bench MESH [REPEATS]\n");
     return 2;
   }
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024); // as srmesh does
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
   vtkSmartPointer<vtkPolyData> pd;
   timed("read_mesh", repeats, [&] { pd = cli::read_mesh(argv[1]); });

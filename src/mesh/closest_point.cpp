@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <thread>
 
 namespace srmesh
 {
@@ -86,6 +87,108 @@ ClosestPointQuery::ClosestPointQuery(const TriMesh& mesh, std::vector<int> faces
   build();
 }
 
+namespace
+{
+// A face during the build: its centroid and index, moved together so that every level of the
+// build scans contiguous memory.
+struct BuildItem
+{
+  Vec3 centroid;
+  int face;
+};
+
+constexpr int kLeafSize = 4;
+// Subtrees with at least this many faces are built on a second thread.
+constexpr int kParallelFaces = 200000;
+} // namespace
+
+struct ClosestPointQuery::Builder
+{
+  const TriMesh& mesh;
+  std::vector<BuildItem>& items;
+
+  // Builds the subtree of items [begin, end) into `nodes` (pre-order: a node, its left subtree,
+  // its right subtree; child ids are relative to `nodes`). The box of a node is the union of its
+  // children's boxes (min / max are exact, so it equals the box of the node's triangles).
+  int build(int begin, int end, std::vector<Node>& nodes, bool parallel) const
+  {
+    const int id = static_cast<int>(nodes.size());
+    nodes.emplace_back();
+    if (end - begin <= kLeafSize)
+    {
+      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+      Vec3 hi = -lo;
+      for (int i = begin; i < end; ++i)
+      {
+        const Face& t = mesh.faces[items[i].face];
+        for (int k = 0; k < 3; ++k)
+        {
+          lo = lo.cwiseMin(mesh.points[t[k]]);
+          hi = hi.cwiseMax(mesh.points[t[k]]);
+        }
+      }
+      nodes[id].lo = lo;
+      nodes[id].hi = hi;
+      nodes[id].begin = begin;
+      nodes[id].end = end;
+      return id;
+    }
+    Vec3 clo = Vec3::Constant(std::numeric_limits<double>::max());
+    Vec3 chi = -clo;
+    for (int i = begin; i < end; ++i)
+    {
+      clo = clo.cwiseMin(items[i].centroid);
+      chi = chi.cwiseMax(items[i].centroid);
+    }
+    int axis = 0;
+    (chi - clo).maxCoeff(&axis);
+    const int mid = (begin + end) / 2;
+    std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+      [axis](const BuildItem& a, const BuildItem& b) {
+        return a.centroid[axis] < b.centroid[axis];
+      });
+    int left, right;
+    if (parallel && end - mid >= kParallelFaces)
+    {
+      // The right subtree on a second thread, appended after the left one with its ids shifted:
+      // the same tree, numbered as the serial build numbers it.
+      std::vector<Node> right_nodes;
+      std::thread worker([&] { build(mid, end, right_nodes, false); });
+      try
+      {
+        left = build(begin, mid, nodes, false);
+      }
+      catch (...)
+      {
+        worker.join();
+        throw;
+      }
+      worker.join();
+      const int offset = static_cast<int>(nodes.size());
+      for (Node& n : right_nodes)
+      {
+        if (n.left >= 0)
+        {
+          n.left += offset;
+          n.right += offset;
+        }
+      }
+      right = offset;
+      nodes.insert(nodes.end(), right_nodes.begin(), right_nodes.end());
+    }
+    else
+    {
+      left = build(begin, mid, nodes, parallel);
+      right = build(mid, end, nodes, parallel);
+    }
+    nodes[id].left = left;
+    nodes[id].right = right;
+    nodes[id].lo = nodes[left].lo.cwiseMin(nodes[right].lo);
+    nodes[id].hi = nodes[left].hi.cwiseMax(nodes[right].hi);
+    return id;
+  }
+};
+
 void ClosestPointQuery::build()
 {
   nodes_.clear();
@@ -93,53 +196,21 @@ void ClosestPointQuery::build()
   {
     return;
   }
-  std::vector<Vec3> centroids(mesh_->faces.size());
-  for (int f : faces_)
-  {
-    const Face& t = mesh_->faces[f];
-    centroids[f] = (mesh_->points[t[0]] + mesh_->points[t[1]] + mesh_->points[t[2]]) / 3.0;
-  }
-  nodes_.reserve(2 * faces_.size() / 4 + 2);
-  build_node(0, static_cast<int>(faces_.size()), centroids);
-}
-
-int ClosestPointQuery::build_node(int begin, int end, std::vector<Vec3>& centroids)
-{
-  const int id = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
-  Vec3 hi = -lo;
-  Vec3 clo = lo, chi = hi;
-  for (int i = begin; i < end; ++i)
+  std::vector<BuildItem> items(faces_.size());
+  for (std::size_t i = 0; i < faces_.size(); ++i)
   {
     const Face& t = mesh_->faces[faces_[i]];
-    for (int k = 0; k < 3; ++k)
-    {
-      lo = lo.cwiseMin(mesh_->points[t[k]]);
-      hi = hi.cwiseMax(mesh_->points[t[k]]);
-    }
-    clo = clo.cwiseMin(centroids[faces_[i]]);
-    chi = chi.cwiseMax(centroids[faces_[i]]);
+    items[i].centroid = (mesh_->points[t[0]] + mesh_->points[t[1]] + mesh_->points[t[2]]) / 3.0;
+    items[i].face = faces_[i];
   }
-  nodes_[id].lo = lo;
-  nodes_[id].hi = hi;
-  constexpr int kLeafSize = 4;
-  if (end - begin <= kLeafSize)
+  nodes_.reserve(2 * faces_.size() / kLeafSize + 2);
+  const Builder builder{ *mesh_, items };
+  builder.build(0, static_cast<int>(items.size()), nodes_,
+    std::thread::hardware_concurrency() > 1);
+  for (std::size_t i = 0; i < faces_.size(); ++i)
   {
-    nodes_[id].begin = begin;
-    nodes_[id].end = end;
-    return id;
+    faces_[i] = items[i].face;
   }
-  int axis = 0;
-  (chi - clo).maxCoeff(&axis);
-  const int mid = (begin + end) / 2;
-  std::nth_element(faces_.begin() + begin, faces_.begin() + mid, faces_.begin() + end,
-    [&](int a, int b) { return centroids[a][axis] < centroids[b][axis]; });
-  const int left = build_node(begin, mid, centroids);
-  const int right = build_node(mid, end, centroids);
-  nodes_[id].left = left;
-  nodes_[id].right = right;
-  return id;
 }
 
 static double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)

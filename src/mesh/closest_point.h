@@ -44,8 +44,8 @@ private:
     int left = -1, right = -1; // children, or -1 for a leaf
     int begin = 0, end = 0;    // range in faces_ for a leaf
   };
+  struct Builder;
   void build();
-  int build_node(int begin, int end, std::vector<Vec3>& centroids);
   void search(int node, const Vec3& p, Hit& best) const;
 
   const TriMesh* mesh_;
