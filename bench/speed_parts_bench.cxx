@@ -1,5 +1,7 @@
 // Times the building blocks the pipeline repeats on a large mesh (not part of ctest).
-// usage: speed_parts_bench MESH.ply [REPEATS]; prints one line per part (best of REPEATS).
+// usage: speed_parts_bench MESH.ply [REPEATS [STAGES_DIR]]; prints one line per part (best of
+// REPEATS). With STAGES_DIR (written by `srmesh remesh ... --keep-stages DIR` on MESH) the patch
+// builder and the fit are timed on its segments.vtp / patches.vtp too.
 #include "cli.h"
 
 #include "clean/clean.h"
@@ -9,6 +11,8 @@
 #include "vtkSRClean.h"
 #include "vtkSRCurvature.h"
 #include "vtkSRMeshConvertInternal.h"
+#include "vtkSRPatchBuilder.h"
+#include "vtkSRSubdivisionFit.h"
 
 #include <vtkPolyData.h>
 
@@ -17,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <cstdio>
 #include <string>
 
 using namespace srmesh;
@@ -74,6 +79,25 @@ int main(int argc, char** argv)
     c->SetInputData(pd);
     c->Update();
   });
-  timed("write_mesh ply", repeats, [&] { cli::write_mesh(pd, "/tmp/speed/parts_out.ply"); });
+  timed("write_mesh ply", repeats, [&] { cli::write_mesh(pd, "/tmp/speed_parts_out.ply"); });
+  std::remove("/tmp/speed_parts_out.ply");
+  if (argc > 3)
+  {
+    const std::string dir = argv[3];
+    vtkSmartPointer<vtkPolyData> segments = cli::read_mesh(dir + "/segments.vtp");
+    vtkSmartPointer<vtkPolyData> patches;
+    timed("vtkSRPatchBuilder", repeats, [&] {
+      auto p = vtkSmartPointer<vtkSRPatchBuilder>::New();
+      p->SetInputData(segments);
+      p->Update();
+      patches = p->GetOutput();
+    });
+    timed("vtkSRSubdivisionFit", repeats, [&] {
+      auto f = vtkSmartPointer<vtkSRSubdivisionFit>::New();
+      f->SetInputData(0, patches);
+      f->SetInputData(1, segments);
+      f->Update();
+    });
+  }
   return 0;
 }

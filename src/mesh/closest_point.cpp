@@ -1,7 +1,9 @@
 #include "mesh/closest_point.h"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 namespace srmesh
@@ -69,15 +71,67 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
   return out(1 - v - w, v, w);
 }
 
+namespace
+{
+// The last large tree built over all faces of a mesh, with a copy of that mesh: the stages of
+// one run build the tree of the same input several times (patch builder, fit, relaxation), each
+// on its own copy of the mesh. A mesh equal to the remembered one byte for byte gets the
+// remembered tree (the build is deterministic, so it is the tree a new build would give).
+constexpr std::size_t kMemoFaces = 100000;
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b)
+{
+  return a.size() == b.size() &&
+    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+} // namespace
+
+struct ClosestPointQuery::Memo
+{
+  std::mutex mutex;
+  std::vector<Vec3> points;
+  std::vector<Face> faces;
+  std::vector<int> tree_faces;
+  std::vector<Node> nodes;
+
+  static Memo& instance()
+  {
+    static Memo memo;
+    return memo;
+  }
+};
+
 ClosestPointQuery::ClosestPointQuery(const TriMesh& mesh)
   : mesh_(&mesh)
 {
+  const bool memo = mesh.faces.size() >= kMemoFaces;
+  if (memo)
+  {
+    Memo& m = Memo::instance();
+    std::lock_guard<std::mutex> lock(m.mutex);
+    if (same_bytes(m.faces, mesh.faces) && same_bytes(m.points, mesh.points))
+    {
+      faces_ = m.tree_faces;
+      nodes_ = m.nodes;
+      return;
+    }
+  }
   faces_.resize(mesh.faces.size());
   for (std::size_t i = 0; i < faces_.size(); ++i)
   {
     faces_[i] = static_cast<int>(i);
   }
   build();
+  if (memo)
+  {
+    Memo& m = Memo::instance();
+    std::lock_guard<std::mutex> lock(m.mutex);
+    m.points = mesh.points;
+    m.faces = mesh.faces;
+    m.tree_faces = faces_;
+    m.nodes = nodes_;
+  }
 }
 
 ClosestPointQuery::ClosestPointQuery(const TriMesh& mesh, std::vector<int> faces)

@@ -45,6 +45,7 @@ private:
     int begin = 0, end = 0;    // range in faces_ for a leaf
   };
   struct Builder;
+  struct Memo;
   void build();
   void search(int node, const Vec3& p, Hit& best) const;
 

@@ -4,11 +4,13 @@
 #include "mesh/topology.h"
 
 #include <algorithm>
+#include <exception>
 #include <map>
 #include <memory>
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <thread>
 
 namespace srmesh
 {
@@ -38,6 +40,56 @@ struct SideB
   bool reversed;
 };
 
+// The closest-point tree of the input, built on a second thread while the builder checks the
+// segmentation and traces the contours; get() waits for it. The tree is the same whatever the
+// timing, so the layout is too.
+class AsyncClosestPointQuery
+{
+public:
+  explicit AsyncClosestPointQuery(const TriMesh& mesh)
+    : thread_([this, &mesh] {
+      try
+      {
+        query_ = std::make_unique<ClosestPointQuery>(mesh);
+      }
+      catch (...)
+      {
+        error_ = std::current_exception();
+      }
+    })
+  {
+  }
+  ~AsyncClosestPointQuery()
+  {
+    if (thread_.joinable())
+    {
+      thread_.join();
+    }
+  }
+  AsyncClosestPointQuery(const AsyncClosestPointQuery&) = delete;
+  AsyncClosestPointQuery& operator=(const AsyncClosestPointQuery&) = delete;
+
+  const ClosestPointQuery& get()
+  {
+    if (thread_.joinable())
+    {
+      thread_.join();
+    }
+    if (error_)
+    {
+      std::rethrow_exception(error_);
+    }
+    return *query_;
+  }
+
+private:
+  std::unique_ptr<ClosestPointQuery> query_;
+  std::exception_ptr error_;
+  std::thread thread_; // last: starts after the members it writes exist
+};
+
+void verify_layout(const Topology& topo, const PatchLayout& layout);
+
 int find_root(std::vector<int>& parent, int i)
 {
   while (parent[i] != i)
@@ -51,11 +103,13 @@ int find_root(std::vector<int>& parent, int i)
 class PatchBuilder
 {
 public:
-  PatchBuilder(const TriMesh& mesh, const Segmentation& seg, const PatchOptions& options)
+  PatchBuilder(const TriMesh& mesh, const Topology& topo, const Segmentation& seg,
+    const PatchOptions& options, AsyncClosestPointQuery& query)
     : mesh_(mesh)
+    , topo_(topo)
     , seg_(seg)
     , options_(options)
-    , query_(mesh)
+    , async_query_(query)
   {
   }
 
@@ -81,7 +135,7 @@ public:
     fix_multi_arcs(); // safety net: the contractions are checked, the splits cannot make any
     report_progress(options_.progress, 0.8);
     PatchLayout layout = compact();
-    verify_layout(mesh_, layout);
+    verify_layout(topo_, layout);
     report_progress(options_.progress, 1.0);
     return layout;
   }
@@ -90,7 +144,7 @@ private:
   // The input closed by one virtual vertex per boundary loop (label num_segments_ + loop).
   void extend_mesh()
   {
-    Topology topo(mesh_);
+    const Topology& topo = topo_;
     if (!topo.is_manifold())
     {
       throw InvalidInput("build_patches: the mesh is not manifold");
@@ -103,15 +157,23 @@ private:
     labels_ = seg_.label;
     num_real_vertices_ = mesh_.num_vertices();
     const auto loops = topo.boundary_loops();
-    // Boundary half-edges (a -> b as used by their face), to orient the caps.
-    std::map<std::pair<int, int>, bool> used;
-    for (const Face& f : mesh_.faces)
-    {
+    // Whether the face of boundary edge {a, b} runs it a -> b, to orient the caps.
+    const auto used = [&](int a, int b) {
+      const int e = topo.find_edge(a, b);
+      if (e < 0 || topo.edge_face_count(e) != 1)
+      {
+        return false;
+      }
+      const Face& f = mesh_.faces[topo.edge_faces(e)[0]];
       for (int k = 0; k < 3; ++k)
       {
-        used[{ f[k], f[(k + 1) % 3] }] = true;
+        if (f[k] == a && f[(k + 1) % 3] == b)
+        {
+          return true;
+        }
       }
-    }
+      return false;
+    };
     for (size_t l = 0; l < loops.size(); ++l)
     {
       const auto& loop = loops[l];
@@ -128,7 +190,7 @@ private:
       {
         const int a = loop[i], b = loop[(i + 1) % loop.size()];
         // The face uses a -> b or b -> a; the cap runs the edge the other way.
-        if (used.count({ a, b }))
+        if (used(a, b))
         {
           ext_.faces.push_back({ b, a, vv });
         }
@@ -138,8 +200,16 @@ private:
         }
       }
     }
-    ext_topo_ = std::make_unique<Topology>(ext_);
-    if (!ext_topo_->is_manifold() || !ext_topo_->is_consistently_oriented(ext_))
+    if (loops.empty())
+    {
+      ext_topo_ = &topo_; // closed: the extended mesh is the input
+    }
+    else
+    {
+      ext_topo_owned_ = std::make_unique<Topology>(ext_);
+      ext_topo_ = ext_topo_owned_.get();
+    }
+    if (!loops.empty() && (!ext_topo_->is_manifold() || !ext_topo_->is_consistently_oriented(ext_)))
     {
       throw ProcessingError("build_patches: the mesh boundary loops cannot be closed "
                             "(a boundary vertex is used by two loops)");
@@ -267,7 +337,7 @@ private:
     else
     {
       c.kind = CornerKind::Junction;
-      c.position = query_.closest(sum / static_cast<double>(count)).point;
+      c.position = query().closest(sum / static_cast<double>(count)).point;
     }
     corners_.push_back(c);
     cluster_corner_[cl] = static_cast<int>(corners_.size()) - 1;
@@ -628,7 +698,7 @@ private:
     }
     else if (k0.kind != CornerKind::Boundary)
     {
-      corners_[keep].position = query_.closest(0.5 * (k0.position + k1.position)).point;
+      corners_[keep].position = query().closest(0.5 * (k0.position + k1.position)).point;
     }
     corners_[drop].alive = false;
     arcs_[a].alive = false;
@@ -712,7 +782,7 @@ private:
     if (arc.pts.empty())
     {
       c.position =
-        query_.closest(0.5 * (corners_[arc.c0].position + corners_[arc.c1].position)).point;
+        query().closest(0.5 * (corners_[arc.c0].position + corners_[arc.c1].position)).point;
     }
     else
     {
@@ -1083,7 +1153,7 @@ private:
           PatchCorner c;
           c.position = corners_[side.c0].position;
           c.kind = corners_[side.c0].kind;
-          c.mesh_face = query_.closest(c.position).face;
+          c.mesh_face = query().closest(c.position).face;
           layout.corners.push_back(c);
         }
         if (arc_id[side.arc] < 0)
@@ -1148,15 +1218,19 @@ public:
   }
 
 private:
+  const ClosestPointQuery& query() { return async_query_.get(); }
+
   const TriMesh& mesh_;
+  const Topology& topo_;
   const Segmentation& seg_;
   PatchOptions options_;
-  ClosestPointQuery query_;
+  AsyncClosestPointQuery& async_query_;
   int num_segments_ = 0;
   int num_real_vertices_ = 0;
   TriMesh ext_;
   std::vector<int> labels_;
-  std::unique_ptr<Topology> ext_topo_;
+  const Topology* ext_topo_ = nullptr;
+  std::unique_ptr<Topology> ext_topo_owned_;
   std::vector<char> type3_;
   std::vector<int> cluster_;
   std::vector<int> cluster_corner_;
@@ -1198,11 +1272,12 @@ PatchLayout build_patches(const TriMesh& mesh, const Segmentation& seg, const Pa
       throw InvalidInput("build_patches: site " + std::to_string(s) + " is not in its segment");
     }
   }
+  AsyncClosestPointQuery query(mesh);
+  const Topology topo(mesh);
   // The Segmentation invariant: every segment's vertex-induced subcomplex is a disk.
   {
     const int ns = static_cast<int>(seg.sites.size());
     std::vector<int> chi(ns, 0);
-    Topology topo(mesh);
     for (int v = 0; v < mesh.num_vertices(); ++v)
     {
       if (topo.is_used(v))
@@ -1239,7 +1314,7 @@ PatchLayout build_patches(const TriMesh& mesh, const Segmentation& seg, const Pa
       }
     }
   }
-  PatchBuilder builder(mesh, seg, options);
+  PatchBuilder builder(mesh, topo, seg, options, query);
   return builder.run();
 }
 
@@ -1268,6 +1343,13 @@ TriMesh control_mesh(const PatchLayout& layout)
 
 void verify_layout(const TriMesh& mesh, const PatchLayout& layout)
 {
+  verify_layout(Topology(mesh), layout);
+}
+
+namespace
+{
+void verify_layout(const Topology& it, const PatchLayout& layout)
+{
   for (size_t s = 0; s < layout.patches.size(); ++s)
   {
     const Patch& p = layout.patches[s];
@@ -1294,8 +1376,7 @@ void verify_layout(const TriMesh& mesh, const PatchLayout& layout)
     }
   }
   const TriMesh cm = control_mesh(layout);
-  Topology ct(cm);
-  Topology it(mesh);
+  const Topology ct(cm);
   if (!ct.is_manifold())
   {
     throw ProcessingError("layout: the control mesh is not manifold (" +
@@ -1325,5 +1406,7 @@ void verify_layout(const TriMesh& mesh, const PatchLayout& layout)
                           "connected components");
   }
 }
+
+} // namespace
 
 } // namespace srmesh
