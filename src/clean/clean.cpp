@@ -77,30 +77,35 @@ std::vector<int> weld(const std::vector<Vec3>& p, const std::vector<char>& used,
   const int n = static_cast<int>(p.size());
   std::vector<int> rep(n);
   std::iota(rep.begin(), rep.end(), 0);
-  std::vector<int> order;
+  // Sorted by (x, y, z, index), the positions next to their indices (a contiguous sort).
+  struct Key
+  {
+    double x, y, z;
+    int v;
+  };
+  std::vector<Key> order;
   order.reserve(n);
   for (int v = 0; v < n; ++v)
   {
     if (used[v])
     {
-      order.push_back(v);
+      order.push_back({ p[v][0], p[v][1], p[v][2], v });
     }
   }
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const Vec3 &x = p[a], &y = p[b];
-    if (x[0] != y[0])
-      return x[0] < y[0];
-    if (x[1] != y[1])
-      return x[1] < y[1];
-    if (x[2] != y[2])
-      return x[2] < y[2];
-    return a < b;
+  std::sort(order.begin(), order.end(), [](const Key& a, const Key& b) {
+    if (a.x != b.x)
+      return a.x < b.x;
+    if (a.y != b.y)
+      return a.y < b.y;
+    if (a.z != b.z)
+      return a.z < b.z;
+    return a.v < b.v;
   });
   for (std::size_t i = 1; i < order.size(); ++i)
   {
-    if (p[order[i]] == p[order[i - 1]])
+    if (p[order[i].v] == p[order[i - 1].v])
     {
-      rep[order[i]] = rep[order[i - 1]];
+      rep[order[i].v] = rep[order[i - 1].v];
     }
   }
   if (!(h > 0.0))
@@ -392,14 +397,40 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
     fmap.push_back(fi);
   }
   {
+    // Sorted (smallest, middle, largest corner, index): bucketed by the smallest corner (the
+    // index order is kept in a bucket), then each bucket, a few faces, by insertion sort.
     std::vector<std::array<int, 4>> keys(m.faces.size());
-    for (std::size_t i = 0; i < m.faces.size(); ++i)
     {
-      Face s = m.faces[i];
-      std::sort(s.begin(), s.end());
-      keys[i] = { s[0], s[1], s[2], static_cast<int>(i) };
+      std::vector<int> start(static_cast<std::size_t>(nv) + 1, 0);
+      for (const Face& f : m.faces)
+      {
+        ++start[std::min({ f[0], f[1], f[2] }) + 1];
+      }
+      std::partial_sum(start.begin(), start.end(), start.begin());
+      std::vector<int> fill(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < m.faces.size(); ++i)
+      {
+        Face s = m.faces[i];
+        std::sort(s.begin(), s.end());
+        keys[fill[s[0]]++] = { s[0], s[1], s[2], static_cast<int>(i) };
+      }
+      for (int v = 0; v < nv; ++v)
+      {
+        std::array<int, 4>* first = keys.data() + start[v];
+        std::array<int, 4>* last = keys.data() + start[v + 1];
+        for (std::array<int, 4>* i = first + 1; i < last; ++i)
+        {
+          const std::array<int, 4> x = *i;
+          std::array<int, 4>* j = i;
+          while (j > first && x < *(j - 1))
+          {
+            *j = *(j - 1);
+            --j;
+          }
+          *j = x;
+        }
+      }
     }
-    std::sort(keys.begin(), keys.end());
     std::vector<char> keep(m.faces.size(), 1);
     for (std::size_t i = 1; i < keys.size(); ++i)
     {
@@ -449,9 +480,9 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
         continue;
       }
       const auto& ev = topo.edge_vertices(e);
-      const std::vector<int> faces = topo.edge_faces(e);
       if (n == 2)
       {
+        const int* faces = topo.edge_faces_begin(e);
         const int s0 = 3 * faces[0] + edge_slot(m.faces[faces[0]], ev[0], ev[1]);
         const int s1 = 3 * faces[1] + edge_slot(m.faces[faces[1]], ev[0], ev[1]);
         mate[s0] = s1;
@@ -459,7 +490,7 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
       }
       else
       {
-        pair_around_edge(m, ev[0], ev[1], faces, mate);
+        pair_around_edge(m, ev[0], ev[1], topo.edge_faces(e), mate);
       }
     }
   }
@@ -547,16 +578,34 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
   const bool need_check = r.nonmanifold_edges > 0 || r.edges_cut_for_orientation > 0;
   std::vector<int> comp;
   int ncomp = -1;
-  std::vector<char> isolated(3 * static_cast<std::size_t>(nf), 0);
   TriMesh out;
-  std::vector<int> corner_vertex(3 * static_cast<std::size_t>(nf));
+  std::vector<char> isolated;
+  std::vector<int> corner_vertex;
   std::vector<int> copy_of; // new vertex id >= nv -> input vertex
+  // Nothing split and every vertex a single fan: every corner keeps its vertex (the classes
+  // below would be one per vertex), and no check is needed.
+  const bool keep_vertices = !need_check && r.nonmanifold_vertices == 0;
   for (int round = 0;; ++round)
   {
     if (round > 50)
     {
       throw ProcessingError("cleaning could not make the mesh manifold");
     }
+    if (keep_vertices)
+    {
+      out.points = m.points;
+      out.faces = m.faces;
+      for (int f = 0; f < nf; ++f)
+      {
+        if (flip[f])
+        {
+          std::swap(out.faces[f][1], out.faces[f][2]);
+        }
+      }
+      break;
+    }
+    isolated.resize(3 * static_cast<std::size_t>(nf), 0);
+    corner_vertex.resize(3 * static_cast<std::size_t>(nf));
     MinUnionFind uf(3 * nf);
     for (int s = 0; s < 3 * nf; ++s)
     {
@@ -752,6 +801,10 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
     }
   }
   int next = 0;
+  r.mesh.points.reserve(out.points.size());
+  r.vertex_map.reserve(out.points.size());
+  r.mesh.faces.reserve(nf);
+  r.face_map.reserve(nf);
   for (std::size_t v = 0; v < new_id.size(); ++v)
   {
     if (new_id[v] == 0)

@@ -199,10 +199,10 @@ int Topology::num_nonmanifold_edges() const
 
 int Topology::num_nonmanifold_vertices() const
 {
-  // A vertex is manifold when its faces, linked through shared edges at the vertex, form one
-  // connected fan.
+  // A vertex is manifold when its faces, linked through the edges at the vertex that have
+  // exactly two faces, form one connected fan.
   int bad = 0;
-  std::vector<int> local, parent;
+  std::vector<int> parent;
   for (int v = 0; v < num_vertices_; ++v)
   {
     const int n = vertex_face_count(v);
@@ -210,7 +210,7 @@ int Topology::num_nonmanifold_vertices() const
     {
       continue;
     }
-    local.assign(vertex_faces_begin(v), vertex_faces_end(v));
+    const int* local = vf_.data() + vf_offset_[v];
     parent.resize(n);
     std::iota(parent.begin(), parent.end(), 0);
     auto find = [&](int x) {
@@ -220,33 +220,24 @@ int Topology::num_nonmanifold_vertices() const
       }
       return x;
     };
-    for (int i = 0; i < n; ++i)
+    auto index_of = [&](int f) {
+      return static_cast<int>(std::find(local, local + n, f) - local);
+    };
+    int roots = n;
+    for (int i = vv_offset_[v]; i < vv_offset_[v + 1]; ++i)
     {
-      const int f = local[i];
-      for (int k = 0; k < 3; ++k)
+      const int e = vv_edge_[i];
+      if (edge_face_count(e) != 2)
       {
-        const int e = face_edges_[f][k];
-        const auto& ev = edge_vertices_[e];
-        if (ev[0] != v && ev[1] != v)
-        {
-          continue;
-        }
-        if (edge_face_count(e) != 2)
-        {
-          continue;
-        }
-        const int g = opposite_face(f, k);
-        auto it = std::find(local.begin(), local.end(), g);
-        if (it != local.end())
-        {
-          parent[find(i)] = find(static_cast<int>(it - local.begin()));
-        }
+        continue;
       }
-    }
-    int roots = 0;
-    for (int i = 0; i < n; ++i)
-    {
-      roots += find(i) == i;
+      const int a = find(index_of(edge_face_[edge_face_offset_[e]]));
+      const int b = find(index_of(edge_face_[edge_face_offset_[e] + 1]));
+      if (a != b)
+      {
+        parent[a] = b;
+        --roots;
+      }
     }
     bad += roots > 1;
   }

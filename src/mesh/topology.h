@@ -25,6 +25,9 @@ public:
   int face_edge(int f, int k) const { return face_edges_[f][k]; }
   /// Faces using edge e (one for a boundary edge, two for a manifold interior edge).
   std::vector<int> edge_faces(int e) const;
+  /// The same faces without a copy: [edge_faces_begin(e), edge_faces_end(e)).
+  const int* edge_faces_begin(int e) const { return edge_face_.data() + edge_face_offset_[e]; }
+  const int* edge_faces_end(int e) const { return edge_face_.data() + edge_face_offset_[e + 1]; }
   int edge_face_count(int e) const { return edge_face_offset_[e + 1] - edge_face_offset_[e]; }
   /// The face across edge k of face f, or -1 on a boundary (or a non-manifold edge).
   int opposite_face(int f, int k) const;

@@ -388,14 +388,15 @@ private:
     for (int f = 0; f < ext_.num_faces(); ++f)
     {
       const Face& t = ext_.faces[f];
-      std::set<int> ls = { labels_[t[0]], labels_[t[1]], labels_[t[2]] };
-      if (ls.size() < 2)
+      const int l0 = labels_[t[0]], l1 = labels_[t[1]], l2 = labels_[t[2]];
+      if (l0 == l1 && l1 == l2)
       {
         continue;
       }
-      for (int l : ls)
+      // Every distinct label once.
+      for (int l : { l0, l1 == l0 ? -1 : l1, (l2 == l0 || l2 == l1) ? -1 : l2 })
       {
-        if (l < num_segments_)
+        if (l >= 0 && l < num_segments_)
         {
           mixed[l].push_back(f);
         }
@@ -565,6 +566,12 @@ private:
     {
       a.length = arc_length(a);
     }
+    corner_arcs_.assign(corners_.size(), {});
+    for (size_t a = 0; a < arcs_.size(); ++a)
+    {
+      corner_arcs_[arcs_[a].c0].push_back(static_cast<int>(a));
+      corner_arcs_[arcs_[a].c1].push_back(static_cast<int>(a));
+    }
   }
 
   double arc_length(const ArcB& a) const
@@ -579,16 +586,26 @@ private:
     return len + (corners_[a.c1].position - prev).norm();
   }
 
+  // Segments with a side starting at corner c. Every side runs along an arc between its two
+  // corners, so only the patches of the arcs at c are looked at.
   std::set<int> corner_segments(int c) const
   {
     std::set<int> out;
-    for (int s = 0; s < num_segments_; ++s)
+    for (int a : corner_arcs_[c])
     {
-      for (const SideB& side : patches_[s])
+      for (int s : { arcs_[a].left, arcs_[a].right })
       {
-        if (side.c0 == c)
+        if (s < 0 || out.count(s))
         {
-          out.insert(s);
+          continue;
+        }
+        for (const SideB& side : patches_[s])
+        {
+          if (side.c0 == c)
+          {
+            out.insert(s);
+            break;
+          }
         }
       }
     }
@@ -611,7 +628,7 @@ private:
   // Whether contracting arc a keeps the layout valid.
   bool can_contract(int a) const
   {
-    const ArcB arc = arcs_[a];
+    const ArcB& arc = arcs_[a];
     if (arc.c0 == arc.c1)
     {
       return false;
@@ -645,9 +662,9 @@ private:
     // Another arc between the same two corners would become a loop, and a corner joined to both
     // would be joined twice to the merged corner (a multi-edge in the control mesh).
     std::set<int> n0, n1;
-    for (size_t b = 0; b < arcs_.size(); ++b)
+    for (int b : corner_arcs_[arc.c0])
     {
-      if (static_cast<int>(b) == a || !arcs_[b].alive)
+      if (b == a || !arcs_[b].alive)
       {
         continue;
       }
@@ -656,14 +673,20 @@ private:
       {
         return false;
       }
-      if (o.c0 == arc.c0 || o.c1 == arc.c0)
+      n0.insert(o.c0 == arc.c0 ? o.c1 : o.c0);
+    }
+    for (int b : corner_arcs_[arc.c1])
+    {
+      if (b == a || !arcs_[b].alive)
       {
-        n0.insert(o.c0 == arc.c0 ? o.c1 : o.c0);
+        continue;
       }
-      if (o.c0 == arc.c1 || o.c1 == arc.c1)
+      const ArcB& o = arcs_[b];
+      if ((o.c0 == arc.c0 && o.c1 == arc.c1) || (o.c0 == arc.c1 && o.c1 == arc.c0))
       {
-        n1.insert(o.c0 == arc.c1 ? o.c1 : o.c0);
+        return false;
       }
+      n1.insert(o.c0 == arc.c1 ? o.c1 : o.c0);
     }
     for (int x : n0)
     {
@@ -682,7 +705,7 @@ private:
     {
       return false;
     }
-    const ArcB arc = arcs_[a];
+    const ArcB& arc = arcs_[a];
     const CornerB k0 = corners_[arc.c0];
     const CornerB k1 = corners_[arc.c1];
     std::set<int> expected = { arc.left };
@@ -691,6 +714,10 @@ private:
       expected.insert(arc.right);
     }
     const int keep = arc.c0, drop = arc.c1;
+    // The patches with a side at the dropped corner (before the arc's sides go: a side ending
+    // at it is followed by one starting at it).
+    std::set<int> touched = corner_segments(drop);
+    touched.insert(expected.begin(), expected.end());
     if (k1.kind == CornerKind::Boundary)
     {
       corners_[keep].position = k1.position;
@@ -709,9 +736,9 @@ private:
                     [a](const SideB& side) { return side.arc == a; }),
         sides.end());
     }
-    for (auto& sides : patches_)
+    for (int s : touched)
     {
-      for (SideB& side : sides)
+      for (SideB& side : patches_[s])
       {
         if (side.c0 == drop)
         {
@@ -723,17 +750,21 @@ private:
         }
       }
     }
-    for (ArcB& b : arcs_)
+    std::vector<int>& at_keep = corner_arcs_[keep];
+    for (int b : corner_arcs_[drop])
     {
-      if (b.c0 == drop)
+      ArcB& o = arcs_[b];
+      if (o.c0 == drop)
       {
-        b.c0 = keep;
+        o.c0 = keep;
       }
-      if (b.c1 == drop)
+      if (o.c1 == drop)
       {
-        b.c1 = keep;
+        o.c1 = keep;
       }
+      at_keep.push_back(b);
     }
+    corner_arcs_[drop].clear();
     return true;
   }
 
@@ -795,9 +826,21 @@ private:
     const int nc = static_cast<int>(corners_.size()) - 1;
     second.c0 = nc;
     second.c1 = arc.c1;
+    const int old_c1 = arc.c1;
     arc.c1 = nc;
     arcs_.push_back(second);
     const int b = static_cast<int>(arcs_.size()) - 1;
+    {
+      // Arc a now ends at the new corner, the new arc b runs from it to a's old end.
+      std::vector<int>& at_end = corner_arcs_[old_c1];
+      const auto it = std::find(at_end.begin(), at_end.end(), a);
+      if (it != at_end.end())
+      {
+        at_end.erase(it);
+      }
+      at_end.push_back(b);
+      corner_arcs_.push_back({ a, b });
+    }
     ArcB& first = arcs_[a];
     first.length = arc_length(first);
     arcs_[b].length = arc_length(arcs_[b]);
@@ -1237,6 +1280,7 @@ private:
   std::vector<std::vector<int>> cluster_faces_;
   std::vector<CornerB> corners_;
   std::vector<ArcB> arcs_;
+  std::vector<std::vector<int>> corner_arcs_; // arcs with an end at each corner (with repeats)
   std::vector<std::vector<SideB>> patches_;
   std::vector<int> original_corners_;
 };
