@@ -511,9 +511,33 @@ void check_ply_file(const std::string& path)
   unsigned char first;
   std::memcpy(&first, &probe, 1);
   const bool swap = little != (first == 1);
+  // Element bodies are read through a buffer of 1 MB (one stream read per value was most of
+  // the check's time on large files); `consumed` counts the bytes taken from it.
+  std::vector<unsigned char> buffer(1 << 20);
+  std::size_t buffer_pos = 0, buffer_len = 0;
+  long long consumed = 0;
+  const auto read_bytes = [&](unsigned char* b, int size) {
+    if (buffer_len - buffer_pos < static_cast<std::size_t>(size))
+    {
+      std::memmove(buffer.data(), buffer.data() + buffer_pos, buffer_len - buffer_pos);
+      buffer_len -= buffer_pos;
+      buffer_pos = 0;
+      in.read(reinterpret_cast<char*>(buffer.data()) + buffer_len,
+        static_cast<std::streamsize>(buffer.size() - buffer_len));
+      buffer_len += static_cast<std::size_t>(in.gcount());
+      if (buffer_len < static_cast<std::size_t>(size))
+      {
+        return false;
+      }
+    }
+    std::memcpy(b, buffer.data() + buffer_pos, size);
+    buffer_pos += size;
+    consumed += size;
+    return true;
+  };
   const auto read_value = [&](int size, bool fl, bool sg, double& v) {
     unsigned char b[8];
-    if (!in.read(reinterpret_cast<char*>(b), size))
+    if (!read_bytes(b, size))
     {
       return false;
     }
@@ -533,6 +557,7 @@ void check_ply_file(const std::string& path)
     }
     return true;
   };
+  std::streamoff element_start = in.tellg();
   for (const Element& e : elements)
   {
     long long fixed = 0;
@@ -543,6 +568,15 @@ void check_ply_file(const std::string& path)
       fixed += p.count_size > 0 ? 0 : p.size;
     }
     const bool check_indices = e.name == "face" && vertices >= 0;
+    if (buffer_len > 0 || consumed > 0)
+    {
+      // Back to where the previous element's values ended (the buffer read ahead).
+      in.clear();
+      in.seekg(element_start + consumed);
+      buffer_pos = buffer_len = 0;
+    }
+    consumed = 0;
+    element_start = in.tellg();
     if (!has_list && !check_indices)
     {
       // Skip the whole block at once; seekg past the end is caught by the next read or here.
@@ -689,14 +723,24 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
       throw input_error("'" + path + "': point " + std::to_string(i) + " has a non-finite coordinate");
     }
   }
-  // Polygons and strips become triangles; lines and vertices are dropped.
-  auto tri = vtkSmartPointer<vtkTriangleFilter>::New();
-  tri->SetInputData(raw);
-  tri->PassLinesOff();
-  tri->PassVertsOff();
-  tri->Update();
+  // Polygons and strips become triangles; lines and vertices are dropped. A mesh of triangles
+  // only is what vtkTriangleFilter would return (same points, point, cell and field data, the
+  // same cells): it is used as it is.
   auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(tri->GetOutput());
+  if (raw->GetNumberOfVerts() == 0 && raw->GetNumberOfLines() == 0 &&
+    raw->GetNumberOfStrips() == 0 && raw->GetPolys()->IsHomogeneous() == 3)
+  {
+    out->ShallowCopy(raw);
+  }
+  else
+  {
+    auto tri = vtkSmartPointer<vtkTriangleFilter>::New();
+    tri->SetInputData(raw);
+    tri->PassLinesOff();
+    tri->PassVertsOff();
+    tri->Update();
+    out->ShallowCopy(tri->GetOutput());
+  }
   if (out->GetNumberOfPolys() == 0)
   {
     throw input_error("'" + path + "' holds no triangles (empty mesh)");

@@ -131,6 +131,20 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
   const auto zero = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
     return (P(b) - P(a)).cross(P(c) - P(a)).norm() <= 1e-12 * diag2;
   };
+  // Usually there is none: then the edge maps below are not built.
+  bool any = false;
+  for (const Tri& t : faces)
+  {
+    if (zero(t[0], t[1], t[2]))
+    {
+      any = true;
+      break;
+    }
+  }
+  if (!any)
+  {
+    return in;
+  }
   std::vector<char> alive(faces.size(), 1);
   bool changed = true;
   for (int round = 0; round < 20 && changed; ++round)
