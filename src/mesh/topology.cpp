@@ -1,6 +1,8 @@
 #include "mesh/topology.h"
 
 #include <algorithm>
+#include <limits>
+#include <string>
 #include <numeric>
 
 namespace srmesh
@@ -11,62 +13,82 @@ Topology::Topology(const TriMesh& mesh)
 {
   const int nf = mesh.num_faces();
   const int nv = num_vertices_;
-  // Half-edges sorted by (min, max) give unique undirected edges.
-  struct HalfEdge
+  if (nf > std::numeric_limits<int>::max() / 3)
   {
-    int a, b, face, k;
-  };
-  std::vector<HalfEdge> he;
-  he.reserve(3 * static_cast<std::size_t>(nf));
+    throw InvalidInput("the mesh has too many triangles (" + std::to_string(nf) + ")");
+  }
+  // Undirected edges ordered by (a, b) = (min, max), the faces of an edge in generation order
+  // (face, corner). The half-edges are bucketed by a (one counting pass; the generation order
+  // is kept inside each bucket), then every bucket, a handful of entries, is sorted by b with a
+  // stable insertion sort. Same order as a full sort by (a, b, face, corner), in O(F + V) with
+  // one pass over 8-byte entries.
+  std::vector<int> start(static_cast<std::size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
   {
+    const Face& t = mesh.faces[f];
     for (int k = 0; k < 3; ++k)
     {
-      int u = mesh.faces[f][k], w = mesh.faces[f][(k + 1) % 3];
+      const int u = t[k], w = t[k == 2 ? 0 : k + 1];
       if (u < 0 || u >= nv || w < 0 || w >= nv)
       {
         throw InvalidInput("triangle " + std::to_string(f) + " has an invalid point index");
       }
-      he.push_back({ std::min(u, w), std::max(u, w), f, k });
+      ++start[std::min(u, w) + 1];
     }
   }
-  // Ordered by (a, b, face): two stable counting sorts (LSD radix on b, then a) keep the
-  // generation order (face, corner) among equal keys; O(F + V) instead of the comparison sort
-  // that dominated building the topology of large meshes.
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  struct Entry
   {
-    std::vector<HalfEdge> tmp(he.size());
-    std::vector<int> start(static_cast<std::size_t>(nv) + 1);
-    auto counting_pass = [&](const std::vector<HalfEdge>& from, std::vector<HalfEdge>& to,
-                           int HalfEdge::*key) {
-      std::fill(start.begin(), start.end(), 0);
-      for (const HalfEdge& h : from)
+    int b, corner; // corner = 3 face + k
+  };
+  std::vector<Entry> he(3 * static_cast<std::size_t>(nf));
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+    {
+      const Face& t = mesh.faces[f];
+      for (int k = 0; k < 3; ++k)
       {
-        ++start[h.*key + 1];
+        const int u = t[k], w = t[k == 2 ? 0 : k + 1];
+        he[fill[std::min(u, w)]++] = { std::max(u, w), 3 * f + k };
       }
-      std::partial_sum(start.begin(), start.end(), start.begin());
-      for (const HalfEdge& h : from)
-      {
-        to[start[h.*key]++] = h;
-      }
-    };
-    counting_pass(he, tmp, &HalfEdge::b);
-    counting_pass(tmp, he, &HalfEdge::a);
+    }
   }
   face_edges_.assign(nf, { -1, -1, -1 });
+  edge_vertices_.reserve(he.size() / 2 + 16);
+  edge_face_.resize(he.size());
+  edge_face_offset_.reserve(he.size() / 2 + 17);
   edge_face_offset_.push_back(0);
-  for (std::size_t i = 0; i < he.size();)
+  int next_face = 0;
+  for (int a = 0; a < nv; ++a)
   {
-    std::size_t j = i;
-    const int e = static_cast<int>(edge_vertices_.size());
-    edge_vertices_.push_back({ he[i].a, he[i].b });
-    while (j < he.size() && he[j].a == he[i].a && he[j].b == he[i].b)
+    Entry* first = he.data() + start[a];
+    Entry* last = he.data() + start[a + 1];
+    for (Entry* i = first + 1; i < last; ++i)
     {
-      face_edges_[he[j].face][he[j].k] = e;
-      edge_face_.push_back(he[j].face);
-      ++j;
+      const Entry x = *i;
+      Entry* j = i;
+      while (j > first && (j - 1)->b > x.b)
+      {
+        *j = *(j - 1);
+        --j;
+      }
+      *j = x;
     }
-    edge_face_offset_.push_back(static_cast<int>(edge_face_.size()));
-    i = j;
+    for (Entry* i = first; i < last;)
+    {
+      const int e = static_cast<int>(edge_vertices_.size());
+      edge_vertices_.push_back({ a, i->b });
+      Entry* j = i;
+      while (j < last && j->b == i->b)
+      {
+        face_edges_[j->corner / 3][j->corner % 3] = e;
+        edge_face_[next_face++] = j->corner / 3;
+        ++j;
+      }
+      edge_face_offset_.push_back(next_face);
+      i = j;
+    }
   }
   // Vertex -> faces.
   vf_offset_.assign(nv + 1, 0);
@@ -177,10 +199,10 @@ int Topology::num_nonmanifold_edges() const
 
 int Topology::num_nonmanifold_vertices() const
 {
-  // A vertex is manifold when its faces, linked through shared edges at the vertex, form one
-  // connected fan.
+  // A vertex is manifold when its faces, linked through the edges at the vertex that have
+  // exactly two faces, form one connected fan.
   int bad = 0;
-  std::vector<int> local, parent;
+  std::vector<int> parent;
   for (int v = 0; v < num_vertices_; ++v)
   {
     const int n = vertex_face_count(v);
@@ -188,7 +210,7 @@ int Topology::num_nonmanifold_vertices() const
     {
       continue;
     }
-    local.assign(vertex_faces_begin(v), vertex_faces_end(v));
+    const int* local = vf_.data() + vf_offset_[v];
     parent.resize(n);
     std::iota(parent.begin(), parent.end(), 0);
     auto find = [&](int x) {
@@ -198,33 +220,24 @@ int Topology::num_nonmanifold_vertices() const
       }
       return x;
     };
-    for (int i = 0; i < n; ++i)
+    auto index_of = [&](int f) {
+      return static_cast<int>(std::find(local, local + n, f) - local);
+    };
+    int roots = n;
+    for (int i = vv_offset_[v]; i < vv_offset_[v + 1]; ++i)
     {
-      const int f = local[i];
-      for (int k = 0; k < 3; ++k)
+      const int e = vv_edge_[i];
+      if (edge_face_count(e) != 2)
       {
-        const int e = face_edges_[f][k];
-        const auto& ev = edge_vertices_[e];
-        if (ev[0] != v && ev[1] != v)
-        {
-          continue;
-        }
-        if (edge_face_count(e) != 2)
-        {
-          continue;
-        }
-        const int g = opposite_face(f, k);
-        auto it = std::find(local.begin(), local.end(), g);
-        if (it != local.end())
-        {
-          parent[find(i)] = find(static_cast<int>(it - local.begin()));
-        }
+        continue;
       }
-    }
-    int roots = 0;
-    for (int i = 0; i < n; ++i)
-    {
-      roots += find(i) == i;
+      const int a = find(index_of(edge_face_[edge_face_offset_[e]]));
+      const int b = find(index_of(edge_face_[edge_face_offset_[e] + 1]));
+      if (a != b)
+      {
+        parent[a] = b;
+        --roots;
+      }
     }
     bad += roots > 1;
   }
