@@ -98,8 +98,8 @@ FeatureLines detect_features(const TriMesh& mesh, double angle_degrees, double c
   std::iota(parent.begin(), parent.end(), 0);
   for (int e = 0; e < topo.num_edges(); ++e)
   {
-    const std::vector<int> ef = topo.edge_faces(e);
-    if (ef.size() != 2)
+    const int* ef = topo.edge_faces_begin(e);
+    if (topo.edge_faces_end(e) - ef != 2)
     {
       continue;
     }

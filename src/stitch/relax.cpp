@@ -117,6 +117,10 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
   const Topology topo(mesh);
   const int nv = mesh.num_vertices();
   const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
+  // The normal where each vertex was last projected: its next sweep starts from there instead
+  // of projecting the same point again (valid while the vertex has not been moved elsewhere).
+  std::vector<Vec3> foot(nv), foot_normal(nv);
+  std::vector<char> has_foot(nv, 0);
   for (int it = 0; it < options.iterations; ++it)
   {
     for (int v = 0; v < nv; ++v)
@@ -126,7 +130,7 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
         continue;
       }
       const Vec3 old = mesh.points[v];
-      Vec3 moved;
+      Vec3 moved, moved_normal = Vec3::Zero();
       if (topo.is_boundary_vertex(v))
       {
         if (bnb[v][0] < 0 || bnb[v][1] < 0 || !surface.has_boundary())
@@ -146,16 +150,18 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
           ++n;
         }
         target /= std::max(1, n);
-        const SurfaceProjector::Projection here = surface.onto_surface(old);
+        const Vec3 here_normal = has_foot[v] && foot[v] == old
+          ? foot_normal[v] : surface.onto_surface(old).normal;
         Vec3 d = target - old;
-        d -= d.dot(here.normal) * here.normal;
-        moved = surface.onto_surface(old + options.step * d).point;
+        d -= d.dot(here_normal) * here_normal;
+        const SurfaceProjector::Projection to = surface.onto_surface(old + options.step * d);
+        moved = to.point;
+        moved_normal = to.normal;
       }
       // Never turn a triangle against the surface: a move is kept when every incident
       // triangle either faces the surface's way (cosine above 0.2) afterwards or faces it
       // no worse than before, so folded or sliver triangles can still be repaired.
-      const Vec3 n_surface = topo.is_boundary_vertex(v) ? Vec3::Zero()
-                                                         : surface.onto_surface(moved).normal;
+      const Vec3 n_surface = topo.is_boundary_vertex(v) ? Vec3::Zero() : moved_normal;
       std::vector<double> before;
       auto facing = [&](int f) {
         const Vec3 n = face_normal(mesh, mesh.faces[f]);
@@ -195,6 +201,12 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
       {
         mesh.points[v] = old;
         ++result.moves_rejected;
+      }
+      else if (!topo.is_boundary_vertex(v))
+      {
+        foot[v] = moved;
+        foot_normal[v] = moved_normal;
+        has_foot[v] = 1;
       }
     }
     report_progress(options.progress, double(it + 1) / options.iterations);

@@ -29,22 +29,31 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
   const Topology in_topo(input);
   const int n_in = input.num_vertices();
   std::vector<char> moved(mesh.points.size(), 0);
+  // Pass 0 measures every input vertex; later passes only those that were farther than half
+  // the threshold (snaps and the relaxation around them are local moves, so the others stay
+  // well inside it; on the 557k-vertex bunny this saves two full rounds of queries).
+  std::vector<double> dist(n_in, 0.0);
+  std::vector<int> face(n_in, -1);
+  std::vector<int> active;
+  for (int v = 0; v < n_in; ++v)
+  {
+    if (in_topo.is_used(v))
+    {
+      active.push_back(v);
+    }
+  }
   for (int pass = 0; pass < options.passes; ++pass)
   {
     const ClosestPointQuery query(mesh);
-    std::vector<double> dist(n_in, 0.0);
-    std::vector<int> face(n_in, -1);
     const int threads = std::max(1, options.threads);
+    const int n_active = static_cast<int>(active.size());
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
     {
       pool.emplace_back([&, t] {
-        for (int v = t; v < n_in; v += threads)
+        for (int i = t; i < n_active; i += threads)
         {
-          if (!in_topo.is_used(v))
-          {
-            continue;
-          }
+          const int v = active[i];
           const ClosestPointQuery::Hit hit = query.closest(input.points[v]);
           dist[v] = std::sqrt(hit.distance2);
           face[v] = hit.face;
@@ -54,6 +63,18 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
     for (auto& th : pool)
     {
       th.join();
+    }
+    if (pass == 0)
+    {
+      std::vector<int> near_miss;
+      for (const int v : active)
+      {
+        if (dist[v] > 0.5 * tau)
+        {
+          near_miss.push_back(v);
+        }
+      }
+      active = std::move(near_miss);
     }
     const double worst = *std::max_element(dist.begin(), dist.end());
     if (pass == 0)
@@ -351,7 +372,6 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
         valence[b] > (on_boundary[b] ? 3 : 4) && edge_error(c, d) <= options.max_ratio * cand.first;
       if (flip_ok)
       {
-        const double before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
         const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
         const Vec3 n_f = (pb - pa).cross(pc - pa), n_g = (pa - pb).cross(pd - pb);
         const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);

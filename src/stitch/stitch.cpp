@@ -3,6 +3,8 @@
 #include "mesh/topology.h"
 
 #include <algorithm>
+#include <exception>
+#include <thread>
 #include <map>
 #include <numeric>
 
@@ -452,12 +454,35 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   report_progress(options.progress, 0.3);
   // Feature-preserving finish (stitch/features.h) on a copy; the ordinary one below runs too
   // and the better of the two is kept (prefer_features).
+  // It runs on a second thread while the ordinary finish runs here (both only read the input
+  // and the projector; each is deterministic, so the result does not depend on timing).
   StitchResult featured;
   featured.mesh = out;
-  const bool have_featured =
-    options.project && finish_with_features(featured.mesh, input, projector, options, featured);
-  result.feature_chains = featured.feature_chains;
-  result.feature_chains_skipped = featured.feature_chains_skipped;
+  bool have_featured = false;
+  std::exception_ptr featured_error;
+  std::thread feature_thread([&]() {
+    try
+    {
+      have_featured = options.project &&
+        finish_with_features(featured.mesh, input, projector, options, featured);
+    }
+    catch (...)
+    {
+      featured_error = std::current_exception();
+    }
+  });
+  // Joined on every way out of this scope (an exception of the ordinary finish included).
+  struct Joiner
+  {
+    std::thread& t;
+    ~Joiner()
+    {
+      if (t.joinable())
+      {
+        t.join();
+      }
+    }
+  } joiner{ feature_thread };
   // The ordinary finish may split edges (flip_far_edges extends face_segment); the feature
   // finish keeps the faces, so it gets the segments as they are now.
   std::vector<int> segments_before_finish = result.face_segment;
@@ -545,6 +570,13 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     }
   }
   result.unprojected_fixes = fix_degenerate_triangles(out, &projector);
+  feature_thread.join();
+  if (featured_error)
+  {
+    std::rethrow_exception(featured_error);
+  }
+  result.feature_chains = featured.feature_chains;
+  result.feature_chains_skipped = featured.feature_chains_skipped;
   if (have_featured)
   {
     featured.unprojected_fixes = fix_degenerate_triangles(featured.mesh, &projector);
