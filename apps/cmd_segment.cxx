@@ -18,7 +18,7 @@ int segment_main(int argc, char** argv)
     std::cout
       << "usage: srmesh segment IN -o OUT.vtp --sites M [--lloyd-iterations K] [--seed S]\n"
          "                      [--density-floor F] [--density-exponent G] [--density-clamp C]\n"
-         "                      [--paper-density] [--max-split-rounds R]\n\n"
+         "                      [--paper-density] [--crease-angle A] [--max-split-rounds R]\n\n"
          "Curvature-adapted CVT segmentation (paper 2.1-2.3): M sites drawn from seed S, K Lloyd\n"
          "iterations with density rho from D = |K| + |H|, every vertex labelled with its\n"
          "geodesically nearest site (fast marching); segments are made connected topological\n"
@@ -30,6 +30,9 @@ int segment_main(int argc, char** argv)
          "  --density-exponent G    exponent (default 1)\n"
          "  --density-clamp C       clamp of D/mean(D) (default 20)\n"
          "  --paper-density         rho = D exactly (paper eq. 5)\n"
+         "  --crease-angle A        sharp crease lines (dihedral > A degrees) get the mean density\n"
+         "                          of the rest, so sites do not crowd along CAD edges (adapted\n"
+         "                          density only; default 45; 0 = off)\n"
          "  --max-split-rounds R    rounds of site insertion for the disk invariant (default "
          "64)\n\n"
          "Output arrays: point SegmentId, GeodesicDistance, VertexType (0 interior, 1 strip,\n"
@@ -52,6 +55,7 @@ int segment_main(int argc, char** argv)
   const double clamp = args.get_double("density-clamp", 20.0, 0.001, 1e6);
   const long rounds = args.get_int("max-split-rounds", 64, 1, INT_MAX);
   const bool paper = args.flag("paper-density");
+  const double crease = args.get_double("crease-angle", 45.0, 0.0, 180.0);
   args.finish();
   auto mesh = srmesh::cli::read_mesh(args.positionals()[0]);
   auto filter = vtkSmartPointer<vtkSRSegmentation>::New();
@@ -63,6 +67,7 @@ int segment_main(int argc, char** argv)
   filter->SetDensityExponent(exponent);
   filter->SetDensityClamp(clamp);
   filter->SetMaxSplitRounds(static_cast<int>(rounds));
+  filter->SetCreaseAngle(crease);
   if (paper)
   {
     filter->SetDensityModeToPaper();

@@ -537,6 +537,8 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   p.stitcher->SetRelaxationIterations(s.relax_iterations);
   p.stitcher->SetSnapThreshold(s.snap_threshold);
   p.stitcher->SetRepairBadTriangles(s.repair);
+  // Creases the stitcher reproduces are not curvature for the segmentation to adapt to.
+  p.segmentation->SetCreaseAngle(s.features ? s.feature_angle : 0.0);
   p.stitcher->SetPreserveFeatures(s.features);
   p.stitcher->SetFeatureAngle(s.feature_angle);
 

@@ -63,6 +63,7 @@ void vtkSRSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DensityExponent: " << this->DensityExponent << "\n";
   os << indent << "DensityClamp: " << this->DensityClamp << "\n";
   os << indent << "MaxSplitRounds: " << this->MaxSplitRounds << "\n";
+  os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";
   os << indent << "PinnedSites:";
   for (vtkIdType i = 0; i < this->PinnedSites->GetNumberOfIds(); ++i)
   {
@@ -89,6 +90,7 @@ int vtkSRSegmentation::RequestData(
     options.density_exponent = this->DensityExponent;
     options.density_clamp = this->DensityClamp;
     options.max_split_rounds = this->MaxSplitRounds;
+    options.crease_angle = this->CreaseAngle;
     options.progress = srmesh::bridge::progress_for(this);
     for (vtkIdType i = 0; i < this->PinnedSites->GetNumberOfIds(); ++i)
     {

@@ -99,6 +99,14 @@ public:
   ///@}
 
   ///@{
+  /// Sharp creases (dihedral angle above this, degrees; lines of at least 12 edges) are not
+  /// curvature to adapt to: their vertices and neighbours get the mean curvature density of the
+  /// rest. Default 45; 0 = the density as computed (paper).
+  vtkSetClampMacro(CreaseAngle, double, 0.0, 180.0);
+  vtkGetMacro(CreaseAngle, double);
+  ///@}
+
+  ///@{
   /// Pinned sites: point ids that are sites from the start and never move in the Lloyd
   /// iterations; each replaces the drawn initial site nearest to it (the number of sites stays
   /// NumberOfSites). The list is copied. Default: empty (no pinned sites). Ids that are not used
@@ -121,6 +129,7 @@ protected:
   double DensityExponent = 1.0;
   double DensityClamp = 20.0;
   int MaxSplitRounds = 64;
+  double CreaseAngle = 45.0;
   vtkSmartPointer<vtkIdList> PinnedSites;
 
 private:

@@ -194,10 +194,14 @@ TEST(Remesh, EveryStageImprovesWhatItIsFor)
 TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
 {
   // The dinosaur at 30%: the first layout cuts fingers and the tail tip (4.5% of the diagonal).
+  // Creases off in both runs (they change the first layout; this test is about pinning).
   cli::RemeshSettings one_pass;
   one_pass.pin_threshold = 0.0;
+  one_pass.features = false;
+  cli::RemeshSettings two_pass;
+  two_pass.features = false;
   const RemeshRun a = remesh("dino.ply", 1175, one_pass);
-  const RemeshRun b = remesh("dino.ply", 1175);
+  const RemeshRun b = remesh("dino.ply", 1175, two_pass);
   EXPECT_EQ(a.pipeline.pinned, 0);
   EXPECT_GT(b.pipeline.pinned, 0);
   EXPECT_GT(b.pipeline.missed_before, 0.02);

@@ -670,3 +670,55 @@ TEST(Segmentation, PinnedSitesDoNotMove)
   EXPECT_EQ(error_of(mesh, o), "segmentation: pinned site 0 (vertex " +
       std::to_string(mesh.num_vertices()) + ") is not a used vertex of the mesh");
 }
+
+// Fandisk's sharp creases are CAD edges, not curvature to adapt to: with the crease handling
+// (default) fewer sites sit on or next to a crease line than with crease_angle = 0 (D as the
+// paper has it, where the creases' huge mean curvature draws sites to them).
+TEST(Segmentation, SitesDoNotCrowdAlongSharpCreases)
+{
+  const TriMesh mesh = load("fandisk.obj");
+  const Topology topo(mesh);
+  std::vector<char> zone(mesh.num_vertices(), 0);
+  for (int e = 0; e < topo.num_edges(); ++e)
+  {
+    const std::vector<int> ef = topo.edge_faces(e);
+    if (ef.size() != 2)
+    {
+      continue;
+    }
+    auto normal = [&](int f) {
+      const Face& t = mesh.faces[f];
+      return Vec3((mesh.points[t[1]] - mesh.points[t[0]])
+                    .cross(mesh.points[t[2]] - mesh.points[t[0]])
+                    .normalized());
+    };
+    if (normal(ef[0]).dot(normal(ef[1])) < std::cos(45.0 * M_PI / 180.0))
+    {
+      for (const int v : topo.edge_vertices(e))
+      {
+        zone[v] = 1;
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+        {
+          zone[*w] = 1;
+        }
+      }
+    }
+  }
+  auto in_zone = [&](const Segmentation& s) {
+    int k = 0;
+    for (const int v : s.sites)
+    {
+      k += zone[v];
+    }
+    return k;
+  };
+  SegmentationOptions o;
+  o.sites = 160;
+  const Segmentation with = segment_mesh(mesh, o);
+  expect_invariants(mesh, with, "fandisk");
+  o.crease_angle = 0.0;
+  const Segmentation without = segment_mesh(mesh, o);
+  EXPECT_GE(in_zone(without), in_zone(with) + 10)
+    << "sites on or next to a crease: " << in_zone(without) << " without the crease handling, "
+    << in_zone(with) << " with it";
+}

@@ -49,6 +49,13 @@ struct SegmentationOptions
   /// the move provably keeps both segments' connectivity and Euler characteristic. Departs from
   /// the pure nearest-site labelling of eq. 6 at segment borders only.
   bool clean_borders = true;
+  /// Sharp creases (edges whose two faces' normals differ by more than this, degrees) are not
+  /// curvature to adapt to: the curvature density of their vertices is replaced by the mean over
+  /// their neighbours off the creases, so sites do not crowd along CAD edges (the stitcher's
+  /// feature finish reproduces the creases themselves). Crease lines are connected sharp edges,
+  /// at least 12 of them; their vertices and the vertices next to them get the mean density of
+  /// the other vertices. Adapted density only. Default 45; 0 disables (paper: D as is).
+  double crease_angle = 45.0;
   /// Pinned sites (vertex indices, distinct, used; may be empty, the default): each replaces the
   /// drawn initial site nearest to it on its component (so the number of sites stays
   /// options.sites; a pinned site with no drawn site on its component is added) and never moves
