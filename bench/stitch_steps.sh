@@ -26,7 +26,7 @@ PY
 2. + relaxation (10 sweeps)|--snap-threshold 0 --no-repair --no-features --pin-threshold 0
 3. + snapping|--no-repair --no-features --pin-threshold 0
 4. + flips and local repairs|--no-features --pin-threshold 0
-5. + crease-preserving finish where it scores better|--pin-threshold 0
+5. + creases (segmentation density; crease-preserving finish where it scores better)|--pin-threshold 0
 6. + pinned second pass at missed tips (default)|
 paper strips (Q/R rule + corner faces), all steps|--stitch paper
 CASES

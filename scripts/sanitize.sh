@@ -22,7 +22,7 @@ echo "sanitize: C++ tests took $(( $(date +%s) - start )) s"
 if [[ "${SRMESH_SANITIZE_SKIP_CLI:-0}" != 1 ]]; then
   start=$(date +%s)
   export SRMESH_BINARY="$root/build-asan/bin/srmesh" SRMESH_TESTING_DATA="$root/testing_data"
-  SRMESH_ROBUSTNESS_TABLE="$root/build-asan/robustness_table.md" \
+  SRMESH_ROBUSTNESS_TIMEOUT=600 SRMESH_ROBUSTNESS_TABLE="$root/build-asan/robustness_table.md" \
     /usr/bin/python3 "$root/tests/python/test_robustness.py"
   SRMESH_RANDOM_VARIANTS="${SRMESH_RANDOM_VARIANTS:-12}" \
     /usr/bin/python3 "$root/tests/python/test_random_pipeline.py"

@@ -16,7 +16,8 @@ boundary loops); "error" must fail cleanly with the given exit code; "any" may d
 Environment: SRMESH_BINARY (the program; the sanitizer script points it at the ASan build),
 SRMESH_TESTING_DATA, SRMESH_ROBUSTNESS_TABLE (optional: write the outcome table there, markdown),
 SRMESH_ROBUSTNESS_FILTER (optional: run only cases whose name contains this substring),
-SRMESH_ROBUSTNESS_JOBS (parallel runs, default 2).
+SRMESH_ROBUSTNESS_JOBS (parallel runs, default 2), SRMESH_ROBUSTNESS_TIMEOUT (seconds per case,
+default 120).
 """
 import concurrent.futures
 import json
@@ -36,7 +37,9 @@ from vtk.util.numpy_support import vtk_to_numpy
 
 DATA = os.environ["SRMESH_TESTING_DATA"]
 BINARY = os.environ["SRMESH_BINARY"]
-TIMEOUT = 120
+# Per-case limit (a hang is a failure). The sanitizer script raises it: AddressSanitizer makes
+# the remesher 20-30 times slower, and a nasty CAD case (boeing) takes 4 s in a Release build.
+TIMEOUT = int(os.environ.get("SRMESH_ROBUSTNESS_TIMEOUT", "120"))
 ALLOWED_PREFIXES = ("clean: ", "remesh: ")
 # Small targets keep every run to seconds.
 FAST = ["--target-vertices", "150", "--lloyd-iterations", "5", "--relax-iterations", "2"]
