@@ -298,15 +298,22 @@ int segment_to_target(RemeshPipeline& p, const RemeshSettings& s, int sites, lon
   return best_sites;
 }
 
-// The stages after the curvature with `sites` sites (corrected towards `target` when > 0);
-// the result is checked like the first pass's. Returns the number of sites used.
-int run_after_curvature(RemeshPipeline& p, const RemeshSettings& s, int sites, long target)
+// The stages after the curvature with `sites` sites (corrected towards `target` when > 0),
+// the zero-area repair (reported on stderr when `report`) and the check of the result.
+// Returns the number of sites used.
+int run_after_curvature(RemeshPipeline& p, const RemeshSettings& s, int sites, long target,
+  bool report = false)
 {
   sites = segment_to_target(p, s, sites, target, p.clean->GetOutput()->GetNumberOfPoints());
   timed_run(p.fit, "fitting", s.progress_bars, p.stage_seconds[4]);
   timed_run(p.stitcher, "stitching", s.progress_bars, p.stage_seconds[5]);
   int flipped = 0, removed = 0;
   p.final_mesh = repair_zero_area(p.stitcher->GetOutput(), flipped, removed);
+  if ((flipped || removed) && report)
+  {
+    std::cerr << "remesh: repaired " << flipped + removed << " zero-area triangles (" << flipped
+              << " edge flips, " << removed << " boundary caps removed)\n";
+  }
   check_output_mesh(p.final_mesh, "the remeshed surface");
   return sites;
 }
@@ -555,19 +562,9 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   {
   try
   {
-  p.sites = segment_to_target(p, s,
+  p.sites = run_after_curvature(p, s,
     has_sites ? static_cast<int>(s.sites) : initial_sites_for_target(target, s.levels),
-    has_sites ? 0 : target, used);
-  timed_run(p.fit, "fitting", s.progress_bars, p.stage_seconds[4]);
-  timed_run(p.stitcher, "stitching", s.progress_bars, p.stage_seconds[5]);
-  int flipped = 0, removed = 0;
-  p.final_mesh = repair_zero_area(p.stitcher->GetOutput(), flipped, removed);
-  if ((flipped || removed) && s.report)
-  {
-    std::cerr << "remesh: repaired " << flipped + removed << " zero-area triangles (" << flipped
-              << " edge flips, " << removed << " boundary caps removed)\n";
-  }
-  check_output_mesh(p.final_mesh, "the remeshed surface");
+    has_sites ? 0 : target, s.report);
   break;
   }
   catch (const Failure& f)

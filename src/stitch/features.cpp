@@ -23,13 +23,6 @@ namespace
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::uint64_t edge_key(int a, int b)
-{
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (hi << 32) | lo;
-}
-
 Vec3 face_normal(const TriMesh& m, const Face& f)
 {
   return (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
@@ -620,26 +613,6 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
 namespace
 {
 
-// Two vertices joined to each boundary vertex by boundary edges (-1 where there are none).
-std::vector<std::array<int, 2>> boundary_neighbors(const Topology& topo)
-{
-  std::vector<std::array<int, 2>> bnb(topo.num_vertices(), { -1, -1 });
-  for (int e = 0; e < topo.num_edges(); ++e)
-  {
-    if (!topo.is_boundary_edge(e))
-    {
-      continue;
-    }
-    const auto& ev = topo.edge_vertices(e);
-    for (int s = 0; s < 2; ++s)
-    {
-      auto& slot = bnb[ev[s]];
-      (slot[0] < 0 ? slot[0] : slot[1]) = ev[1 - s];
-    }
-  }
-  return bnb;
-}
-
 // Where vertex v goes: `t` of the way towards its target, on its constraint. `normal`
 // receives the input's normal there (zero for line, corner and boundary vertices).
 bool constrained_move(const TriMesh& mesh, const Topology& topo,
@@ -826,27 +799,9 @@ int flip_with_features(TriMesh& mesh, const FeatureConstraints& fc, double max_m
   double min_gain, int passes)
 {
   const int nf = mesh.num_faces();
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;
-  edge_faces.reserve(3 * static_cast<std::size_t>(nf));
-  std::vector<int> valence(mesh.points.size(), 0);
-  for (int f = 0; f < nf; ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
-      auto it = edge_faces.find(edge_key(a, b));
-      if (it == edge_faces.end())
-      {
-        edge_faces.emplace(edge_key(a, b), std::array<int, 2>{ f, -1 });
-        ++valence[a];
-        ++valence[b];
-      }
-      else
-      {
-        it->second[1] = it->second[1] < 0 ? f : -2;
-      }
-    }
-  }
+  FlipAdjacency adjacency = flip_adjacency(mesh);
+  auto& edge_faces = adjacency.edge_faces;
+  std::vector<int>& valence = adjacency.valence;
   std::vector<char> on_boundary(mesh.points.size(), 0);
   for (const auto& kv : edge_faces)
   {

@@ -11,6 +11,60 @@
 namespace srmesh
 {
 
+std::uint64_t edge_key(int a, int b)
+{
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (hi << 32) | lo;
+}
+
+// The two vertices joined to each boundary vertex by boundary edges (-1 where there are none;
+// a vertex with more than two boundary edges keeps the last two seen).
+std::vector<std::array<int, 2>> boundary_neighbors(const Topology& topo)
+{
+  std::vector<std::array<int, 2>> bnb(topo.num_vertices(), { -1, -1 });
+  for (int e = 0; e < topo.num_edges(); ++e)
+  {
+    if (!topo.is_boundary_edge(e))
+    {
+      continue;
+    }
+    const auto& ev = topo.edge_vertices(e);
+    for (int s = 0; s < 2; ++s)
+    {
+      auto& slot = bnb[ev[s]];
+      (slot[0] < 0 ? slot[0] : slot[1]) = ev[1 - s];
+    }
+  }
+  return bnb;
+}
+
+FlipAdjacency flip_adjacency(const TriMesh& mesh)
+{
+  FlipAdjacency r;
+  r.edge_faces.reserve(3 * mesh.faces.size());
+  r.valence.assign(mesh.points.size(), 0);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+      auto it = r.edge_faces.find(edge_key(a, b));
+      if (it == r.edge_faces.end())
+      {
+        r.edge_faces.emplace(edge_key(a, b), std::array<int, 2>{ f, -1 });
+        ++r.valence[a];
+        ++r.valence[b];
+      }
+      else
+      {
+        it->second[1] = it->second[1] < 0 ? f : -2;
+      }
+    }
+  }
+  return r;
+}
+
 SurfaceProjector::SurfaceProjector(const TriMesh& surface)
   : surface_(&surface)
   , surface_query_(surface)
@@ -71,27 +125,6 @@ Vec3 SurfaceProjector::onto_boundary(const Vec3& p, bool* ok) const
 
 namespace
 {
-// The two vertices joined to each boundary vertex by boundary edges (-1 where there are none;
-// a vertex with more than two boundary edges keeps the last two seen).
-std::vector<std::array<int, 2>> boundary_neighbors(const Topology& topo)
-{
-  std::vector<std::array<int, 2>> bnb(topo.num_vertices(), { -1, -1 });
-  for (int e = 0; e < topo.num_edges(); ++e)
-  {
-    if (!topo.is_boundary_edge(e))
-    {
-      continue;
-    }
-    const auto& ev = topo.edge_vertices(e);
-    for (int s = 0; s < 2; ++s)
-    {
-      auto& slot = bnb[ev[s]];
-      (slot[0] < 0 ? slot[0] : slot[1]) = ev[1 - s];
-    }
-  }
-  return bnb;
-}
-
 Vec3 face_normal(const TriMesh& m, const Face& f)
 {
   return (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
@@ -214,16 +247,6 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
   return result;
 }
 
-namespace
-{
-
-std::uint64_t edge_key(int a, int b)
-{
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (hi << 32) | lo;
-}
-} // namespace
 
 int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
   double max_min_angle, int passes)
@@ -327,27 +350,9 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
 {
   const int nf = mesh.num_faces();
   // Edge -> faces (two for interior edges), and vertex valences, kept up to date.
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;
-  edge_faces.reserve(3 * static_cast<std::size_t>(nf));
-  std::vector<int> valence(mesh.points.size(), 0);
-  for (int f = 0; f < nf; ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
-      auto it = edge_faces.find(edge_key(a, b));
-      if (it == edge_faces.end())
-      {
-        edge_faces.emplace(edge_key(a, b), std::array<int, 2>{ f, -1 });
-        ++valence[a];
-        ++valence[b];
-      }
-      else
-      {
-        it->second[1] = it->second[1] < 0 ? f : -2; // -2: non-manifold, never flipped
-      }
-    }
-  }
+  FlipAdjacency adjacency = flip_adjacency(mesh);
+  auto& edge_faces = adjacency.edge_faces;
+  std::vector<int>& valence = adjacency.valence;
   std::vector<char> on_boundary(mesh.points.size(), 0);
   for (const auto& kv : edge_faces)
   {

@@ -9,6 +9,9 @@
 #include "mesh/tri_mesh.h"
 
 #include <memory>
+#include <array>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace srmesh
@@ -16,6 +19,25 @@ namespace srmesh
 
 /// The input surface, prepared once for projections: closest point on its triangles and on
 /// its boundary edges, and its face normals.
+class Topology;
+
+/// Key of the undirected edge (a, b): (max << 32) | min.
+std::uint64_t edge_key(int a, int b);
+
+/// The two vertices joined to each boundary vertex by boundary edges (-1 where there are none;
+/// a vertex with more than two boundary edges keeps the last two seen).
+std::vector<std::array<int, 2>> boundary_neighbors(const Topology& topo);
+
+/// Adjacency for the passes that flip edges and keep it up to date as they go: every edge
+/// (edge_key) -> its faces {f, g} (g = -1 on a boundary edge, -2 when the edge has three or more
+/// faces: never flipped), and the valence (number of distinct edges) of every vertex.
+struct FlipAdjacency
+{
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;
+  std::vector<int> valence;
+};
+FlipAdjacency flip_adjacency(const TriMesh& mesh);
+
 class SurfaceProjector
 {
 public:

@@ -252,9 +252,6 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
     throw InvalidParameter("far-edge flips: max_ratio must be in (0, 1]");
   }
   const double tau = options.threshold * bounding_box_diagonal(surface.surface().points);
-  auto key = [](int a, int b) {
-    return (static_cast<std::uint64_t>(std::max(a, b)) << 32) | static_cast<std::uint64_t>(std::min(a, b));
-  };
   auto edge_error = [&](int a, int b) {
     double e = 0;
     for (double s : { 0.25, 0.5, 0.75 })
@@ -278,27 +275,9 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
   for (int pass = 0; pass < options.passes; ++pass)
   {
     // Edge -> its two faces; valences and boundary flags.
-    std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;
-    edge_faces.reserve(3 * mesh.faces.size());
-    std::vector<int> valence(mesh.points.size(), 0);
-    for (int f = 0; f < mesh.num_faces(); ++f)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
-        auto it = edge_faces.find(key(a, b));
-        if (it == edge_faces.end())
-        {
-          edge_faces.emplace(key(a, b), std::array<int, 2>{ f, -1 });
-          ++valence[a];
-          ++valence[b];
-        }
-        else
-        {
-          it->second[1] = it->second[1] < 0 ? f : -2;
-        }
-      }
-    }
+    FlipAdjacency adjacency = flip_adjacency(mesh);
+    auto& edge_faces = adjacency.edge_faces;
+    std::vector<int>& valence = adjacency.valence;
     std::vector<char> on_boundary(mesh.points.size(), 0);
     std::vector<std::pair<double, std::uint64_t>> far;
     for (const auto& kv : edge_faces)
@@ -368,7 +347,7 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
         return len > 0 && n.dot(surface.onto_surface((p + q + r) / 3).normal) > 0.2 * len;
       };
       const Vec3 pa = mesh.points[a], pb = mesh.points[b], pc = mesh.points[c], pd = mesh.points[d];
-      bool flip_ok = !edge_faces.count(key(c, d)) && valence[a] > (on_boundary[a] ? 3 : 4) &&
+      bool flip_ok = !edge_faces.count(edge_key(c, d)) && valence[a] > (on_boundary[a] ? 3 : 4) &&
         valence[b] > (on_boundary[b] ? 3 : 4) && edge_error(c, d) <= options.max_ratio * cand.first;
       if (flip_ok)
       {
@@ -436,12 +415,12 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
         continue;
       }
       edge_faces.erase(it);
-      edge_faces.emplace(key(c, d), std::array<int, 2>{ f, g });
-      for (auto& x : edge_faces[key(b, c)])
+      edge_faces.emplace(edge_key(c, d), std::array<int, 2>{ f, g });
+      for (auto& x : edge_faces[edge_key(b, c)])
       {
         x = x == f ? g : x;
       }
-      for (auto& x : edge_faces[key(a, d)])
+      for (auto& x : edge_faces[edge_key(a, d)])
       {
         x = x == g ? f : x;
       }
