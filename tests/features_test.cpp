@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <tuple>
 
@@ -302,4 +303,211 @@ TEST(FeatureSelection, Rules)
   EXPECT_TRUE(prefer_features(feat, plain)) << "tie, close distances: better quality";
   feat.mean_quality = 0.85;
   EXPECT_FALSE(prefer_features(feat, plain));
+}
+
+namespace
+{
+
+double mean_quality(const TriMesh& m)
+{
+  double q = 0;
+  for (const Face& f : m.faces)
+  {
+    q += triangle_quality(m.points[f[0]], m.points[f[1]], m.points[f[2]]);
+  }
+  return q / std::max<std::size_t>(1, m.faces.size());
+}
+
+// Mean quality of the triangles with a line or corner vertex.
+double mean_quality_at_lines(const TriMesh& m, const FeatureConstraints& fc)
+{
+  double q = 0;
+  int n = 0;
+  for (const Face& f : m.faces)
+  {
+    if (fc.kind[f[0]] || fc.kind[f[1]] || fc.kind[f[2]])
+    {
+      q += triangle_quality(m.points[f[0]], m.points[f[1]], m.points[f[2]]);
+      ++n;
+    }
+  }
+  return q / std::max(1, n);
+}
+
+// A sphere pushed onto the box, projected, constrained to the creases and relaxed: the
+// state the band remeshing starts from in the stitcher.
+struct ConstrainedBox
+{
+  Vec3 half{ 1.0, 0.7, 0.25 };
+  TriMesh input = box(16, half.x(), half.y(), half.z());
+  SurfaceProjector projector{ input };
+  FeatureLines lines = detect_features(input, 45.0);
+  FeatureProjector fp{ input, lines };
+  TriMesh mesh;
+  FeatureConstraints fc;
+
+  ConstrainedBox()
+  {
+    mesh = sphere_on_box(3, half);
+    for (Vec3& p : mesh.points)
+    {
+      p = projector.onto_surface(p).point;
+    }
+    fc = constrain_to_features(mesh, fp);
+    relax_with_features(mesh, projector, fp, fc, 10, 0.5);
+  }
+
+  // Number of the box's sides a point lies on (2 on an edge line, 3 at a corner).
+  int sides(const Vec3& p) const
+  {
+    const Vec3 q = p.cwiseAbs().cwiseQuotient(half);
+    int on = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      on += std::abs(q[k] - 1.0) < 1e-9;
+    }
+    return on;
+  }
+};
+
+} // namespace
+
+TEST(FeatureBand, BetterTrianglesNextToTheCreasesSameTopology)
+{
+  ConstrainedBox b;
+  const double q_before = mean_quality(b.mesh);
+  const double q_lines_before = mean_quality_at_lines(b.mesh, b.fc);
+  const int nv_before = b.mesh.num_vertices();
+  std::vector<int> data(b.mesh.faces.size());
+  for (std::size_t f = 0; f < data.size(); ++f)
+  {
+    data[f] = static_cast<int>(f % 7);
+  }
+  const FeatureBandResult r = remesh_feature_band(b.mesh, b.projector, b.fp, b.fc, {}, &data);
+  EXPECT_GT(r.band_vertices, 0);
+  EXPECT_GT(r.splits + r.collapses + r.flips, 0);
+  const double q_after = mean_quality(b.mesh);
+  const double q_lines_after = mean_quality_at_lines(b.mesh, b.fc);
+  std::cout << "Qavg " << q_before << " -> " << q_after << ", at the lines " << q_lines_before << " -> " << q_lines_after << "\n";
+  EXPECT_GT(q_after, q_before + 0.04) << "before " << q_before << " after " << q_after;
+  EXPECT_GT(q_lines_after, q_lines_before + 0.04)
+    << "at the lines before " << q_lines_before << " after " << q_lines_after;
+  EXPECT_GT(min_angle(b.mesh), 15.0);
+  // The density is kept: the vertex count changes by a few percent at most.
+  EXPECT_NEAR(b.mesh.num_vertices(), nv_before, 0.1 * nv_before);
+  // Still a closed, consistently oriented manifold sphere without unused vertices.
+  const Topology topo(b.mesh);
+  EXPECT_TRUE(topo.is_manifold());
+  EXPECT_TRUE(topo.is_consistently_oriented(b.mesh));
+  EXPECT_EQ(topo.euler_characteristic(), 2);
+  for (int v = 0; v < b.mesh.num_vertices(); ++v)
+  {
+    EXPECT_TRUE(topo.is_used(v)) << "vertex " << v;
+  }
+  EXPECT_EQ(data.size(), b.mesh.faces.size()) << "the face data follows the faces";
+  // The constraints follow the renumbering: corners on three sides, line vertices on two,
+  // line edges are edges of the mesh, every line vertex is joined to its line neighbours.
+  ASSERT_EQ(b.fc.kind.size(), b.mesh.points.size());
+  int corners = 0;
+  for (int v = 0; v < b.mesh.num_vertices(); ++v)
+  {
+    if (b.fc.kind[v] == FeatureConstraints::Corner)
+    {
+      ++corners;
+      EXPECT_EQ(b.sides(b.mesh.points[v]), 3);
+    }
+    else if (b.fc.kind[v] == FeatureConstraints::OnLine)
+    {
+      EXPECT_EQ(b.sides(b.mesh.points[v]), 2) << "vertex " << v;
+      for (int w : b.fc.line_neighbors[v])
+      {
+        ASSERT_GE(w, 0);
+        EXPECT_GE(topo.find_edge(v, w), 0) << v << "-" << w;
+        EXPECT_NE(b.fc.kind[w], FeatureConstraints::Smooth);
+      }
+    }
+  }
+  EXPECT_EQ(corners, 8);
+  for (const auto& e : b.fc.line_edges)
+  {
+    EXPECT_GE(topo.find_edge(e[0], e[1]), 0) << "line edge " << e[0] << "-" << e[1];
+  }
+  EXPECT_LT(max_distance_from(b.input, b.mesh), 0.004 * bounding_box_diagonal(b.input.points));
+}
+
+TEST(FeatureBand, OffWithoutIterationsOrConstraints)
+{
+  ConstrainedBox b;
+  const TriMesh before = b.mesh;
+  FeatureBandOptions off;
+  off.iterations = 0;
+  const FeatureBandResult r = remesh_feature_band(b.mesh, b.projector, b.fp, b.fc, off);
+  EXPECT_EQ(r.splits + r.collapses + r.flips, 0);
+  EXPECT_EQ(b.mesh.points, before.points);
+  EXPECT_EQ(b.mesh.faces, before.faces);
+  FeatureConstraints none;
+  none.kind.assign(b.mesh.points.size(), FeatureConstraints::Smooth);
+  remesh_feature_band(b.mesh, b.projector, b.fp, none);
+  EXPECT_EQ(b.mesh.faces, before.faces);
+}
+
+TEST(FeatureBand, OpenBoxKeepsItsBoundary)
+{
+  // The box without its top: one boundary loop, whose vertices stay boundary vertices.
+  const Vec3 half(1.0, 0.7, 0.5);
+  TriMesh input = box(16, half.x(), half.y(), half.z());
+  TriMesh open = sphere_on_box(3, half);
+  auto drop_top = [&](TriMesh& m) {
+    std::vector<Face> kept;
+    for (const Face& f : m.faces)
+    {
+      const Vec3 c = (m.points[f[0]] + m.points[f[1]] + m.points[f[2]]) / 3.0;
+      if (c.z() < half.z() - 1e-6 && !(m.points[f[0]].z() > half.z() - 1e-6 &&
+          m.points[f[1]].z() > half.z() - 1e-6 && m.points[f[2]].z() > half.z() - 1e-6))
+      {
+        kept.push_back(f);
+      }
+    }
+    m.faces = kept;
+  };
+  drop_top(input);
+  const SurfaceProjector projector(input);
+  for (Vec3& p : open.points)
+  {
+    p = projector.onto_surface(p).point;
+  }
+  drop_top(open);
+  // Drop the vertices no face uses.
+  {
+    std::vector<int> map(open.points.size(), -1);
+    TriMesh m;
+    for (Face& f : open.faces)
+    {
+      for (int& v : f)
+      {
+        if (map[v] < 0)
+        {
+          map[v] = m.num_vertices();
+          m.points.push_back(open.points[v]);
+        }
+        v = map[v];
+      }
+    }
+    m.faces = open.faces;
+    open = m;
+  }
+  const Topology before(open);
+  ASSERT_EQ(before.boundary_loops().size(), 1u);
+  const int euler = before.euler_characteristic();
+  const FeatureLines lines = detect_features(input, 45.0);
+  const FeatureProjector fp(input, lines);
+  FeatureConstraints fc = constrain_to_features(open, fp);
+  ASSERT_TRUE(fc.any());
+  const std::size_t boundary_before = before.boundary_loops()[0].size();
+  remesh_feature_band(open, projector, fp, fc);
+  const Topology after(open);
+  EXPECT_TRUE(after.is_manifold());
+  EXPECT_EQ(after.euler_characteristic(), euler);
+  ASSERT_EQ(after.boundary_loops().size(), 1u);
+  EXPECT_EQ(after.boundary_loops()[0].size(), boundary_before) << "no boundary edge split or collapsed";
 }

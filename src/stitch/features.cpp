@@ -1099,6 +1099,16 @@ bool finish_with_features(TriMesh& out, const TriMesh& input, const SurfaceProje
   {
     result.relax_rejected_moves += relax_with_features(out, projector, fp, fc, std::max(1, iters / 2), step);
   }
+  if (fo.band.iterations > 0)
+  {
+    const FeatureBandResult band = remesh_feature_band(out, projector, fp, fc, fo.band,
+      result.face_segment.size() == out.faces.size() ? &result.face_segment : nullptr);
+    result.band_splits = band.splits;
+    result.band_collapses = band.collapses;
+    result.band_flips = band.flips;
+    result.feature_vertices = static_cast<int>(std::count_if(fc.kind.begin(), fc.kind.end(),
+      [](char k) { return k != FeatureConstraints::Smooth; }));
+  }
   if (options.flip)
   {
     const double flip_angle = std::max(options.flips.max_min_angle, fo.flip_angle);

@@ -44,6 +44,24 @@ struct FeatureLines
 FeatureLines detect_features(const TriMesh& mesh, double angle_degrees = 45.0,
   double corner_degrees = 60.0);
 
+/// Local isotropic remeshing of the band around the feature lines (Botsch & Kobbelt 2004
+/// restricted to the vertices within `rings` rings of a line or corner vertex): long edges are
+/// split, short ones collapsed, edges flipped towards valence 6, then relax_with_features. The
+/// semi-regular connectivity is kept away from the creases; next to them the rows of vertices
+/// left by the patch layout rarely match the spacing along the line, and only a change of
+/// connectivity makes those triangles well shaped. Target edge lengths are the mesh's own local
+/// lengths (mean incident edge length, smoothed over the neighbours), so the curvature-adapted
+/// density is kept. Line edges are split into line edges; a line vertex only collapses onto a
+/// neighbour along its line, corners and boundary vertices never move or go.
+struct FeatureBandOptions
+{
+  int rings = 2;              ///< band width in rings of vertices around the lines. Default 2.
+  int iterations = 3;         ///< split/collapse/flip/relax rounds. Default 3.
+  double split_ratio = 4.0 / 3.0;  ///< edges longer than this times the local target are split
+  double collapse_ratio = 0.8;     ///< edges shorter than this times the target are collapsed
+  int relax_iterations = 4;   ///< relaxation iterations after every round. Default 4.
+  double relax_step = 0.5;    ///< relaxation step. Default 0.5.
+};
 struct FeatureOptions
 {
   /// Enable the feature-preserving step. Default on.
@@ -65,6 +83,9 @@ struct FeatureOptions
   double flip_angle = 30.0;
   /// The last vertex moves improve triangles whose smallest angle is below this. Default 30.
   double repair_angle = 30.0;
+  /// Local remeshing of the band around the lines (remesh_feature_band); iterations = 0
+  /// turns it off.
+  FeatureBandOptions band;
 };
 
 /// The output's vertices constrained by the feature lines.
@@ -143,6 +164,19 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
 /// between a and b. Returns the number of such vertices.
 int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
   double min_apex_angle = 130.0);
+
+struct FeatureBandResult
+{
+  int splits = 0;
+  int collapses = 0;
+  int flips = 0;
+  int band_vertices = 0;  ///< vertices in the band at the first round
+};
+/// `face_data` (optional, one value per face) follows the faces: a split face's halves keep
+/// its value. Unused vertices are removed at the end and `fc` is renumbered with the mesh.
+FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& surface,
+  const FeatureProjector& features, FeatureConstraints& fc, const FeatureBandOptions& options = {},
+  std::vector<int>* face_data = nullptr);
 
 /// How good a finished mesh is, in the terms of the project's acceptance targets: mean shape
 /// quality (target >= 0.85), smallest angle (>= 10 degrees), share of triangles with a smallest

@@ -458,6 +458,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   // and the projector; each is deterministic, so the result does not depend on timing).
   StitchResult featured;
   featured.mesh = out;
+  featured.face_segment = result.face_segment; // the band remeshing keeps it per face
   bool have_featured = false;
   std::exception_ptr featured_error;
   std::thread feature_thread([&]() {
@@ -483,9 +484,6 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
       }
     }
   } joiner{ feature_thread };
-  // The ordinary finish may split edges (flip_far_edges extends face_segment); the feature
-  // finish keeps the faces, so it gets the segments as they are now.
-  std::vector<int> segments_before_finish = result.face_segment;
   RelaxOptions relax = options.relax;
   if (options.progress)
   {
@@ -585,7 +583,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     if (prefer_features(fs, ps))
     {
       out = std::move(featured.mesh);
-      result.face_segment = std::move(segments_before_finish); // the feature finish adds no faces
+      result.face_segment = std::move(featured.face_segment);
       result.relax_rejected_moves = featured.relax_rejected_moves;
       result.flips = featured.flips;
       result.snap = featured.snap;
@@ -595,6 +593,9 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
       result.unprojected_fixes = featured.unprojected_fixes;
       result.feature_vertices = featured.feature_vertices;
       result.features_used = true;
+      result.band_splits = featured.band_splits;
+      result.band_collapses = featured.band_collapses;
+      result.band_flips = featured.band_flips;
     }
   }
   report_progress(options.progress, 1.0);

@@ -67,6 +67,9 @@ struct StitchResult
   int feature_chains_skipped = 0; ///< feature lines too short or without an output path
   int feature_vertices = 0;       ///< output vertices on feature lines (corners included)
   bool features_used = false;     ///< the feature-preserving finish was kept (prefer_features)
+  int band_splits = 0;            ///< feature band remeshing (remesh_feature_band): edge splits,
+  int band_collapses = 0;         ///< collapses
+  int band_flips = 0;             ///< and valence flips
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`

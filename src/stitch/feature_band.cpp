@@ -1,0 +1,794 @@
+// Local isotropic remeshing of the band around the feature lines (stitch/features.h,
+// remesh_feature_band; docs/features.md, "Feature band").
+#include "quality/quality.h"
+#include "stitch/features.h"
+#include "stitch/relax.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_set>
+#include <utility>
+
+namespace srmesh
+{
+
+namespace
+{
+
+Vec3 raw_normal(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return (b - a).cross(c - a);
+}
+
+double min_angle_of(const TriMesh& m, const Face& t)
+{
+  return triangle_min_angle(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
+}
+
+// The mesh under local edits: faces may die (collapses) and be added (splits); every vertex
+// knows its live faces.
+class EditableMesh
+{
+public:
+  explicit EditableMesh(TriMesh& mesh)
+    : m_(mesh)
+  {
+    vf_.assign(m_.points.size(), {});
+    alive_.assign(m_.faces.size(), 1);
+    std::unordered_map<std::uint64_t, int> count;
+    for (int f = 0; f < m_.num_faces(); ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        vf_[m_.faces[f][k]].push_back(f);
+        ++count[edge_key(m_.faces[f][k], m_.faces[f][(k + 1) % 3])];
+      }
+    }
+    boundary_.assign(m_.points.size(), 0);
+    for (const auto& kv : count)
+    {
+      if (kv.second != 2)
+      {
+        boundary_[kv.first & 0xffffffffu] = 1;
+        boundary_[kv.first >> 32] = 1;
+      }
+    }
+  }
+
+  TriMesh& mesh() { return m_; }
+  bool boundary(int v) const { return boundary_[v] != 0; }
+  const std::vector<int>& faces_of(int v) const { return vf_[v]; }
+  bool used(int v) const { return !vf_[v].empty(); }
+
+  /// The face with the directed edge a -> b (-1 when none), and its third vertex.
+  int directed_face(int a, int b, int* third) const
+  {
+    for (int f : vf_[a])
+    {
+      const Face& t = m_.faces[f];
+      for (int k = 0; k < 3; ++k)
+      {
+        if (t[k] == a && t[(k + 1) % 3] == b)
+        {
+          if (third)
+          {
+            *third = t[(k + 2) % 3];
+          }
+          return f;
+        }
+      }
+    }
+    return -1;
+  }
+
+  bool has_edge(int a, int b) const
+  {
+    for (int f : vf_[a])
+    {
+      const Face& t = m_.faces[f];
+      if (t[0] == b || t[1] == b || t[2] == b)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void neighbors(int v, std::vector<int>& out) const
+  {
+    out.clear();
+    for (int f : vf_[v])
+    {
+      for (int x : m_.faces[f])
+      {
+        if (x != v && std::find(out.begin(), out.end(), x) == out.end())
+        {
+          out.push_back(x);
+        }
+      }
+    }
+  }
+
+  int valence(int v) const
+  {
+    std::vector<int> n;
+    neighbors(v, n);
+    return static_cast<int>(n.size());
+  }
+
+  int add_vertex(const Vec3& p)
+  {
+    m_.points.push_back(p);
+    vf_.emplace_back();
+    boundary_.push_back(0);
+    return m_.num_vertices() - 1;
+  }
+
+  int add_face(const Face& t)
+  {
+    m_.faces.push_back(t);
+    alive_.push_back(1);
+    const int f = m_.num_faces() - 1;
+    for (int v : t)
+    {
+      vf_[v].push_back(f);
+    }
+    return f;
+  }
+
+  void set_face(int f, const Face& t)
+  {
+    for (int v : m_.faces[f])
+    {
+      erase(v, f);
+    }
+    m_.faces[f] = t;
+    for (int v : t)
+    {
+      vf_[v].push_back(f);
+    }
+  }
+
+  void kill_face(int f)
+  {
+    for (int v : m_.faces[f])
+    {
+      erase(v, f);
+    }
+    alive_[f] = 0;
+  }
+
+  bool alive(int f) const { return alive_[f] != 0; }
+
+private:
+  void erase(int v, int f)
+  {
+    auto& l = vf_[v];
+    l.erase(std::remove(l.begin(), l.end(), f), l.end());
+  }
+
+  TriMesh& m_;
+  std::vector<std::vector<int>> vf_;
+  std::vector<char> alive_;
+  std::vector<char> boundary_;
+};
+
+Face replaced(Face t, int from, int to)
+{
+  for (int& v : t)
+  {
+    if (v == from)
+    {
+      v = to;
+    }
+  }
+  return t;
+}
+
+// Mean incident edge length, smoothed twice over the neighbours.
+std::vector<double> local_sizes(const TriMesh& mesh)
+{
+  const int nv = mesh.num_vertices();
+  std::vector<double> sum(nv, 0.0), size(nv, 0.0);
+  std::vector<int> n(nv, 0);
+  std::vector<std::pair<int, int>> edges;
+  for (const Face& t : mesh.faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b)
+      {
+        edges.emplace_back(a, b);
+      }
+      else
+      {
+        edges.emplace_back(b, a);
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  for (const auto& e : edges)
+  {
+    const double l = (mesh.points[e.first] - mesh.points[e.second]).norm();
+    sum[e.first] += l;
+    sum[e.second] += l;
+    ++n[e.first];
+    ++n[e.second];
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    size[v] = n[v] > 0 ? sum[v] / n[v] : 0.0;
+  }
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    std::fill(sum.begin(), sum.end(), 0.0);
+    for (const auto& e : edges)
+    {
+      sum[e.first] += size[e.second];
+      sum[e.second] += size[e.first];
+    }
+    for (int v = 0; v < nv; ++v)
+    {
+      if (n[v] > 0)
+      {
+        size[v] = 0.5 * size[v] + 0.5 * sum[v] / n[v];
+      }
+    }
+  }
+  return size;
+}
+
+class BandRemesher
+{
+public:
+  BandRemesher(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
+    const FeatureBandOptions& options, std::vector<int>* face_data, std::vector<double>& target)
+    : em_(mesh)
+    , fp_(features)
+    , fc_(fc)
+    , o_(options)
+    , face_data_(face_data)
+    , target_(target)
+  {
+    for (const auto& e : fc_.line_edges)
+    {
+      line_.insert(edge_key(e[0], e[1]));
+    }
+    mark_band();
+  }
+
+  int band_size() const { return static_cast<int>(std::count(band_.begin(), band_.end(), 1)); }
+
+  int split_long()
+  {
+    TriMesh& m = em_.mesh();
+    std::vector<std::pair<double, std::pair<int, int>>> cand;
+    for (const Face& t : m.faces)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = t[k], b = t[(k + 1) % 3];
+        if (a < b && in_band(a) && in_band(b))
+        {
+          const double ratio = (m.points[a] - m.points[b]).norm() / edge_target(a, b);
+          if (ratio > o_.split_ratio)
+          {
+            cand.push_back({ -ratio, { a, b } });
+          }
+        }
+      }
+    }
+    std::sort(cand.begin(), cand.end());
+    int done = 0;
+    for (const auto& c : cand)
+    {
+      done += split(c.second.first, c.second.second);
+    }
+    return done;
+  }
+
+  int collapse_short()
+  {
+    TriMesh& m = em_.mesh();
+    std::vector<std::pair<double, std::pair<int, int>>> cand;
+    for (int f = 0; f < m.num_faces(); ++f)
+    {
+      if (!em_.alive(f))
+      {
+        continue;
+      }
+      const Face& t = m.faces[f];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = t[k], b = t[(k + 1) % 3];
+        if (a < b && in_band(a) && in_band(b))
+        {
+          const double ratio = (m.points[a] - m.points[b]).norm() / edge_target(a, b);
+          if (ratio < o_.collapse_ratio)
+          {
+            cand.push_back({ ratio, { a, b } });
+          }
+        }
+      }
+    }
+    std::sort(cand.begin(), cand.end());
+    int done = 0;
+    for (const auto& c : cand)
+    {
+      const int a = c.second.first, b = c.second.second;
+      if (!em_.used(a) || !em_.used(b) || !em_.has_edge(a, b))
+      {
+        continue;
+      }
+      if ((m.points[a] - m.points[b]).norm() >= o_.collapse_ratio * edge_target(a, b))
+      {
+        continue;
+      }
+      done += collapse(a, b) || collapse(b, a);
+    }
+    return done;
+  }
+
+  int flip_valence()
+  {
+    TriMesh& m = em_.mesh();
+    int done = 0;
+    for (int f = 0; f < m.num_faces(); ++f)
+    {
+      if (!em_.alive(f))
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const Face t = m.faces[f];
+        const int a = t[k], b = t[(k + 1) % 3];
+        if (a < b && (in_band(a) || in_band(b)) && flip(a, b))
+        {
+          ++done;
+          break; // the face changed
+        }
+      }
+    }
+    return done;
+  }
+
+  // Renumbers the mesh without dead faces and unused vertices; fc, the targets and the face
+  // data follow.
+  void compact()
+  {
+    TriMesh& m = em_.mesh();
+    const int nv = m.num_vertices();
+    std::vector<int> map(nv, -1);
+    int next = 0;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (em_.used(v))
+      {
+        map[v] = next++;
+      }
+    }
+    TriMesh out;
+    out.points.resize(next);
+    FeatureConstraints fc = fc_;
+    fc.kind.assign(next, FeatureConstraints::Smooth);
+    fc.chain.assign(next, -1);
+    fc.region.assign(next, -1);
+    fc.line_neighbors.assign(next, { -1, -1 });
+    fc.corner_position.assign(next, Vec3::Zero());
+    std::vector<double> target(next, 0.0);
+    for (int v = 0; v < nv; ++v)
+    {
+      const int w = map[v];
+      if (w < 0)
+      {
+        continue;
+      }
+      out.points[w] = m.points[v];
+      fc.kind[w] = fc_.kind[v];
+      fc.chain[w] = fc_.chain[v];
+      fc.region[w] = fc_.region[v];
+      for (int k = 0; k < 2; ++k)
+      {
+        const int x = fc_.line_neighbors[v][k];
+        fc.line_neighbors[w][k] = x >= 0 ? map[x] : -1;
+      }
+      fc.corner_position[w] = fc_.corner_position[v];
+      target[w] = target_[v];
+    }
+    std::vector<int> data;
+    for (int f = 0; f < m.num_faces(); ++f)
+    {
+      if (em_.alive(f))
+      {
+        const Face& t = m.faces[f];
+        out.faces.push_back({ map[t[0]], map[t[1]], map[t[2]] });
+        if (face_data_)
+        {
+          data.push_back((*face_data_)[f]);
+        }
+      }
+    }
+    fc.line_edges.clear();
+    for (std::uint64_t e : line_)
+    {
+      const int a = map[e & 0xffffffffu], b = map[e >> 32];
+      if (a >= 0 && b >= 0)
+      {
+        fc.line_edges.push_back({ std::min(a, b), std::max(a, b) });
+      }
+    }
+    std::sort(fc.line_edges.begin(), fc.line_edges.end());
+    m = std::move(out);
+    fc_ = std::move(fc);
+    target_ = std::move(target);
+    if (face_data_)
+    {
+      *face_data_ = std::move(data);
+    }
+  }
+
+private:
+  bool constrained(int v) const { return fc_.kind[v] != FeatureConstraints::Smooth; }
+  bool in_band(int v) const { return band_[v] != 0 && !em_.boundary(v); }
+  double edge_target(int a, int b) const { return 0.5 * (target_[a] + target_[b]); }
+
+  void mark_band()
+  {
+    const TriMesh& m = em_.mesh();
+    const int nv = m.num_vertices();
+    band_.assign(nv, 0);
+    std::vector<int> front, next, nb;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (em_.used(v) && constrained(v))
+      {
+        band_[v] = 1;
+        front.push_back(v);
+      }
+    }
+    for (int r = 0; r < o_.rings; ++r)
+    {
+      next.clear();
+      for (int v : front)
+      {
+        em_.neighbors(v, nb);
+        for (int w : nb)
+        {
+          if (!band_[w])
+          {
+            band_[w] = 1;
+            next.push_back(w);
+          }
+        }
+      }
+      front.swap(next);
+    }
+  }
+
+  // Region of a new smooth vertex at p between a and b.
+  int region_between(int a, int b, const Vec3& p) const
+  {
+    for (int v : { a, b })
+    {
+      if (!constrained(v) && fc_.region[v] >= 0)
+      {
+        return fc_.region[v];
+      }
+    }
+    int face = -1;
+    fp_.onto_region(-1, p, nullptr, &face);
+    return face >= 0 ? fp_.lines().face_region[face] : -1;
+  }
+
+  bool split(int a, int b)
+  {
+    TriMesh& m = em_.mesh();
+    int c = -1, d = -1;
+    const int f = em_.directed_face(a, b, &c);
+    const int g = em_.directed_face(b, a, &d);
+    if (f < 0 || g < 0 || c == d)
+    {
+      return false;
+    }
+    const bool is_line = line_.count(edge_key(a, b)) > 0;
+    const Vec3 mid = 0.5 * (m.points[a] + m.points[b]);
+    Vec3 p;
+    int chain = -1, region = -1;
+    if (is_line)
+    {
+      chain = fc_.chain[a] >= 0 ? fc_.chain[a] : fc_.chain[b];
+      if (chain < 0)
+      {
+        return false; // an edge between two corners: no chain to put the vertex on
+      }
+      p = fp_.onto_chain(chain, mid);
+    }
+    else
+    {
+      region = region_between(a, b, mid);
+      p = fp_.onto_region(region, mid);
+    }
+    // The four new triangles must face the way the two old ones did.
+    const Vec3 nf = raw_normal(m.points[a], m.points[b], m.points[c]);
+    const Vec3 ng = raw_normal(m.points[b], m.points[a], m.points[d]);
+    if (raw_normal(m.points[a], p, m.points[c]).dot(nf) <= 0 ||
+      raw_normal(p, m.points[b], m.points[c]).dot(nf) <= 0 ||
+      raw_normal(m.points[b], p, m.points[d]).dot(ng) <= 0 ||
+      raw_normal(p, m.points[a], m.points[d]).dot(ng) <= 0)
+    {
+      return false;
+    }
+    const int v = em_.add_vertex(p);
+    fc_.kind.push_back(is_line ? FeatureConstraints::OnLine : FeatureConstraints::Smooth);
+    fc_.chain.push_back(chain);
+    fc_.region.push_back(region);
+    fc_.line_neighbors.push_back(is_line ? std::array<int, 2>{ a, b } : std::array<int, 2>{ -1, -1 });
+    fc_.corner_position.push_back(Vec3::Zero());
+    target_.push_back(edge_target(a, b));
+    band_.push_back(1);
+    const Face tf = m.faces[f], tg = m.faces[g];
+    em_.set_face(f, replaced(tf, b, v));
+    em_.add_face(replaced(tf, a, v));
+    em_.set_face(g, replaced(tg, a, v));
+    em_.add_face(replaced(tg, b, v));
+    if (face_data_)
+    {
+      face_data_->push_back((*face_data_)[f]);
+      face_data_->push_back((*face_data_)[g]);
+    }
+    if (is_line)
+    {
+      line_.erase(edge_key(a, b));
+      line_.insert(edge_key(a, v));
+      line_.insert(edge_key(v, b));
+      for (int x : { a, b })
+      {
+        if (fc_.kind[x] == FeatureConstraints::OnLine)
+        {
+          for (int& y : fc_.line_neighbors[x])
+          {
+            if (y == (x == a ? b : a))
+            {
+              y = v;
+            }
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  // Collapses x into y (y stays where it is).
+  bool collapse(int x, int y)
+  {
+    TriMesh& m = em_.mesh();
+    if (em_.boundary(x) || em_.boundary(y) || fc_.kind[x] == FeatureConstraints::Corner)
+    {
+      return false;
+    }
+    int other = -1;
+    if (fc_.kind[x] == FeatureConstraints::OnLine)
+    {
+      // Only along its own line, onto a line neighbour.
+      const auto& ln = fc_.line_neighbors[x];
+      if (!line_.count(edge_key(x, y)) || (ln[0] != y && ln[1] != y))
+      {
+        return false;
+      }
+      other = ln[0] == y ? ln[1] : ln[0];
+      if (other < 0 || other == y || line_.count(edge_key(y, other)))
+      {
+        return false;
+      }
+    }
+    else if (!constrained(y) && fc_.region[x] >= 0 && fc_.region[y] >= 0 &&
+      fc_.region[x] != fc_.region[y])
+    {
+      return false;
+    }
+    int c = -1, d = -1;
+    if (em_.directed_face(x, y, &c) < 0 || em_.directed_face(y, x, &d) < 0 || c == d)
+    {
+      return false;
+    }
+    // Link condition: x and y share exactly the two opposite vertices.
+    em_.neighbors(x, nx_);
+    em_.neighbors(y, ny_);
+    int common = 0;
+    for (int w : nx_)
+    {
+      common += std::find(ny_.begin(), ny_.end(), w) != ny_.end();
+    }
+    if (common != 2)
+    {
+      return false;
+    }
+    const int vx = static_cast<int>(nx_.size()), vy = static_cast<int>(ny_.size());
+    auto min_valence = [&](int v) { return constrained(v) ? 3 : 4; };
+    if (vx + vy - 4 > 9 || em_.valence(c) - 1 < min_valence(c) || em_.valence(d) - 1 < min_valence(d))
+    {
+      return false;
+    }
+    const Vec3& py = m.points[y];
+    for (int w : nx_)
+    {
+      if (w != y && (m.points[w] - py).norm() > o_.split_ratio * edge_target(w, y))
+      {
+        return false; // would make an edge to split again
+      }
+    }
+    for (int f : em_.faces_of(x))
+    {
+      const Face& t = m.faces[f];
+      if (t[0] == y || t[1] == y || t[2] == y)
+      {
+        continue;
+      }
+      const Face u = replaced(t, x, y);
+      const Vec3 n0 = raw_normal(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
+      const Vec3 n1 = raw_normal(m.points[u[0]], m.points[u[1]], m.points[u[2]]);
+      if (n1.dot(n0) <= 0.5 * n0.norm() * n1.norm())
+      {
+        return false;
+      }
+      const double after = min_angle_of(m, u);
+      if (after < 8.0 && after < min_angle_of(m, t))
+      {
+        return false;
+      }
+    }
+    const std::vector<int> faces = em_.faces_of(x);
+    for (int f : faces)
+    {
+      const Face& t = m.faces[f];
+      if (t[0] == y || t[1] == y || t[2] == y)
+      {
+        em_.kill_face(f);
+      }
+      else
+      {
+        em_.set_face(f, replaced(t, x, y));
+      }
+    }
+    if (other >= 0)
+    {
+      line_.erase(edge_key(x, y));
+      line_.erase(edge_key(x, other));
+      line_.insert(edge_key(y, other));
+      for (int z : { y, other })
+      {
+        if (fc_.kind[z] == FeatureConstraints::OnLine)
+        {
+          for (int& w : fc_.line_neighbors[z])
+          {
+            if (w == x)
+            {
+              w = z == y ? other : y;
+            }
+          }
+        }
+      }
+    }
+    fc_.kind[x] = FeatureConstraints::Smooth;
+    fc_.chain[x] = -1;
+    fc_.line_neighbors[x] = { -1, -1 };
+    return true;
+  }
+
+  bool flip(int a, int b)
+  {
+    TriMesh& m = em_.mesh();
+    if (line_.count(edge_key(a, b)) || em_.boundary(a) || em_.boundary(b))
+    {
+      return false;
+    }
+    int c = -1, d = -1;
+    const int f = em_.directed_face(a, b, &c);
+    const int g = em_.directed_face(b, a, &d);
+    if (f < 0 || g < 0 || c == d || em_.has_edge(c, d))
+    {
+      return false;
+    }
+    const int va = em_.valence(a), vb = em_.valence(b), vc = em_.valence(c), vd = em_.valence(d);
+    auto min_valence = [&](int v) { return constrained(v) || em_.boundary(v) ? 3 : 4; };
+    if (va - 1 < min_valence(a) || vb - 1 < min_valence(b))
+    {
+      return false;
+    }
+    // Valence deviation from 6 (4 on the boundary); corners have no ideal valence.
+    auto dev = [&](int v, int val) {
+      if (fc_.kind[v] == FeatureConstraints::Corner)
+      {
+        return 0;
+      }
+      const int ideal = em_.boundary(v) ? 4 : 6;
+      return (val - ideal) * (val - ideal);
+    };
+    const int before = dev(a, va) + dev(b, vb) + dev(c, vc) + dev(d, vd);
+    const int after = dev(a, va - 1) + dev(b, vb - 1) + dev(c, vc + 1) + dev(d, vd + 1);
+    if (after >= before)
+    {
+      return false;
+    }
+    const Vec3 &pa = m.points[a], &pb = m.points[b], &pc = m.points[c], &pd = m.points[d];
+    const Vec3 n_old = raw_normal(pa, pb, pc) + raw_normal(pb, pa, pd);
+    const Vec3 n1 = raw_normal(pa, pd, pc), n2 = raw_normal(pd, pb, pc);
+    const bool near_line = constrained(a) || constrained(b) || constrained(c) || constrained(d);
+    if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 ||
+      n1.dot(n2) <= (near_line ? 0.7 : 0.0) * n1.norm() * n2.norm())
+    {
+      return false;
+    }
+    const double q_before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
+    const double q_after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
+    if (q_after < std::min(q_before, 15.0))
+    {
+      return false;
+    }
+    em_.set_face(f, { a, d, c });
+    em_.set_face(g, { d, b, c });
+    return true;
+  }
+
+  EditableMesh em_;
+  const FeatureProjector& fp_;
+  FeatureConstraints& fc_;
+  const FeatureBandOptions& o_;
+  std::vector<int>* face_data_;
+  std::vector<double>& target_;
+  std::unordered_set<std::uint64_t> line_;
+  std::vector<char> band_;
+  std::vector<int> nx_, ny_;
+};
+
+} // namespace
+
+FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& surface,
+  const FeatureProjector& features, FeatureConstraints& fc, const FeatureBandOptions& options,
+  std::vector<int>* face_data)
+{
+  FeatureBandResult result;
+  if (!fc.any() || options.iterations <= 0 || mesh.faces.empty())
+  {
+    return result;
+  }
+  if (face_data && face_data->size() != mesh.faces.size())
+  {
+    face_data = nullptr;
+  }
+  std::vector<double> target = local_sizes(mesh);
+  for (int it = 0; it < options.iterations; ++it)
+  {
+    int changes = 0;
+    {
+      BandRemesher band(mesh, features, fc, options, face_data, target);
+      if (it == 0)
+      {
+        result.band_vertices = band.band_size();
+      }
+      const int s = band.split_long();
+      const int c = band.collapse_short();
+      const int f = band.flip_valence();
+      result.splits += s;
+      result.collapses += c;
+      result.flips += f;
+      changes = s + c + f;
+      band.compact();
+    }
+    if (options.relax_iterations > 0)
+    {
+      relax_with_features(mesh, surface, features, fc, options.relax_iterations, options.relax_step);
+    }
+    if (changes == 0)
+    {
+      break;
+    }
+  }
+  return result;
+}
+
+} // namespace srmesh
