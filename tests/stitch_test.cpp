@@ -479,3 +479,41 @@ TEST(Repair, FixedRadiusLetsAPinnedVertexShiftALittle)
   EXPECT_LE((m.points[v] - stay.points[v]).norm(), 0.2 * mean_edge + 1e-12);
   EXPECT_NEAR(m.points[v].z(), 0.02, 1e-12) << "moved in the tangent plane, not projected";
 }
+
+// The last vertex moves never make a sliver the mesh does not have: also not when a
+// vertex's ring is folded (a triangle facing against the surface), where any unfolding
+// position used to win, down to 3.7 degrees on the horse.
+TEST(OptimizeBadTriangles, NeverMakesASliverItDoesNotHave)
+{
+  const TriMesh sphere = test::icosphere(4);
+  const SurfaceProjector projector(sphere);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  int folded_cases = 0;
+  for (int trial = 0; trial < 100; ++trial)
+  {
+    TriMesh m = test::icosphere(2);
+    const double h = 2.0 * std::sin(0.5 * 1.1071487) / 4.0; // about the level-2 edge length
+    for (Vec3& p : m.points)
+    {
+      p = projector.onto_surface(p + 0.8 * h * Vec3(noise(rng), noise(rng), noise(rng))).point;
+    }
+    double before = 180;
+    int folded = 0;
+    for (const Face& f : m.faces)
+    {
+      const Vec3 &a = m.points[f[0]], &b = m.points[f[1]], &c = m.points[f[2]];
+      before = std::min(before, triangle_min_angle(a, b, c));
+      folded += (b - a).cross(c - a).dot((a + b + c) / 3.0) <= 0;
+    }
+    folded_cases += folded > 0;
+    optimize_bad_triangles(m, projector, 30.0, 4);
+    double after = 180;
+    for (const Face& f : m.faces)
+    {
+      after = std::min(after, triangle_min_angle(m.points[f[0]], m.points[f[1]], m.points[f[2]]));
+    }
+    EXPECT_GE(after, std::min(before, 10.0) - 1e-9) << "trial " << trial;
+  }
+  EXPECT_GT(folded_cases, 0) << "the noise folds some triangles";
+}

@@ -772,7 +772,16 @@ FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& sur
       }
       const int s = band.split_long();
       const int c = band.collapse_short();
-      const int f = band.flip_valence();
+      int f = 0;
+      for (int pass = 0; pass < options.flip_passes; ++pass)
+      {
+        const int n = band.flip_valence();
+        f += n;
+        if (n == 0)
+        {
+          break;
+        }
+      }
       result.splits += s;
       result.collapses += c;
       result.flips += f;

@@ -968,6 +968,19 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
         ref_n.push_back(smooth ? n_here : unit_normal(mesh, mesh.faces[*f]));
       }
       double best_q = ring_quality(v);
+      // When a triangle of the ring faces away from its reference (best_q = -1), any position
+      // that turns it back would win: it still may not make a sliver the ring does not have.
+      double floor_q = -1.0;
+      if (best_q < 0)
+      {
+        double plain = 180.0;
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+        {
+          plain = std::min(plain, tri_min(*f));
+        }
+        floor_q = std::min(plain, 10.0);
+      }
+      auto better = [&](double q) { return q > best_q + 1e-6 && q >= floor_q; };
       Vec3 best = old;
       for (double t : { 0.25, 0.5, 0.75, 1.0, 1.25 })
       {
@@ -979,7 +992,7 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
         mesh.points[v] = x;
         const double q = ring_quality(v);
         mesh.points[v] = old;
-        if (q > best_q + 1e-6)
+        if (better(q))
         {
           best_q = q;
           best = x;
@@ -996,7 +1009,7 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
           mesh.points[v] = x;
           const double q = ring_quality(v);
           mesh.points[v] = old;
-          if (q > best_q + 1e-6)
+          if (better(q))
           {
             best_q = q;
             best = x;
@@ -1039,7 +1052,7 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
             mesh.points[v] = x;
             const double q = ring_quality(v);
             mesh.points[v] = old;
-            if (q > best_q + 1e-6)
+            if (better(q))
             {
               best_q = q;
               best = x;

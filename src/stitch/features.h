@@ -56,7 +56,8 @@ FeatureLines detect_features(const TriMesh& mesh, double angle_degrees = 45.0,
 struct FeatureBandOptions
 {
   int rings = 2;              ///< band width in rings of vertices around the lines. Default 2.
-  int iterations = 3;         ///< split/collapse/flip/relax rounds. Default 3.
+  int iterations = 6;         ///< split/collapse/flip/relax rounds. Default 6.
+  int flip_passes = 3;        ///< valence flip passes per round. Default 3.
   double split_ratio = 4.0 / 3.0;  ///< edges longer than this times the local target are split
   double collapse_ratio = 0.8;     ///< edges shorter than this times the target are collapsed
   int relax_iterations = 4;   ///< relaxation iterations after every round. Default 4.

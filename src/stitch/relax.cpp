@@ -319,13 +319,25 @@ int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
         c /= std::max(1, k);
       }
       double best_q = ring_quality(v, n);
+      // When a triangle of the ring faces against n (best_q = -1), any position that turns it
+      // back would win: it still may not make a sliver the ring does not have.
+      double floor_q = -1.0;
+      if (best_q < 0)
+      {
+        double plain = 180.0;
+        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+        {
+          plain = std::min(plain, tri_min(*f));
+        }
+        floor_q = std::min(plain, 10.0);
+      }
       Vec3 best = old;
       for (double t : { 0.25, 0.5, 0.75, 1.0, 1.25 })
       {
         const Vec3 x = old + t * (c - old);
         mesh.points[v] = boundary ? surface.onto_boundary(x) : surface.onto_surface(x).point;
         const double q = ring_quality(v, n);
-        if (q > best_q + 1e-6)
+        if (q > best_q + 1e-6 && q >= floor_q)
         {
           best_q = q;
           best = mesh.points[v];
