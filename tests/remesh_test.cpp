@@ -207,7 +207,9 @@ TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
   EXPECT_GT(b.pipeline.missed_before, 0.02);
   expect_same_topology(b);
   expect_near_target(b, 1175);
-  EXPECT_LT(b.quality->GetHausdorffPctDiag(), 0.7 * a.quality->GetHausdorffPctDiag());
+  // Measured: 4.5 -> 2.3 % of the diagonal before the sliver guard of the last vertex moves,
+  // 4.5 -> 3.3 % after it (the second layout changes with the first pass's vertex count).
+  EXPECT_LT(b.quality->GetHausdorffPctDiag(), 0.8 * a.quality->GetHausdorffPctDiag());
 }
 
 TEST(Remesh, ImpossibleTargetIsAUsageError)
