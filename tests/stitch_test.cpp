@@ -517,3 +517,48 @@ TEST(OptimizeBadTriangles, NeverMakesASliverItDoesNotHave)
   }
   EXPECT_GT(folded_cases, 0) << "the noise folds some triangles";
 }
+
+// A vertex almost on a boundary edge, and an ear (a boundary vertex with one triangle, almost
+// on the segment between its neighbours): both slivers go, the topology stays.
+TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
+{
+  const TriMesh plane = test::grid(4, 4, 4.0, 4.0);
+  const SurfaceProjector projector(plane);
+  TriMesh m = plane;
+  auto id = [](int i, int j) { return j * 5 + i; };
+  m.points[id(2, 1)] = Vec3(1.5, 0.05, 0.0); // apex of (1,0) (2,0) at 168.6 degrees
+  m.points.emplace_back(3.5, -0.03, 0.0);   // ear over (3,0) (4,0), 176.6 degrees
+  m.faces.push_back({ id(4, 0), id(3, 0), 25 });
+  std::vector<int> data(m.faces.size());
+  for (std::size_t f = 0; f < data.size(); ++f)
+  {
+    data[f] = static_cast<int>(f);
+  }
+  const Topology before(m);
+  ASSERT_TRUE(before.is_manifold());
+  EXPECT_EQ(absorb_boundary_apexes(m, projector, 150.0, &data), 2);
+  const Topology after(m);
+  EXPECT_TRUE(after.is_manifold());
+  EXPECT_TRUE(after.is_consistently_oriented(m));
+  EXPECT_EQ(after.euler_characteristic(), before.euler_characteristic());
+  EXPECT_EQ(after.boundary_loops().size(), 1u);
+  EXPECT_EQ(m.num_vertices(), 25);
+  EXPECT_EQ(m.num_faces(), 31);
+  ASSERT_EQ(data.size(), m.faces.size());
+  EXPECT_EQ(data.back(), 31) << "face data follows the kept faces";
+  for (int v = 0; v < m.num_vertices(); ++v)
+  {
+    EXPECT_TRUE(after.is_used(v));
+  }
+  // The apex is on the boundary now, and no triangle is flat.
+  EXPECT_NEAR(m.points[id(2, 1)].y(), 0.0, 1e-12);
+  for (const Face& f : m.faces)
+  {
+    EXPECT_GT(triangle_min_angle(m.points[f[0]], m.points[f[1]], m.points[f[2]]), 10.0);
+  }
+  // Nothing to do on a clean grid, or on a closed surface.
+  TriMesh clean = plane;
+  EXPECT_EQ(absorb_boundary_apexes(clean, projector), 0);
+  TriMesh sphere = test::icosphere(2);
+  EXPECT_EQ(absorb_boundary_apexes(sphere, SurfaceProjector(test::icosphere(3))), 0);
+}

@@ -1193,6 +1193,8 @@ bool finish_with_features(TriMesh& out, const TriMesh& input, const SurfaceProje
     repair.floor_angle = 0.0;
     result.repair = repair_bad_triangles(out, projector, repair);
   }
+  result.boundary_apexes = absorb_boundary_apexes(out, projector, 150.0,
+    result.face_segment.size() == out.faces.size() ? &result.face_segment : nullptr);
   return true;
 }
 

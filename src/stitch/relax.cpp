@@ -797,4 +797,129 @@ RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
 
 } // namespace
 
+int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
+  double min_apex_angle, std::vector<int>* face_data)
+{
+  if (!surface.has_boundary() || mesh.faces.empty())
+  {
+    return 0;
+  }
+  if (face_data && face_data->size() != mesh.faces.size())
+  {
+    face_data = nullptr;
+  }
+  const double cos_limit = std::cos(min_apex_angle * 3.14159265358979323846 / 180.0);
+  int dropped_total = 0;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    const Topology topo(mesh);
+    std::vector<char> touched(mesh.points.size(), 0);
+    std::vector<char> drop(mesh.faces.size(), 0);
+    int dropped = 0;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+    {
+      const Face& t = mesh.faces[f];
+      // An ear: a boundary vertex x with this face only, almost on the segment between its two
+      // neighbours, whose edge is interior. The face goes, and x with it.
+      for (int k = 0; k < 3 && !drop[f]; ++k)
+      {
+        const int x = t[k], b = t[(k + 1) % 3], a = t[(k + 2) % 3];
+        if (topo.vertex_face_count(x) != 1 || touched[a] || touched[b] || touched[x] ||
+          topo.is_boundary_edge(topo.face_edge(f, (k + 1) % 3)))
+        {
+          continue;
+        }
+        const Vec3 u = (mesh.points[a] - mesh.points[x]).normalized();
+        const Vec3 w = (mesh.points[b] - mesh.points[x]).normalized();
+        if (u.dot(w) <= cos_limit)
+        {
+          drop[f] = 1;
+          touched[a] = touched[b] = touched[x] = 1;
+          ++dropped;
+        }
+      }
+      for (int k = 0; k < 3 && !drop[f]; ++k)
+      {
+        const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+        const int e = topo.face_edge(f, k);
+        if (!topo.is_boundary_edge(e) || topo.is_boundary_vertex(c) ||
+          topo.vertex_face_count(c) < 4 || touched[a] || touched[b] || touched[c])
+        {
+          continue;
+        }
+        const Vec3 u = (mesh.points[a] - mesh.points[c]).normalized();
+        const Vec3 w = (mesh.points[b] - mesh.points[c]).normalized();
+        if (u.dot(w) > cos_limit)
+        {
+          continue;
+        }
+        bool ok = false;
+        const Vec3 p = surface.onto_boundary(mesh.points[c], &ok);
+        if (!ok)
+        {
+          continue;
+        }
+        drop[f] = 1;
+        touched[a] = touched[b] = touched[c] = 1;
+        mesh.points[c] = p;
+        ++dropped;
+        break;
+      }
+    }
+    if (dropped == 0)
+    {
+      break;
+    }
+    std::size_t out = 0;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    {
+      if (!drop[f])
+      {
+        mesh.faces[out] = mesh.faces[f];
+        if (face_data)
+        {
+          (*face_data)[out] = (*face_data)[f];
+        }
+        ++out;
+      }
+    }
+    mesh.faces.resize(out);
+    if (face_data)
+    {
+      face_data->resize(out);
+    }
+    dropped_total += dropped;
+  }
+  if (dropped_total > 0)
+  {
+    // Ears leave their tip unused: renumber.
+    std::vector<int> map(mesh.points.size(), -1);
+    for (const Face& t : mesh.faces)
+    {
+      for (int v : t)
+      {
+        map[v] = 0;
+      }
+    }
+    int next = 0;
+    for (std::size_t v = 0; v < map.size(); ++v)
+    {
+      if (map[v] == 0)
+      {
+        mesh.points[next] = mesh.points[v];
+        map[v] = next++;
+      }
+    }
+    mesh.points.resize(next);
+    for (Face& t : mesh.faces)
+    {
+      for (int& v : t)
+      {
+        v = map[v];
+      }
+    }
+  }
+  return dropped_total;
+}
+
 } // namespace srmesh

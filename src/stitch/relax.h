@@ -106,6 +106,16 @@ struct FlipOptions
 /// so regularity is kept almost everywhere. Returns the number of flips.
 int flip_bad_edges(TriMesh& mesh, const FlipOptions& options = {});
 
+/// An interior vertex lying almost on a boundary edge (its angle in the triangle over that edge
+/// above `min_apex_angle` degrees) makes a sliver no flip can remove (boundary edges never flip):
+/// the triangle is dropped, so the vertex joins the boundary, and the vertex is moved onto the
+/// input's boundary. One face and one edge fewer: the Euler characteristic and the boundary loops
+/// are kept. Likewise an ear (a boundary vertex with a single triangle and an angle there above
+/// `min_apex_angle`) is dropped with its tip, and the vertices are renumbered. `face_data` (one
+/// value per face, optional) follows the faces. Returns the number of triangles dropped.
+int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
+  double min_apex_angle = 150.0, std::vector<int>* face_data = nullptr);
+
 /// Moves the vertices of triangles whose smallest angle is below `max_min_angle` (degrees) to
 /// the position, among candidates between the vertex and the centroid of its neighbours
 /// (projected onto the surface), that maximises the smallest angle of its triangles; keeps the

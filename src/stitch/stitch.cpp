@@ -567,6 +567,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
       }
     }
   }
+  result.boundary_apexes = absorb_boundary_apexes(out, projector, 150.0, &result.face_segment);
   result.unprojected_fixes = fix_degenerate_triangles(out, &projector);
   feature_thread.join();
   if (featured_error)
@@ -596,6 +597,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
       result.band_splits = featured.band_splits;
       result.band_collapses = featured.band_collapses;
       result.band_flips = featured.band_flips;
+      result.boundary_apexes = featured.boundary_apexes;
     }
   }
   report_progress(options.progress, 1.0);

@@ -70,6 +70,7 @@ struct StitchResult
   int band_splits = 0;            ///< feature band remeshing (remesh_feature_band): edge splits,
   int band_collapses = 0;         ///< collapses
   int band_flips = 0;             ///< and valence flips
+  int boundary_apexes = 0;        ///< slivers over boundary edges dropped (absorb_boundary_apexes)
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`
