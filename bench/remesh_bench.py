@@ -5,7 +5,11 @@ Runs the remesher at the given targets, reads the statistics it writes (`--stats
 as `srmesh stats --ref IN`), checks them against the acceptance thresholds and prints a Markdown
 table (also written to bench/results-remesh.md). Not part of the test suite.
 
-usage: /usr/bin/python3 bench/remesh_bench.py [--srmesh build/bin/srmesh] [--meshes DIR] [--quick]
+usage: /usr/bin/python3 bench/remesh_bench.py [--srmesh build/bin/srmesh] [--meshes DIR] [--quick | --all]
+
+--all runs every mesh of the shared directory (ply, obj, stl, vtp) at 30% instead, acceptance set or
+not, and writes bench/results-remesh-all.md: the same thresholds, as a view of how the remesher
+does on meshes it was not tuned on (CAD parts, NASTY inputs; a clean refusal is reported as such).
 """
 import argparse
 import json
@@ -43,14 +47,25 @@ def main():
     ap.add_argument("--meshes", default=os.path.join(ROOT, "..", "shared", "meshes"))
     ap.add_argument("--out", default=os.path.join(HERE, "results-remesh.md"))
     ap.add_argument("--quick", action="store_true", help="only the first three cases")
+    ap.add_argument("--all", action="store_true", help="every shared mesh at 30%%")
     args = ap.parse_args()
     cases = CASES[:3] if args.quick else CASES
+    if args.all:
+        names = sorted(n for n in os.listdir(args.meshes) if n.rsplit(".", 1)[-1] in ("ply", "obj", "stl", "vtp"))
+        cases = [(n, 0.30, 1) for n in names]
+        if args.out == os.path.join(HERE, "results-remesh.md"):
+            args.out = os.path.join(HERE, "results-remesh-all.md")
     rows = []
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
         for name, frac, levels in cases:
             path = os.path.join(args.meshes, name)
-            ref = input_vertices(args.srmesh, path)
+            try:
+                ref = input_vertices(args.srmesh, path)
+            except subprocess.CalledProcessError as e:
+                rows.append((name, frac, levels, 0, None, 0.0, "stats: " + " ".join(e.stderr.split())[:240]))
+                failures += 1
+                continue
             target = int(round(frac * ref["vertices"]))
             out = os.path.join(tmp, "out.vtp")
             stats = os.path.join(tmp, "stats.json")
@@ -60,7 +75,7 @@ def main():
                                   capture_output=True, text=True)
             seconds = time.time() - t0
             if proc.returncode != 0:
-                rows.append((name, frac, levels, target, None, seconds, proc.stderr.strip()))
+                rows.append((name, frac, levels, target, None, seconds, " ".join(([l for l in proc.stderr.splitlines() if "error" in l] or proc.stderr.splitlines() or [""])[-1].split())[:240]))
                 failures += 1
                 continue
             with open(stats) as f:

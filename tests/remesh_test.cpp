@@ -208,8 +208,9 @@ TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
   expect_same_topology(b);
   expect_near_target(b, 1175);
   // Measured: 4.5 -> 2.3 % of the diagonal before the sliver guard of the last vertex moves,
-  // 4.5 -> 3.3 % after it (the second layout changes with the first pass's vertex count).
-  EXPECT_LT(b.quality->GetHausdorffPctDiag(), 0.8 * a.quality->GetHausdorffPctDiag());
+  // 4.5 -> 3.3 % after it (the second layout changes with the first pass's vertex count),
+  // 4.0 -> 3.3 % since non-disk segments are cut across their handle (a better first layout).
+  EXPECT_LT(b.quality->GetHausdorffPctDiag(), 0.85 * a.quality->GetHausdorffPctDiag());
 }
 
 TEST(Remesh, ImpossibleTargetIsAUsageError)

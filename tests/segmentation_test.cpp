@@ -437,6 +437,33 @@ TEST(Segmentation, FewSitesOnHandlesAndClosedSurfacesAreSplitIntoDisks)
   EXPECT_GE(static_cast<int>(tw.sites.size()) - on_sphere, 3);
 }
 
+TEST(Segmentation, ThinTubesAreCutAcrossNotAlong)
+{
+  // A thin ring-shaped tube (circumference 0.63, length 12.6; cow.obj's tail in miniature):
+  // Lloyd segments are bands around the tube (annuli). A site across the tube from the band's
+  // site makes two disks; a site at the band's farthest vertex (along the tube) leaves two
+  // bands, and splitting went on down to segments of a single ring vertex (no face at all).
+  const TriMesh tube = test::torus(240, 12, 2.0, 0.1);
+  SegmentationOptions o;
+  o.sites = 8;
+  const Segmentation s = segment_mesh(tube, o);
+  expect_invariants(tube, s, "thin torus, 8 sites");
+  const int m = static_cast<int>(s.sites.size());
+  std::vector<int> faces(m, 0);
+  for (const Face& f : tube.faces)
+  {
+    if (s.label[f[0]] == s.label[f[1]] && s.label[f[0]] == s.label[f[2]])
+    {
+      ++faces[s.label[f[0]]];
+    }
+  }
+  EXPECT_LE(m, 3 * o.sites) << "sites added along the tube";
+  for (int i = 0; i < m; ++i)
+  {
+    EXPECT_GE(faces[i], 10) << "segment " << i << " of " << m;
+  }
+}
+
 TEST(Segmentation, TinyComponentsAndUnusedVertices)
 {
   // A lone triangle and a tetrahedron next to a sphere, plus an unused vertex.

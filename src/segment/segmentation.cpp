@@ -68,7 +68,7 @@ int vertex_components(const TriMesh& mesh, std::vector<int>& comp)
   const int n = mesh.num_vertices();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x)
+  auto find = [&](int x)
   {
     while (parent[x] != x)
     {
@@ -798,6 +798,129 @@ private:
   std::vector<char> simple_;
 };
 
+/// For each segment in `bad` (a connected segment whose vertex-induced subcomplex is not a
+/// disk), the vertex at which a new site cuts its handle or hole: the far end of the shortest
+/// non-contractible loop through the site (tree-cotree, Erickson & Whittlesey 2005). A shortest-
+/// path tree from the site inside the segment, a dual spanning tree over the segment's faces and
+/// one outer node (its boundary) built greedily from the longest loops down; each edge left over
+/// closes a non-contractible loop of length d(u) + |uv| + d(v), and the new site goes at the far
+/// endpoint of the shortest one. On a thin tube that is the vertex across the tube from the site
+/// (the farthest vertex of the segment lies along the tube instead, and cutting there leaves two
+/// rings: cow.obj's tail took 60 extra sites, one ring vertex each). -1 when no loop is found
+/// (a disk segment with a single neighbour, or a closed component): the caller falls back.
+std::vector<int> handle_cut_vertices(const TriMesh& mesh, const Topology& topo,
+  const std::vector<int>& sites, const std::vector<int>& label, const std::vector<int>& bad)
+{
+  const int n = mesh.num_vertices();
+  const int m = static_cast<int>(sites.size());
+  std::vector<int> slot(m, -1);
+  for (std::size_t k = 0; k < bad.size(); ++k)
+  {
+    slot[bad[k]] = static_cast<int>(k);
+  }
+  // Shortest-path trees inside the segments, all at once (segments do not share vertices).
+  std::vector<double> d(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (int i : bad)
+  {
+    d[sites[i]] = 0.0;
+    heap.push({0.0, sites[i]});
+  }
+  while (!heap.empty())
+  {
+    const auto [dv, v] = heap.top();
+    heap.pop();
+    if (dv > d[v])
+    {
+      continue;
+    }
+    for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+    {
+      if (label[*w] != label[v])
+      {
+        continue;
+      }
+      const double dw = dv + (mesh.points[*w] - mesh.points[v]).norm();
+      if (dw < d[*w])
+      {
+        d[*w] = dw;
+        parent[*w] = v;
+        heap.push({dw, *w});
+      }
+    }
+  }
+  // Dual nodes: faces inside a bad segment, then one outer node per bad segment.
+  const int nf = static_cast<int>(mesh.faces.size());
+  auto inside = [&](int f)
+  {
+    const Face& t = mesh.faces[f];
+    return label[t[0]] >= 0 && label[t[0]] == label[t[1]] && label[t[0]] == label[t[2]] &&
+      slot[label[t[0]]] >= 0;
+  };
+  std::vector<int> uf(nf + bad.size());
+  std::iota(uf.begin(), uf.end(), 0);
+  auto find = [&](int x)
+  {
+    while (uf[x] != x)
+    {
+      uf[x] = uf[uf[x]];
+      x = uf[x];
+    }
+    return x;
+  };
+  struct Candidate
+  {
+    double weight;
+    int e, a, b, segment;
+  };
+  std::vector<Candidate> edges;
+  for (int e = 0; e < topo.num_edges(); ++e)
+  {
+    const auto& ev = topo.edge_vertices(e);
+    const int i = label[ev[0]];
+    if (i < 0 || i != label[ev[1]] || slot[i] < 0 || parent[ev[0]] == ev[1] ||
+      parent[ev[1]] == ev[0] || !std::isfinite(d[ev[0]]) || !std::isfinite(d[ev[1]]))
+    {
+      continue;
+    }
+    int dual[2] = {nf + slot[i], nf + slot[i]};
+    int k = 0;
+    for (const int* f = topo.edge_faces_begin(e); f != topo.edge_faces_end(e) && k < 2; ++f)
+    {
+      if (inside(*f))
+      {
+        dual[k++] = *f;
+      }
+    }
+    const double w = d[ev[0]] + d[ev[1]] + (mesh.points[ev[0]] - mesh.points[ev[1]]).norm();
+    edges.push_back({w, e, dual[0], dual[1], i});
+  }
+  std::stable_sort(edges.begin(), edges.end(),
+    [](const Candidate& x, const Candidate& y) { return x.weight > y.weight; });
+  std::vector<double> best(bad.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> cut(bad.size(), -1);
+  for (const Candidate& c : edges)
+  {
+    const int ra = find(c.a), rb = find(c.b);
+    if (ra != rb)
+    {
+      uf[ra] = rb;
+      continue;
+    }
+    // Left over: closes a non-contractible loop; edges come longest first, keep the last.
+    const int k = slot[c.segment];
+    const auto& ev = topo.edge_vertices(c.e);
+    if (c.weight <= best[k])
+    {
+      best[k] = c.weight;
+      cut[k] = d[ev[0]] >= d[ev[1]] ? ev[0] : ev[1];
+    }
+  }
+  return cut;
+}
+
 struct SegmentStats
 {
   std::vector<int> v, e, f;
@@ -1133,8 +1256,9 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
       all_disks = true;
       break;
     }
-    // Split each non-disk segment by a new site at its vertex farthest from its site (behind
-    // the handle or hole the segment wraps, or opposite the site on a whole component).
+    // Split each non-disk segment by a new site across the handle or hole it wraps
+    // (handle_cut_vertices), or, when it has none (a cap with a single neighbour, a whole
+    // component), at its vertex farthest from its site.
     std::vector<int> far(m, -1);
     std::vector<double> far_d(m, -1.0);
     for (int v = 0; v < n; ++v)
@@ -1146,12 +1270,15 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
         far[i] = v;
       }
     }
+    const std::vector<int> cut = handle_cut_vertices(mesh, topo, sites, label, bad);
     int added = 0;
-    for (int i : bad)
+    for (std::size_t k = 0; k < bad.size(); ++k)
     {
-      if (far[i] >= 0 && far[i] != sites[i])
+      const int i = bad[k];
+      const int v = cut[k] >= 0 && cut[k] != sites[i] ? cut[k] : far[i];
+      if (v >= 0 && v != sites[i])
       {
-        sites.push_back(far[i]);
+        sites.push_back(v);
         ++added;
       }
     }
