@@ -22,6 +22,7 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <sys/stat.h>
@@ -82,11 +83,14 @@ void timed_run(vtkAlgorithm* a, const char* label, bool bars, double& seconds,
   seconds += since(t);
 }
 
+} // namespace
+
 // The stitcher can leave a few triangles of zero area (2A <= 1e-12 diag^2, the definition of
 // `srmesh stats`): a vertex lying exactly on the opposite edge, mostly along the boundary of
 // holes (the elephant). They are repaired without changing the surface: an interior one by
 // flipping its longest edge (the other corner lies on it), a boundary one by removing it (its
-// corner becomes a boundary vertex; only if that keeps the vertex a single fan). Cell data
+// corner becomes a boundary vertex; only if that keeps the vertex a single fan), a flat ear
+// by removing it with its tip (renumbering the points). Cell data
 // follow the faces (a flipped pair keeps the data of the two faces it replaces).
 vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int& removed)
 {
@@ -148,6 +152,7 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
     return in;
   }
   std::vector<char> alive(faces.size(), 1);
+  std::set<vtkIdType> dropped; // ear tips removed with their face
   bool changed = true;
   for (int round = 0; round < 20 && changed; ++round)
   {
@@ -203,6 +208,27 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
           changed = true;
           break; // the edge map is stale: next round
         }
+        // A flat ear: an end of the boundary edge has no other face (a spike of the boundary
+        // folded back over the apex, dragon_vrip_res3). Dropping the face and its tip keeps the
+        // Euler characteristic and the boundary loops, if the other two corners stay used.
+        std::map<vtkIdType, int> uses;
+        for (std::size_t g = 0; g < faces.size(); ++g)
+        {
+          for (vtkIdType x : faces[g])
+          {
+            uses[x] += alive[g] && (x == a || x == b || x == v) ? 1 : 0;
+          }
+        }
+        const vtkIdType tip = uses[a] == 1 ? a : (uses[b] == 1 ? b : -1);
+        const int single = (uses[a] == 1) + (uses[b] == 1) + (uses[v] == 1);
+        if (tip >= 0 && single == 1)
+        {
+          alive[f] = 0;
+          dropped.insert(tip);
+          ++removed;
+          changed = true;
+          break;
+        }
         continue;
       }
       const int g = opp->second;
@@ -227,8 +253,35 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
     return in;
   }
   auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->SetPoints(in->GetPoints());
-  out->GetPointData()->ShallowCopy(in->GetPointData());
+  if (dropped.empty())
+  {
+    out->SetPoints(in->GetPoints());
+    out->GetPointData()->ShallowCopy(in->GetPointData());
+  }
+  else
+  {
+    // Renumber the points without the dropped tips (no unused vertex in the output).
+    std::vector<vtkIdType> map(in->GetNumberOfPoints(), -1);
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataType(in->GetPoints()->GetDataType());
+    out->GetPointData()->CopyAllocate(in->GetPointData(), in->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)
+    {
+      if (!dropped.count(i))
+      {
+        map[i] = points->InsertNextPoint(in->GetPoint(i));
+        out->GetPointData()->CopyData(in->GetPointData(), i, map[i]);
+      }
+    }
+    out->SetPoints(points);
+    for (Tri& t : faces)
+    {
+      for (vtkIdType& x : t)
+      {
+        x = map[x];
+      }
+    }
+  }
   out->GetFieldData()->ShallowCopy(in->GetFieldData());
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   out->GetCellData()->CopyAllocate(in->GetCellData(), static_cast<vtkIdType>(faces.size()));
@@ -244,7 +297,6 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
   out->SetPolys(polys);
   return out;
 }
-} // namespace
 
 namespace
 {

@@ -72,6 +72,12 @@ struct RemeshPipeline
 /// processing errors with the failing filter's message).
 RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& settings);
 
+/// Repairs the zero-area triangles (2A <= 1e-12 diag^2) a stitched mesh can keep, without
+/// changing the surface: an interior one by flipping its longest edge, one on the boundary by
+/// removing it (its apex joins the boundary) or, for a flat ear, with its tip (points
+/// renumbered). Returns `in` itself when nothing was repaired. `flipped` and `removed` count.
+vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int& removed);
+
 /// Writes clean.vtp, curvature.vtp, segments.vtp, patches.vtp, submeshes.vtp, remeshed.vtp.
 void write_stages(const RemeshPipeline& p, const std::string& directory);
 

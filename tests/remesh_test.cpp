@@ -22,6 +22,7 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTesting.h>
@@ -230,6 +231,47 @@ TEST(Remesh, ImpossibleTargetIsAUsageError)
     EXPECT_NE(std::string(f.what()).find("is far above what 1 level(s) can give"), std::string::npos)
       << f.what();
   }
+}
+
+TEST(Remesh, ZeroAreaRepairDropsAFlatEarWithItsTip)
+{
+  // A unit square of two triangles and a flat ear over its bottom edge: tip (-1, 0, 0), point
+  // 0 (so the points must be renumbered), apex (0, 0, 0) on the ear's boundary edge (as the
+  // dragon's shredded boundary left it). The ear and its tip go; Euler characteristic (1) and
+  // the one boundary loop stay.
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  for (const auto& p : std::vector<std::array<double, 3>>{
+         { -1, 0, 0 }, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } })
+  {
+    points->InsertNextPoint(p.data());
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& f : std::vector<std::array<vtkIdType, 3>>{ { 1, 2, 3 }, { 1, 3, 4 }, { 2, 1, 0 } })
+  {
+    polys->InsertNextCell(3, f.data());
+  }
+  auto in = vtkSmartPointer<vtkPolyData>::New();
+  in->SetPoints(points);
+  in->SetPolys(polys);
+  int flipped = -1, removed = -1;
+  vtkSmartPointer<vtkPolyData> out = cli::repair_zero_area(in, flipped, removed);
+  EXPECT_EQ(flipped, 0);
+  EXPECT_EQ(removed, 1);
+  ASSERT_EQ(out->GetNumberOfPoints(), 4);
+  ASSERT_EQ(out->GetNumberOfPolys(), 2);
+  const TriMesh m = cli::to_trimesh(out);
+  const Topology topo(m);
+  EXPECT_EQ(topo.euler_characteristic(), 1);
+  EXPECT_EQ(topo.boundary_loops().size(), 1u);
+  for (int v = 0; v < 4; ++v)
+  {
+    EXPECT_TRUE(topo.is_used(v));
+    EXPECT_GE(m.points[v].x(), 0.0) << "the tip is gone";
+  }
+  EXPECT_NO_THROW(cli::check_output_mesh(out, "repaired"));
+  // A mesh with nothing to repair comes back as it is.
+  EXPECT_EQ(cli::repair_zero_area(out, flipped, removed).Get(), out.Get());
+  EXPECT_EQ(flipped + removed, 0);
 }
 
 namespace
