@@ -137,7 +137,7 @@ int remesh_main(int argc, char** argv)
   vtkPolyData* result = pipeline.result();
   std::cerr << "remesh: " << result->GetNumberOfPoints() << " vertices, "
             << result->GetNumberOfPolys() << " triangles from " << pipeline.sites
-            << " sites in " << pipeline.seconds << " s\n";
+            << " sites (" << pipeline.segments << " segments) in " << pipeline.seconds << " s\n";
   if (!stages.empty())
   {
     srmesh::cli::write_stages(pipeline, stages);

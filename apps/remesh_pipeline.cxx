@@ -638,6 +638,19 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
   {
     pin_missed_tips(p, s, has_sites ? 0 : target);
   }
+  p.target = has_sites ? 0 : target;
+  vtkDataArray* site_ids = p.segmentation->GetOutput()->GetFieldData()->GetArray("SiteVertexId");
+  p.segments = site_ids ? static_cast<int>(site_ids->GetNumberOfTuples()) : p.sites;
+  const long made = p.final_mesh->GetNumberOfPoints();
+  if (s.report && p.target > 0 && std::abs(double(made - target)) > 0.15 * double(target))
+  {
+    // Every segment must be a disk meeting two neighbours: components, handles, holes and thin
+    // parts set a floor on the segment count, and so on the vertex count.
+    std::cerr << "remesh: warning: " << made << " vertices, " << std::lround(100.0 * (made - target) / target)
+              << "% off the target " << target << ": " << p.segments
+              << " segments were needed to make every segment a disk meeting two neighbours "
+                 "(components, handles, holes and thin parts set a floor)\n";
+  }
   p.seconds = since(t_start);
   return p;
 }

@@ -59,6 +59,8 @@ struct RemeshPipeline
   /// The stitcher's output after the zero-area repair (null until the run is done).
   vtkSmartPointer<vtkPolyData> final_mesh;
   int sites = 0;          ///< sites of the final segmentation request
+  int segments = 0;       ///< segments made (sites plus those added for disk segments)
+  long target = 0;        ///< vertex target of the calibration (0 with exactly `sites`)
   int pinned = 0;         ///< sites pinned at missed tips in the kept result (0: first pass kept)
   double missed_before = 0; ///< largest distance of a cleaned-input vertex to the first pass's
                             ///< result, fraction of the diagonal (0 when pinning is off)

@@ -4,6 +4,7 @@
 
 #include "curvature/curvature.h"
 #include "mesh/topology.h"
+#include "patch/patch_builder.h"
 #include "test_meshes.h"
 #include "vtkSRMeshConvertInternal.h"
 #include "vtkSRSegmentation.h"
@@ -462,6 +463,25 @@ TEST(Segmentation, ThinTubesAreCutAcrossNotAlong)
   {
     EXPECT_GE(faces[i], 10) << "segment " << i << " of " << m;
   }
+}
+
+TEST(Segmentation, AnOpenDiskComponentGetsTwoSegmentsMeetingItsBoundary)
+{
+  // A square grid beside a sphere, one site each: the grid's only segment would meet nothing but
+  // its boundary loop, so no corner (truck.obj's small open parts failed the patch builder with
+  // "has a single neighbour and no corner"). It is split, and the layout builds.
+  const TriMesh both = merge(test::grid(12, 12), test::icosphere(2), Vec3(5, 0, 0));
+  SegmentationOptions o;
+  o.sites = 2;
+  const Segmentation s = segment_mesh(both, o);
+  expect_invariants(both, s, "grid + sphere, 2 sites");
+  int on_grid = 0;
+  for (int v : s.sites)
+  {
+    on_grid += v < test::grid(12, 12).num_vertices() ? 1 : 0;
+  }
+  EXPECT_GE(on_grid, 2);
+  EXPECT_NO_THROW(build_patches(both, s));
 }
 
 TEST(Segmentation, TinyComponentsAndUnusedVertices)

@@ -1208,6 +1208,17 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
   std::vector<int> label = std::move(fm.source);
   std::vector<double> distance = std::move(fm.distance);
   bool all_disks = false;
+  std::vector<int> loop_of(n, -1);
+  {
+    const std::vector<std::vector<int>> loops = topo.boundary_loops();
+    for (std::size_t k = 0; k < loops.size(); ++k)
+    {
+      for (int v : loops[k])
+      {
+        loop_of[v] = static_cast<int>(k);
+      }
+    }
+  }
   for (int round = 0; round < options.max_split_rounds; ++round)
   {
     reassign_islands(mesh, topo, sites, label, distance);
@@ -1217,10 +1228,6 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
     }
     const int m = static_cast<int>(sites.size());
     const SegmentStats s = segment_counts(mesh, topo, label, m);
-    // A segment away from the boundary with a single neighbouring segment (one of two segments
-    // covering a closed component, or a cap inside another segment) meets no corner, and the patch builder cannot
-    // make a polygon of it: it is split like a non-disk one (issue 7: truck.obj's small closed
-    // components).
     std::vector<std::set<int>> neighbours(m);
     for (const Face& f : mesh.faces)
     {
@@ -1234,18 +1241,21 @@ Segmentation segment_mesh(const TriMesh& mesh, const SegmentationOptions& option
         }
       }
     }
-    std::vector<char> on_boundary(m, 0);
+    // Boundary loops count as neighbours (the patch builder closes each by a virtual vertex):
+    // a segment needs two neighbours in all to meet a corner. A disk-shaped open component
+    // covered by one segment has a single one, its boundary (truck.obj's small open parts).
+    std::vector<std::set<int>> loops_touched(m);
     for (int v = 0; v < n; ++v)
     {
-      if (label[v] >= 0 && topo.is_boundary_vertex(v))
+      if (label[v] >= 0 && loop_of[v] >= 0)
       {
-        on_boundary[label[v]] = 1;
+        loops_touched[label[v]].insert(loop_of[v]);
       }
     }
     std::vector<int> bad;
     for (int i = 0; i < m; ++i)
     {
-      if (s.v[i] - s.e[i] + s.f[i] != 1 || (neighbours[i].size() == 1 && !on_boundary[i]))
+      if (s.v[i] - s.e[i] + s.f[i] != 1 || neighbours[i].size() + loops_touched[i].size() < 2)
       {
         bad.push_back(i);
       }
