@@ -214,6 +214,18 @@ TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
   EXPECT_LT(b.quality->GetHausdorffPctDiag(), 0.85 * a.quality->GetHausdorffPctDiag());
 }
 
+TEST(Remesh, BoundaryEdgesDoNotCutAcrossRoundHoles)
+{
+  // The CAD part's four round holes at 30%: boundary edges that cut across a hole rim (a
+  // chord, or a triangle over a chord whose apex sits on the rim) left 3.5% of the diagonal
+  // between the output and the input; split on the rim / dropped, 1.45% (measured).
+  const RemeshRun r = remesh("mech_holes_shark.ply", 1574);
+  expect_same_topology(r);
+  expect_near_target(r, 1574);
+  EXPECT_LT(r.quality->GetHausdorffPctDiag(), 2.0);
+  EXPECT_GT(r.quality->GetQavg(), 0.84);
+}
+
 TEST(Remesh, ImpossibleTargetIsAUsageError)
 {
   auto in = cli::read_mesh(test::data_path("pinion.ply"));

@@ -520,6 +520,97 @@ TEST(OptimizeBadTriangles, NeverMakesASliverItDoesNotHave)
 
 // A vertex almost on a boundary edge, and an ear (a boundary vertex with one triangle, almost
 // on the segment between its neighbours): both slivers go, the topology stays.
+namespace
+{
+// A flat annulus, hole radius 1, outer radius 3: `na` vertices per ring, `nr` rings.
+TriMesh annulus(int na, int nr)
+{
+  TriMesh m;
+  for (int j = 0; j < nr; ++j)
+  {
+    const double r = 1.0 + 2.0 * j / (nr - 1);
+    for (int i = 0; i < na; ++i)
+    {
+      const double a = 2.0 * 3.14159265358979323846 * i / na;
+      m.points.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
+    }
+  }
+  for (int j = 0; j + 1 < nr; ++j)
+  {
+    for (int i = 0; i < na; ++i)
+    {
+      const int a = j * na + i, b = j * na + (i + 1) % na;
+      const int c = a + na, d = b + na;
+      m.faces.push_back({ a, b, d });
+      m.faces.push_back({ a, d, c });
+    }
+  }
+  return m;
+}
+} // namespace
+
+TEST(SplitFarBoundaryEdges, ChordsAcrossARoundHoleAreSplitOnTheInputRim)
+{
+  // The input's hole rim has 96 vertices; the coarse copy's 10 chords cut 0.049 into the
+  // hole (1 - cos 18 deg), 0.58% of the diagonal (8.5), over the 0.4% threshold.
+  const TriMesh input = annulus(96, 9);
+  const SurfaceProjector projector(input);
+  TriMesh m = annulus(10, 5);
+  std::vector<int> data(m.faces.size(), 7);
+  const Topology before(m);
+  // The coarse copy's diagonals make 11-degree halves at the hole: the angle floor is 5 here.
+  const int splits = split_far_boundary_edges(m, projector, 0.004, 5.0, 2, &data);
+  EXPECT_GE(splits, 10);
+  const Topology after(m);
+  EXPECT_TRUE(after.is_manifold());
+  EXPECT_TRUE(after.is_consistently_oriented(m));
+  EXPECT_EQ(after.euler_characteristic(), before.euler_characteristic());
+  EXPECT_EQ(after.boundary_loops().size(), 2u);
+  EXPECT_EQ(data.size(), m.faces.size());
+  // Every hole-rim edge now runs within the threshold of the rim; new vertices are on it.
+  const double tau = 0.004 * bounding_box_diagonal(input.points);
+  for (int e = 0; e < after.num_edges(); ++e)
+  {
+    const auto& ev = after.edge_vertices(e);
+    const Vec3 mid = 0.5 * (m.points[ev[0]] + m.points[ev[1]]);
+    if (after.is_boundary_edge(e) && mid.norm() < 2.0)
+    {
+      EXPECT_LT(1.0 - mid.norm(), tau) << "edge " << ev[0] << "-" << ev[1];
+    }
+  }
+  for (int v = annulus(10, 5).num_vertices(); v < m.num_vertices(); ++v)
+  {
+    EXPECT_TRUE(std::abs(m.points[v].norm() - 1.0) < 1e-9 || std::abs(m.points[v].norm() - 3.0) < 1e-9)
+      << "new vertex " << v << " off the input's rims";
+  }
+  // An apex already on the rim: the triangle over the chord covers part of the hole and goes.
+  TriMesh fan = annulus(96, 2);
+  // Rim vertices 0, 1, 2 with faces (0,1,97),(0,97,96),(1,2,98),(1,98,97): replace the rim
+  // edges 0-1 and 1-2 by the chord 0-2 with vertex 1 inside (not on the boundary).
+  TriMesh cut;
+  cut.points = fan.points;
+  for (const Face& f : fan.faces)
+  {
+    cut.faces.push_back(f);
+  }
+  cut.faces.push_back({ 2, 1, 0 }); // fills the notch: 1 becomes interior, 0-2 a chord
+  const Topology cb(cut);
+  ASSERT_TRUE(cb.is_manifold());
+  ASSERT_FALSE(cb.is_boundary_vertex(1));
+  const TriMesh rim = annulus(96, 2);
+  const SurfaceProjector fine(rim); // holds a reference to the mesh
+  EXPECT_EQ(split_far_boundary_edges(cut, fine, 1e-5, 12.0, 2, nullptr), 1);
+  const Topology ca(cut);
+  EXPECT_TRUE(ca.is_boundary_vertex(1));
+  EXPECT_EQ(ca.euler_characteristic(), cb.euler_characteristic());
+  EXPECT_EQ(cut.num_faces(), fan.num_faces());
+  // Nothing to do on the input itself, or on a closed surface.
+  TriMesh same = input;
+  EXPECT_EQ(split_far_boundary_edges(same, projector), 0);
+  TriMesh sphere = test::icosphere(2);
+  EXPECT_EQ(split_far_boundary_edges(sphere, SurfaceProjector(test::icosphere(3))), 0);
+}
+
 TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
 {
   const TriMesh plane = test::grid(4, 4, 4.0, 4.0);

@@ -1195,6 +1195,8 @@ bool finish_with_features(TriMesh& out, const TriMesh& input, const SurfaceProje
   }
   result.boundary_apexes = absorb_boundary_apexes(out, projector, 150.0,
     result.face_segment.size() == out.faces.size() ? &result.face_segment : nullptr);
+  result.boundary_splits = split_far_boundary_edges(out, projector, 0.004, 12.0, 2,
+    result.face_segment.size() == out.faces.size() ? &result.face_segment : nullptr);
   return true;
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <thread>
 #include <cstdint>
@@ -440,6 +441,174 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
     }
   }
   return result;
+}
+
+int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface, double threshold,
+  double min_angle, int passes, std::vector<int>* face_data)
+{
+  if (threshold <= 0 || passes <= 0 || mesh.faces.empty() || !surface.has_boundary())
+  {
+    return 0;
+  }
+  if (face_data && face_data->size() != mesh.faces.size())
+  {
+    face_data = nullptr;
+  }
+  const TriMesh& input = surface.surface();
+  const double tau = threshold * bounding_box_diagonal(input.points);
+  // The input's boundary loops, and for each loop vertex its loop and position in it.
+  const std::vector<std::vector<int>> loops = Topology(input).boundary_loops();
+  std::vector<std::pair<int, int>> where(input.points.size(), { -1, -1 });
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    for (std::size_t i = 0; i < loops[l].size(); ++i)
+    {
+      where[loops[l][i]] = { static_cast<int>(l), static_cast<int>(i) };
+    }
+  }
+  const auto nearest_loop_vertex = [&](const Vec3& p)
+  {
+    // Candidates: the ends of the input boundary edge nearest p.
+    const Vec3 q = surface.onto_boundary(p);
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const auto& loop : loops)
+    {
+      for (int v : loop)
+      {
+        const double d = (input.points[v] - q).squaredNorm();
+        if (d < best_d)
+        {
+          best_d = d;
+          best = v;
+        }
+      }
+    }
+    return best;
+  };
+  const auto segment_distance = [](const Vec3& p, const Vec3& a, const Vec3& b)
+  {
+    const Vec3 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    return (a + t * ab - p).norm();
+  };
+  int splits = 0;
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    const Topology topo(mesh);
+    const int faces_before = mesh.num_faces();
+    std::vector<char> drop(faces_before, 0), dropped(mesh.points.size(), 0);
+    int done = 0;
+    for (int f = 0; f < faces_before; ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (!topo.is_boundary_edge(topo.face_edge(f, k)) || dropped[mesh.faces[f][0]] ||
+          dropped[mesh.faces[f][1]] || dropped[mesh.faces[f][2]])
+        {
+          continue;
+        }
+        const Face t = mesh.faces[f];
+        const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+        const Vec3 pa = mesh.points[a], pb = mesh.points[b], pc = mesh.points[c];
+        const Vec3 mid = 0.5 * (pa + pb);
+        if ((surface.onto_boundary(mid) - mid).norm() <= tau)
+        {
+          continue;
+        }
+        // The input boundary between the ends' nearest loop vertices, the shorter way round:
+        // its vertex farthest from the edge is where the edge cuts across the hole.
+        const int ia = nearest_loop_vertex(pa), ib = nearest_loop_vertex(pb);
+        if (ia < 0 || ib < 0 || ia == ib || where[ia].first != where[ib].first)
+        {
+          continue;
+        }
+        const std::vector<int>& loop = loops[where[ia].first];
+        const int n = static_cast<int>(loop.size());
+        const int forward = (where[ib].second - where[ia].second + n) % n;
+        const int step = forward <= n - forward ? 1 : n - 1;
+        const int count = std::min(forward, n - forward);
+        int far = -1;
+        double far_d = tau;
+        for (int i = 1, j = (where[ia].second + step) % n; i < count; ++i, j = (j + step) % n)
+        {
+          const double d = segment_distance(input.points[loop[j]], pa, pb);
+          if (d > far_d)
+          {
+            far_d = d;
+            far = loop[j];
+          }
+        }
+        if (far < 0)
+        {
+          continue;
+        }
+        const Vec3 m = input.points[far];
+        if ((m - pc).norm() <= 1e-3 * tau)
+        {
+          // The apex already lies on that boundary point: the triangle covers part of the hole
+          // and goes (the apex joins the boundary: one face and one edge fewer, Euler
+          // characteristic and loops kept), unless the apex is on the boundary already.
+          if (!topo.is_boundary_vertex(c) && !dropped[c])
+          {
+            drop[f] = 1;
+            dropped[a] = dropped[b] = dropped[c] = 1;
+            ++done;
+            break;
+          }
+          continue;
+        }
+        if (triangle_min_angle(pa, m, pc) < min_angle || triangle_min_angle(m, pb, pc) < min_angle)
+        {
+          continue;
+        }
+        // Both halves face the way the triangle did.
+        const Vec3 n0 = (pb - pa).cross(pc - pa);
+        if ((m - pa).cross(pc - pa).dot(n0) <= 0 || (pb - m).cross(pc - m).dot(n0) <= 0)
+        {
+          continue;
+        }
+        const int v = mesh.num_vertices();
+        mesh.points.push_back(m);
+        mesh.faces[f] = { a, v, c };
+        mesh.faces.push_back({ v, b, c });
+        if (face_data)
+        {
+          face_data->push_back((*face_data)[f]);
+        }
+        ++done;
+        break; // one edge per face and pass
+      }
+    }
+    if (std::find(drop.begin(), drop.end(), 1) != drop.end())
+    {
+      std::size_t out = 0;
+      for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+      {
+        if (f < drop.size() && drop[f])
+        {
+          continue;
+        }
+        mesh.faces[out] = mesh.faces[f];
+        if (face_data)
+        {
+          (*face_data)[out] = (*face_data)[f];
+        }
+        ++out;
+      }
+      mesh.faces.resize(out);
+      if (face_data)
+      {
+        face_data->resize(out);
+      }
+    }
+    splits += done;
+    if (done == 0)
+    {
+      break;
+    }
+  }
+  return splits;
 }
 
 } // namespace srmesh

@@ -568,6 +568,8 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     }
   }
   result.boundary_apexes = absorb_boundary_apexes(out, projector, 150.0, &result.face_segment);
+  result.boundary_splits =
+    split_far_boundary_edges(out, projector, 0.004, 12.0, 2, &result.face_segment);
   result.unprojected_fixes = fix_degenerate_triangles(out, &projector);
   feature_thread.join();
   if (featured_error)
@@ -598,6 +600,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
       result.band_collapses = featured.band_collapses;
       result.band_flips = featured.band_flips;
       result.boundary_apexes = featured.boundary_apexes;
+      result.boundary_splits = featured.boundary_splits;
     }
   }
   report_progress(options.progress, 1.0);
