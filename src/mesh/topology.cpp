@@ -8,6 +8,16 @@
 namespace srmesh
 {
 
+int find_root(std::vector<int>& parent, int x)
+{
+  while (parent[x] != x)
+  {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
 Topology::Topology(const TriMesh& mesh)
   : num_vertices_(mesh.num_vertices())
 {
@@ -213,13 +223,7 @@ int Topology::num_nonmanifold_vertices() const
     const int* local = vf_.data() + vf_offset_[v];
     parent.resize(n);
     std::iota(parent.begin(), parent.end(), 0);
-    auto find = [&](int x) {
-      while (parent[x] != x)
-      {
-        x = parent[x] = parent[parent[x]];
-      }
-      return x;
-    };
+    auto find = [&](int x) { return find_root(parent, x); };
     auto index_of = [&](int f) {
       return static_cast<int>(std::find(local, local + n, f) - local);
     };

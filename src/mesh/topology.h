@@ -8,6 +8,9 @@
 namespace srmesh
 {
 
+/// Root of x in a union-find forest (`parent[r] == r` at roots), halving the path on the way.
+int find_root(std::vector<int>& parent, int x);
+
 /// Undirected edges, edge-face and vertex-face incidence, boundary loops and components.
 /// Works on any triangle soup (non-manifold edges are counted, not rejected).
 class Topology

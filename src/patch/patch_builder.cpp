@@ -90,16 +90,6 @@ private:
 
 void verify_layout(const Topology& topo, const PatchLayout& layout);
 
-int find_root(std::vector<int>& parent, int i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
 class PatchBuilder
 {
 public:

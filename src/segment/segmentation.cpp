@@ -68,15 +68,7 @@ int vertex_components(const TriMesh& mesh, std::vector<int>& comp)
   const int n = mesh.num_vertices();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x)
-  {
-    while (parent[x] != x)
-    {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  };
+  auto find = [&](int x) { return find_root(parent, x); };
   std::vector<char> used(n, 0);
   for (const Face& f : mesh.faces)
   {
@@ -861,15 +853,7 @@ std::vector<int> handle_cut_vertices(const TriMesh& mesh, const Topology& topo,
   };
   std::vector<int> uf(nf + bad.size());
   std::iota(uf.begin(), uf.end(), 0);
-  auto find = [&](int x)
-  {
-    while (uf[x] != x)
-    {
-      uf[x] = uf[uf[x]];
-      x = uf[x];
-    }
-    return x;
-  };
+  auto find = [&](int x) { return find_root(uf, x); };
   struct Candidate
   {
     double weight;
@@ -1034,15 +1018,7 @@ std::vector<bool> segment_is_disk(const TriMesh& mesh, const std::vector<int>& l
   const int n = mesh.num_vertices();
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x)
-  {
-    while (parent[x] != x)
-    {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  };
+  auto find = [&](int x) { return find_root(parent, x); };
   for (int e = 0; e < topo.num_edges(); ++e)
   {
     const auto& ev = topo.edge_vertices(e);

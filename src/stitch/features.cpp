@@ -35,16 +35,6 @@ Vec3 unit_normal(const TriMesh& m, const Face& f)
   return len > 0 ? Vec3(n / len) : Vec3::Zero();
 }
 
-int find_root(std::vector<int>& parent, int x)
-{
-  while (parent[x] != x)
-  {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
-
 double polyline_length(const TriMesh& m, const std::vector<int>& chain)
 {
   double len = 0;
