@@ -158,6 +158,7 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
   {
     changed = false;
     std::map<std::pair<vtkIdType, vtkIdType>, int> edge; // directed edge -> face
+    std::map<vtkIdType, int> uses;                         // point -> faces using it
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
       if (alive[f])
@@ -165,6 +166,7 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
         for (int k = 0; k < 3; ++k)
         {
           edge[{ faces[f][k], faces[f][(k + 1) % 3] }] = static_cast<int>(f);
+          ++uses[faces[f][k]];
         }
       }
     }
@@ -211,14 +213,6 @@ vtkSmartPointer<vtkPolyData> repair_zero_area(vtkPolyData* in, int& flipped, int
         // A flat ear: an end of the boundary edge has no other face (a spike of the boundary
         // folded back over the apex, dragon_vrip_res3). Dropping the face and its tip keeps the
         // Euler characteristic and the boundary loops, if the other two corners stay used.
-        std::map<vtkIdType, int> uses;
-        for (std::size_t g = 0; g < faces.size(); ++g)
-        {
-          for (vtkIdType x : faces[g])
-          {
-            uses[x] += alive[g] && (x == a || x == b || x == v) ? 1 : 0;
-          }
-        }
         const vtkIdType tip = uses[a] == 1 ? a : (uses[b] == 1 ? b : -1);
         const int single = (uses[a] == 1) + (uses[b] == 1) + (uses[v] == 1);
         if (tip >= 0 && single == 1)
@@ -379,6 +373,14 @@ int run_after_curvature(RemeshPipeline& p, const RemeshSettings& s, int sites, l
 // two-sided Hausdorff distance by a tenth, costs at most 0.01 of Qavg, and its vertex count is
 // within 10% of the target (or no farther from it than the first pass); otherwise the best
 // result's settings run again so every stage's output belongs to the kept result.
+// Segments of the segmentation the pipeline holds (the sites asked for plus those the disk
+// invariant added).
+int segments_made(const RemeshPipeline& p)
+{
+  vtkDataArray* site_ids = p.segmentation->GetOutput()->GetFieldData()->GetArray("SiteVertexId");
+  return site_ids ? static_cast<int>(site_ids->GetNumberOfTuples()) : p.sites;
+}
+
 void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
 {
   const TriMesh input = to_trimesh(p.clean->GetOutput());
@@ -407,9 +409,7 @@ void pin_missed_tips(RemeshPipeline& p, const RemeshSettings& s, long target)
     o.threads = 2;
     return compute_distance(mesh, input, o).hausdorff / diag;
   };
-  vtkDataArray* site_ids =
-    p.segmentation->GetOutput()->GetFieldData()->GetArray("SiteVertexId");
-  const int segments = site_ids ? static_cast<int>(site_ids->GetNumberOfTuples()) : p.sites;
+  const int segments = segments_made(p);
   for (int round = 0; round < 2; ++round)
   {
     const TriMesh current = to_trimesh(p.final_mesh);
@@ -639,8 +639,7 @@ RemeshPipeline run_remesh(vtkPolyData* input, const RemeshSettings& s)
     pin_missed_tips(p, s, has_sites ? 0 : target);
   }
   p.target = has_sites ? 0 : target;
-  vtkDataArray* site_ids = p.segmentation->GetOutput()->GetFieldData()->GetArray("SiteVertexId");
-  p.segments = site_ids ? static_cast<int>(site_ids->GetNumberOfTuples()) : p.sites;
+  p.segments = segments_made(p);
   const long made = p.final_mesh->GetNumberOfPoints();
   if (s.report && p.target > 0 && std::abs(double(made - target)) > 0.15 * double(target))
   {

@@ -440,7 +440,7 @@ TEST(Segmentation, FewSitesOnHandlesAndClosedSurfacesAreSplitIntoDisks)
 
 TEST(Segmentation, ThinTubesAreCutAcrossNotAlong)
 {
-  // A thin ring-shaped tube (circumference 0.63, length 12.6; cow.obj's tail in miniature):
+  // A thin ring-shaped tube (circumference 0.63, length 12.6; like the thin tube of cow.obj):
   // Lloyd segments are bands around the tube (annuli). A site across the tube from the band's
   // site makes two disks; a site at the band's farthest vertex (along the tube) leaves two
   // bands, and splitting went on down to segments of a single ring vertex (no face at all).
@@ -470,7 +470,8 @@ TEST(Segmentation, AnOpenDiskComponentGetsTwoSegmentsMeetingItsBoundary)
   // A square grid beside a sphere, one site each: the grid's only segment would meet nothing but
   // its boundary loop, so no corner (truck.obj's small open parts failed the patch builder with
   // "has a single neighbour and no corner"). It is split, and the layout builds.
-  const TriMesh both = merge(test::grid(12, 12), test::icosphere(2), Vec3(5, 0, 0));
+  const TriMesh grid = test::grid(12, 12);
+  const TriMesh both = merge(grid, test::icosphere(2), Vec3(5, 0, 0));
   SegmentationOptions o;
   o.sites = 2;
   const Segmentation s = segment_mesh(both, o);
@@ -478,7 +479,7 @@ TEST(Segmentation, AnOpenDiskComponentGetsTwoSegmentsMeetingItsBoundary)
   int on_grid = 0;
   for (int v : s.sites)
   {
-    on_grid += v < test::grid(12, 12).num_vertices() ? 1 : 0;
+    on_grid += v < grid.num_vertices() ? 1 : 0;
   }
   EXPECT_GE(on_grid, 2);
   EXPECT_NO_THROW(build_patches(both, s));

@@ -584,21 +584,15 @@ TEST(SplitFarBoundaryEdges, ChordsAcrossARoundHoleAreSplitOnTheInputRim)
       << "new vertex " << v << " off the input's rims";
   }
   // An apex already on the rim: the triangle over the chord covers part of the hole and goes.
-  TriMesh fan = annulus(96, 2);
+  const TriMesh fan = annulus(96, 2);
   // Rim vertices 0, 1, 2 with faces (0,1,97),(0,97,96),(1,2,98),(1,98,97): replace the rim
   // edges 0-1 and 1-2 by the chord 0-2 with vertex 1 inside (not on the boundary).
-  TriMesh cut;
-  cut.points = fan.points;
-  for (const Face& f : fan.faces)
-  {
-    cut.faces.push_back(f);
-  }
+  TriMesh cut = fan;
   cut.faces.push_back({ 2, 1, 0 }); // fills the notch: 1 becomes interior, 0-2 a chord
   const Topology cb(cut);
   ASSERT_TRUE(cb.is_manifold());
   ASSERT_FALSE(cb.is_boundary_vertex(1));
-  const TriMesh rim = annulus(96, 2);
-  const SurfaceProjector fine(rim); // holds a reference to the mesh
+  const SurfaceProjector fine(fan); // holds a reference to the mesh
   EXPECT_EQ(split_far_boundary_edges(cut, fine, 1e-5, 12.0, 2, nullptr), 1);
   const Topology ca(cut);
   EXPECT_TRUE(ca.is_boundary_vertex(1));

@@ -797,6 +797,29 @@ RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
 
 } // namespace
 
+void remove_faces(TriMesh& mesh, const std::vector<char>& drop, std::vector<int>* face_data)
+{
+  std::size_t out = 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    if (f < drop.size() && drop[f])
+    {
+      continue;
+    }
+    mesh.faces[out] = mesh.faces[f];
+    if (face_data)
+    {
+      (*face_data)[out] = (*face_data)[f];
+    }
+    ++out;
+  }
+  mesh.faces.resize(out);
+  if (face_data)
+  {
+    face_data->resize(out);
+  }
+}
+
 int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
   double min_apex_angle, std::vector<int>* face_data)
 {
@@ -870,24 +893,7 @@ int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
     {
       break;
     }
-    std::size_t out = 0;
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-    {
-      if (!drop[f])
-      {
-        mesh.faces[out] = mesh.faces[f];
-        if (face_data)
-        {
-          (*face_data)[out] = (*face_data)[f];
-        }
-        ++out;
-      }
-    }
-    mesh.faces.resize(out);
-    if (face_data)
-    {
-      face_data->resize(out);
-    }
+    remove_faces(mesh, drop, face_data);
     dropped_total += dropped;
   }
   if (dropped_total > 0)

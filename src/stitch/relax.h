@@ -106,6 +106,10 @@ struct FlipOptions
 /// so regularity is kept almost everywhere. Returns the number of flips.
 int flip_bad_edges(TriMesh& mesh, const FlipOptions& options = {});
 
+/// Removes the faces f with drop[f] set (faces past the end of `drop` stay), keeping the order
+/// of the rest; `face_data` (one entry per face, optional) follows. Points are left as they are.
+void remove_faces(TriMesh& mesh, const std::vector<char>& drop, std::vector<int>* face_data);
+
 /// An interior vertex lying almost on a boundary edge (its angle in the triangle over that edge
 /// above `min_apex_angle` degrees) makes a sliver no flip can remove (boundary edges never flip):
 /// the triangle is dropped, so the vertex joins the boundary, and the vertex is moved onto the

@@ -466,9 +466,11 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface, dou
       where[loops[l][i]] = { static_cast<int>(l), static_cast<int>(i) };
     }
   }
+  // The loop vertex nearest the input boundary point closest to p; the first in loop order on
+  // a tie (coincident copies of a split vertex lie on different loops). A linear scan: it runs
+  // only for the few boundary edges farther than tau from the input boundary.
   const auto nearest_loop_vertex = [&](const Vec3& p)
   {
-    // Candidates: the ends of the input boundary edge nearest p.
     const Vec3 q = surface.onto_boundary(p);
     int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
@@ -580,28 +582,7 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface, dou
         break; // one edge per face and pass
       }
     }
-    if (std::find(drop.begin(), drop.end(), 1) != drop.end())
-    {
-      std::size_t out = 0;
-      for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-      {
-        if (f < drop.size() && drop[f])
-        {
-          continue;
-        }
-        mesh.faces[out] = mesh.faces[f];
-        if (face_data)
-        {
-          (*face_data)[out] = (*face_data)[f];
-        }
-        ++out;
-      }
-      mesh.faces.resize(out);
-      if (face_data)
-      {
-        face_data->resize(out);
-      }
-    }
+    remove_faces(mesh, drop, face_data);
     splits += done;
     if (done == 0)
     {

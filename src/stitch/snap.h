@@ -90,15 +90,19 @@ struct FarEdgeResult
 FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
   const FarEdgeOptions& options = {}, std::vector<int>* face_data = nullptr);
 
-/// Boundary edges that cut across a hole of the input (a chord of a round hole: the points at
-/// 1/4, 1/2 and 3/4 of the edge farther than `threshold` x the input's bounding-box diagonal
-/// from the input's boundary) are split at the input boundary point nearest their middle, when
-/// both halves of the triangle over the edge keep a smallest angle of `min_angle` degrees and
-/// the two new boundary edges run at least twice as close. Up to `passes` passes. The new
-/// vertex and face are appended; `face_data` is extended with the entry of the face split.
-/// Returns the number of splits (each adds one vertex and one face).
+/// Boundary edges that cut across a hole of the input (a chord of a round hole: the edge's middle
+/// farther than `threshold` x the input's bounding-box diagonal from the input's boundary). The
+/// input rim between the input boundary vertices nearest the edge's ends (the shorter way round)
+/// is searched for its vertex farthest from the edge, and
+/// - when the triangle's apex already sits there, the triangle goes (it covers part of the hole;
+///   the apex joins the boundary: one face and one edge fewer, Euler characteristic and loops
+///   kept), unless the apex is on the boundary already;
+/// - otherwise the edge is split at that rim vertex, when both halves face the way the triangle
+///   did and keep a smallest angle of `min_angle` degrees (the new vertex and face are appended).
+/// At most one edge per face and pass, up to `passes` passes; `face_data` follows. Returns the
+/// number of splits and triangles dropped.
 int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
-  double threshold = 0.004, double min_angle = 15.0, int passes = 2,
+  double threshold = 0.004, double min_angle = 12.0, int passes = 2,
   std::vector<int>* face_data = nullptr);
 
 } // namespace srmesh

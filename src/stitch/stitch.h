@@ -71,7 +71,7 @@ struct StitchResult
   int band_collapses = 0;         ///< collapses
   int band_flips = 0;             ///< and valence flips
   int boundary_apexes = 0;        ///< slivers over boundary edges dropped (absorb_boundary_apexes)
-  int boundary_splits = 0;        ///< boundary edges cutting across holes split (split_far_boundary_edges)
+  int boundary_splits = 0;        ///< chords across holes split or dropped (split_far_boundary_edges)
 };
 
 /// Triangulates the strip between polyline `a` (a submesh boundary, S1 -> S2) and polyline `b`
