@@ -798,7 +798,8 @@ private:
 /// closes a non-contractible loop of length d(u) + |uv| + d(v), and the new site goes at the far
 /// endpoint of the shortest one. On a thin tube that is the vertex across the tube from the site
 /// (the farthest vertex of the segment lies along the tube instead, and cutting there leaves two
-/// rings: cow.obj's tail took 60 extra sites, one ring vertex each). -1 when no loop is found
+/// bands: on a thin tube of cow.obj, 12 vertices round, splitting went on down to segments of a
+/// single ring vertex, and 41 sites became 110 segments). -1 when no loop is found
 /// (a disk segment with a single neighbour, or a closed component): the caller falls back.
 std::vector<int> handle_cut_vertices(const TriMesh& mesh, const Topology& topo,
   const std::vector<int>& sites, const std::vector<int>& label, const std::vector<int>& bad)
