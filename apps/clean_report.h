@@ -8,6 +8,8 @@ class vtkSRClean;
 
 namespace srmesh
 {
+struct CleanResult;
+
 namespace cli
 {
 
@@ -15,6 +17,8 @@ namespace cli
 /// zero count are not printed; "clean: nothing to fix" when there were none), then the
 /// components and the output size. Dropped components are reported as "clean: warning: ...".
 void print_clean_report(vtkSRClean* clean, std::ostream& os);
+/// The same for the cleaning of a remesh run (`min_component_faces` as CleanOptions).
+void print_clean_report(const CleanResult& clean, int min_component_faces, std::ostream& os);
 
 } // namespace cli
 } // namespace srmesh

@@ -97,11 +97,6 @@ void discard_outputs(int argc, char** argv);
 /// single "srmesh: error:" line.
 std::string one_line(const std::string& message);
 
-/// Checks the remesher's output before it is written: every edge in at most two triangles, one
-/// fan per vertex, no triangle with 2*area <= 1e-12 * (bbox diagonal)^2 (the definition of
-/// `srmesh stats`). Throws a processing error naming what is wrong.
-void check_output_mesh(vtkPolyData* mesh, const std::string& what);
-
 /// Updates `algorithm`; if it reports an error (or the output is empty), throws a processing
 /// error with the filter's own message.
 void run(vtkAlgorithm* algorithm, ExitCode code = kProcessing);

@@ -234,19 +234,18 @@ int compare_main(int argc, char** argv)
   vtkSmartPointer<vtkPolyData> cleaned;
   long target = target_arg;
   bool failed = false; // a method threw: exit 4 after the table
-  srmesh::cli::RemeshPipeline p;
+  srmesh::cli::RemeshRun p;
   if (has("srmesh"))
   {
-    srmesh::cli::RemeshSettings s;
+    srmesh::RemeshOptions s;
     s.target_vertices = has_target ? target_arg : 0;
-    s.levels = levels;
-    s.seed = seed;
-    s.report = !json;
+    s.fit.levels = levels;
+    s.segmentation.seed = static_cast<std::uint64_t>(seed);
     Row r;
     r.method = "srmesh";
     try
     {
-      p = srmesh::cli::run_remesh(input, s);
+      p = srmesh::cli::run_remesh(input, s, false, !json);
     }
     catch (const Failure& f)
     {
@@ -261,8 +260,8 @@ int compare_main(int argc, char** argv)
     {
       r.ran = true;
       r.mesh = p.result();
-      r.seconds = p.seconds;
-      cleaned = p.clean->GetOutput();
+      r.seconds = p.core.seconds.total;
+      cleaned = p.cleaned;
       target = r.mesh->GetNumberOfPoints();
     }
     rows.push_back(r);
@@ -280,11 +279,11 @@ int compare_main(int argc, char** argv)
   }
   if (has("srmesh") && rows[0].ran)
   {
-    std::cerr << "compare: srmesh stages (s): clean " << fmt(p.stage_seconds[0], 2)
-              << ", curvature " << fmt(p.stage_seconds[1], 2) << ", segmentation "
-              << fmt(p.stage_seconds[2], 2) << ", patches " << fmt(p.stage_seconds[3], 2)
-              << ", fit " << fmt(p.stage_seconds[4], 2) << ", stitch "
-              << fmt(p.stage_seconds[5], 2) << "\n";
+    const srmesh::RemeshSeconds& t = p.core.seconds;
+    std::cerr << "compare: srmesh stages (s): clean " << fmt(t.clean, 2) << ", curvature "
+              << fmt(t.curvature, 2) << ", segmentation " << fmt(t.segmentation, 2)
+              << ", patches " << fmt(t.patches, 2) << ", fit " << fmt(t.fit, 2) << ", stitch "
+              << fmt(t.stitch, 2) << "\n";
   }
   if (target > cleaned->GetNumberOfPoints() && (has("qem") || has("cvt_clustering")))
   {

@@ -43,13 +43,32 @@ ProgressBar::ProgressBar(vtkAlgorithm* algorithm, const std::string& label, bool
   cb->Delete();
 }
 
+ProgressBar::ProgressBar(const std::string& label, bool enabled)
+  : algorithm_(nullptr)
+  , label_(label)
+  , enabled_(enabled)
+{
+}
+
+void ProgressBar::set_label(const std::string& label)
+{
+  if (label != label_)
+  {
+    label_ = label;
+    last_percent_ = -1;
+  }
+}
+
 ProgressBar::~ProgressBar()
 {
   if (!enabled_)
   {
     return;
   }
-  algorithm_->RemoveObserver(tag_);
+  if (algorithm_)
+  {
+    algorithm_->RemoveObserver(tag_);
+  }
   if (last_percent_ >= 0)
   {
     show(1.0);
@@ -59,6 +78,10 @@ ProgressBar::~ProgressBar()
 
 void ProgressBar::show(double fraction)
 {
+  if (!enabled_)
+  {
+    return;
+  }
   const int percent = static_cast<int>(100 * std::min(1.0, std::max(0.0, fraction)));
   if (percent == last_percent_)
   {

@@ -16,11 +16,15 @@ class ProgressBar
 {
 public:
   ProgressBar(vtkAlgorithm* algorithm, const std::string& label, bool enabled);
+  /// A bar fed by show() only.
+  ProgressBar(const std::string& label, bool enabled);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   void show(double fraction);
+  /// Shows `label` from the next show() on.
+  void set_label(const std::string& label);
 
 private:
   vtkAlgorithm* algorithm_;

@@ -1,6 +1,7 @@
 #include "vtkSRClean.h"
 
 #include "vtkSRMeshConvertInternal.h"
+#include "vtkSRStagesInternal.h"
 
 #include "clean/clean.h"
 
@@ -67,17 +68,6 @@ void vtkSRClean::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
 }
 
-namespace
-{
-void add_count(vtkFieldData* fd, const char* name, int value)
-{
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->SetNumberOfTuples(1);
-  a->SetValue(0, value);
-  fd->AddArray(a);
-}
-} // namespace
 
 int vtkSRClean::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -114,34 +104,7 @@ int vtkSRClean::RequestData(
     this->NumberOfSmallComponentFacesRemoved = r.small_component_faces_removed;
     this->Internals->ComponentSizes = r.component_sizes;
 
-    vtkSmartPointer<vtkPolyData> cleaned = srmesh::bridge::to_polydata(r.mesh);
-    output->ShallowCopy(cleaned);
-    vtkPointData* inPd = input->GetPointData();
-    vtkPointData* outPd = output->GetPointData();
-    const vtkIdType n = static_cast<vtkIdType>(r.vertex_map.size());
-    outPd->CopyAllocate(inPd, n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      outPd->CopyData(inPd, r.vertex_map[i], i);
-    }
-    outPd->AddArray(srmesh::bridge::make_int_array("Original_Point_Id", r.vertex_map));
-    output->GetCellData()->AddArray(
-      srmesh::bridge::make_int_array("Original_Triangle_Id", r.face_map));
-    vtkFieldData* fd = output->GetFieldData();
-    add_count(fd, "Clean_Welded_Vertices", r.welded_vertices);
-    add_count(fd, "Clean_Unused_Vertices", r.unused_vertices_removed);
-    add_count(fd, "Clean_Repeated_Index_Faces", r.repeated_index_faces_removed);
-    add_count(fd, "Clean_Zero_Area_Faces", r.zero_area_faces_removed);
-    add_count(fd, "Clean_Crack_Edges_Split", r.crack_edges_split);
-    add_count(fd, "Clean_Duplicate_Faces", r.duplicate_faces_removed);
-    add_count(fd, "Clean_NonManifold_Edges", r.nonmanifold_edges);
-    add_count(fd, "Clean_NonManifold_Vertices", r.nonmanifold_vertices);
-    add_count(fd, "Clean_Split_Vertices", r.vertices_added_by_splitting);
-    add_count(fd, "Clean_Orientation_Cuts", r.edges_cut_for_orientation);
-    add_count(fd, "Clean_Flipped_Faces", r.flipped_faces);
-    add_count(fd, "Clean_Components", r.num_components());
-    add_count(fd, "Clean_Small_Components_Removed", r.small_components_removed);
-    add_count(fd, "Clean_Small_Component_Faces_Removed", r.small_component_faces_removed);
+    output->ShallowCopy(srmesh::bridge::clean_to_polydata(r, input));
   }
   catch (const srmesh::Error& e)
   {

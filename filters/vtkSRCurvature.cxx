@@ -1,6 +1,7 @@
 #include "vtkSRCurvature.h"
 
 #include "vtkSRMeshConvertInternal.h"
+#include "vtkSRStagesInternal.h"
 
 #include "curvature/curvature.h"
 
@@ -30,12 +31,7 @@ int vtkSRCurvature::RequestData(
     options.progress = srmesh::bridge::progress_for(this);
     const srmesh::CurvatureResult r = srmesh::compute_curvature(mesh, options);
     output->ShallowCopy(input);
-    vtkPointData* pd = output->GetPointData();
-    pd->AddArray(srmesh::bridge::make_array("Gauss_Curvature", r.gauss));
-    pd->AddArray(srmesh::bridge::make_array("Mean_Curvature", r.mean));
-    pd->AddArray(srmesh::bridge::make_array("Vertex_Area", r.area));
-    pd->AddArray(srmesh::bridge::make_array("Curvature_Density", r.density));
-    pd->SetActiveScalars("Curvature_Density");
+    srmesh::bridge::add_curvature_arrays(output, r);
   }
   catch (const srmesh::Error& e)
   {

@@ -1,6 +1,7 @@
 #include "vtkSRSegmentation.h"
 
 #include "vtkSRMeshConvertInternal.h"
+#include "vtkSRStagesInternal.h"
 
 #include "segment/segmentation.h"
 
@@ -124,27 +125,8 @@ int vtkSRSegmentation::RequestData(
       output->ShallowCopy(tri);
       output->GetPointData()->PassData(input->GetPointData());
     }
-    vtkPointData* pd = output->GetPointData();
-    pd->AddArray(srmesh::bridge::make_int_array("SegmentId", seg.label));
-    pd->AddArray(srmesh::bridge::make_array("GeodesicDistance", seg.distance));
-    pd->AddArray(srmesh::bridge::make_int_array("VertexType", seg.vertex_type));
-    if (!given || options.curvature_density.empty())
-    {
-      pd->AddArray(srmesh::bridge::make_array("Curvature_Density", seg.density));
-    }
-    pd->SetActiveScalars("SegmentId");
-    output->GetCellData()->AddArray(srmesh::bridge::make_int_array("FaceType", seg.face_type));
-    auto sites = vtkSmartPointer<vtkIdTypeArray>::New();
-    sites->SetName("SiteVertexId");
-    sites->SetNumberOfTuples(static_cast<vtkIdType>(seg.sites.size()));
-    for (std::size_t i = 0; i < seg.sites.size(); ++i)
-    {
-      sites->SetValue(static_cast<vtkIdType>(i), seg.sites[i]);
-    }
-    output->GetFieldData()->AddArray(sites);
-    vtkSmartPointer<vtkDataArray> energy =
-      srmesh::bridge::make_array("LloydEnergy", seg.lloyd_energy);
-    output->GetFieldData()->AddArray(energy);
+    srmesh::bridge::add_segmentation_arrays(
+      output, seg, !given || options.curvature_density.empty());
   }
   catch (const srmesh::Error& e)
   {

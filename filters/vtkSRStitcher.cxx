@@ -2,6 +2,7 @@
 
 #include "vtkSRLayoutInternal.h"
 #include "vtkSRMeshConvertInternal.h"
+#include "vtkSRStagesInternal.h"
 
 #include "stitch/stitch.h"
 
@@ -45,16 +46,6 @@ void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
 }
 
-namespace
-{
-void add_count(vtkFieldData* fd, const char* name, int value)
-{
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-} // namespace
 
 int vtkSRStitcher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -89,17 +80,7 @@ int vtkSRStitcher::RequestData(
     const srmesh::StitchResult r = srmesh::stitch_submeshes(input, layout, submeshes, options);
     output->ShallowCopy(srmesh::bridge::to_polydata(r.mesh));
     output->GetCellData()->AddArray(srmesh::bridge::make_int_array("SegmentId", r.face_segment));
-    add_count(output->GetFieldData(), "MergedVertices", r.merged_vertices);
-    add_count(output->GetFieldData(), "StripFaces", r.strip_faces);
-    add_count(output->GetFieldData(), "CornerFaces", r.corner_faces);
-    add_count(output->GetFieldData(), "Flips", r.flips);
-    add_count(output->GetFieldData(), "SnappedVertices", r.snap.snapped);
-    add_count(output->GetFieldData(), "FarEdgeFlips", r.far_edge_flips);
-    add_count(output->GetFieldData(), "FarEdgeSplits", r.far_edge_splits);
-    add_count(output->GetFieldData(), "RepairMoves", r.repair.moves);
-    add_count(output->GetFieldData(), "RepairFlips", r.repair.flips);
-    add_count(output->GetFieldData(), "FeatureChains", r.feature_chains);
-    add_count(output->GetFieldData(), "FeatureVertices", r.features_used ? r.feature_vertices : 0);
+    srmesh::bridge::add_stitch_counts(output->GetFieldData(), r);
   }
   catch (const srmesh::Error& e)
   {

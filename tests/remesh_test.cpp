@@ -1,5 +1,5 @@
-// The whole remesher (apps/remesh_pipeline: clean -> curvature -> segmentation -> patches ->
-// fit -> stitch) on small real meshes: topology kept, vertex count on target, quality floors,
+// The whole remesher (srmesh::remesh: clean -> curvature -> segmentation -> patches -> fit ->
+// stitch) on small real meshes: topology kept, vertex count on target, quality floors,
 // determinism, the paper's strips measured against mid-curve merging, and image regression of
 // the final meshes (needs X: ctest runs under xvfb-run -a).
 #include "cli.h"
@@ -9,7 +9,10 @@
 #include "test_meshes.h"
 
 #include "mesh/topology.h"
+#include "remesh/output_check.h"
+#include "remesh/remesh.h"
 
+#include "vtkSRMeshConvertInternal.h"
 #include "vtkSRClean.h"
 #include "vtkSRCurvature.h"
 #include "vtkSRPatchBuilder.h"
@@ -38,25 +41,24 @@ namespace
 {
 struct RemeshRun
 {
-  cli::RemeshPipeline pipeline;
+  cli::RemeshRun pipeline;
   vtkSmartPointer<vtkSRMeshQuality> quality;
   TriMesh input, output;
 };
 
-RemeshRun remesh(const std::string& name, long target, const cli::RemeshSettings& base = {})
+RemeshRun remesh(const std::string& name, long target, const RemeshOptions& base = {})
 {
   RemeshRun r;
   auto in = cli::read_mesh(test::data_path(name));
-  cli::RemeshSettings s = base;
+  RemeshOptions s = base;
   s.target_vertices = target;
-  s.report = false;
-  r.pipeline = cli::run_remesh(in, s);
+  r.pipeline = cli::run_remesh(in, s, false, false);
   r.quality = vtkSmartPointer<vtkSRMeshQuality>::New();
   r.quality->SetInputData(r.pipeline.result());
   r.quality->SetReferenceData(in);
   cli::run(r.quality);
-  r.input = cli::to_trimesh(r.pipeline.clean->GetOutput());
-  r.output = cli::to_trimesh(r.pipeline.result());
+  r.input = r.pipeline.core.clean.mesh;
+  r.output = r.pipeline.core.mesh;
   return r;
 }
 
@@ -131,31 +133,27 @@ TEST(Remesh, SameSeedSameMeshOtherSeedOtherMesh)
   {
     ASSERT_EQ(a.output.points[i], b.output.points[i]) << "vertex " << i;
   }
-  cli::RemeshSettings other;
-  other.seed = 7;
+  RemeshOptions other;
+  other.segmentation.seed = 7;
   const RemeshRun c = remesh("bunny_lowres.ply", 550, other);
   EXPECT_NE(a.output.faces, c.output.faces);
 }
 
 TEST(Remesh, TwoLevelsFourTimesTheTriangles)
 {
-  cli::RemeshSettings s;
+  RemeshOptions s;
   s.sites = 40;
-  s.levels = 1;
+  s.fit.levels = 1;
   s.pin_threshold = 0.0; // the same layout at both levels (pinning depends on the result)
-  auto in = cli::read_mesh(test::data_path("kitten.ply"));
-  s.report = false;
-  const cli::RemeshPipeline one = cli::run_remesh(in, s);
-  s.levels = 2;
-  const cli::RemeshPipeline two = cli::run_remesh(in, s);
+  const TriMesh in = bridge::to_trimesh(cli::read_mesh(test::data_path("kitten.ply")));
+  const RemeshResult one = srmesh::remesh(in, s);
+  s.fit.levels = 2;
+  const RemeshResult two = srmesh::remesh(in, s);
   // Same segmentation and layout; every patch triangle is split in four once more. The
   // stitcher's error-driven edge splits (two faces each) come on top.
-  auto splits = [](const cli::RemeshPipeline& p) {
-    return static_cast<vtkIdType>(
-      p.stitcher->GetOutput()->GetFieldData()->GetArray("FarEdgeSplits")->GetTuple1(0));
-  };
-  EXPECT_EQ(two.result()->GetNumberOfPolys() - 2 * splits(two),
-    4 * (one.result()->GetNumberOfPolys() - 2 * splits(one)));
+  EXPECT_EQ(two.mesh.num_faces() - 2 * two.stitch.far_edge_splits,
+    4 * (one.mesh.num_faces() - 2 * one.stitch.far_edge_splits));
+  EXPECT_EQ(one.full_runs, 1);
 }
 
 TEST(Remesh, PaperStripsAreValidAndOnTarget)
@@ -163,25 +161,25 @@ TEST(Remesh, PaperStripsAreValidAndOnTarget)
   // The paper's stitching: submesh boundaries kept apart, strips zipped by the Q/R rule and
   // corner holes closed by corner faces. Valid, on target (the calibration counts the
   // unshared boundary vertices), and after relaxation well shaped (README, "Stitching").
-  cli::RemeshSettings paper;
-  paper.paper_strips = true;
+  RemeshOptions paper;
+  paper.stitch.mode = StitchMode::PaperStrips;
   const RemeshRun p = remesh("kitten.ply", 1500, paper);
   expect_same_topology(p);
   expect_near_target(p, 1500);
-  EXPECT_GT(p.pipeline.stitcher->GetOutput()->GetFieldData()->GetArray("StripFaces")->GetTuple1(0), 0);
+  EXPECT_GT(p.pipeline.result()->GetFieldData()->GetArray("StripFaces")->GetTuple1(0), 0);
   EXPECT_GE(p.quality->GetQavg(), 0.85);
 }
 
 TEST(Remesh, EveryStageImprovesWhatItIsFor)
 {
-  cli::RemeshSettings raw;
-  raw.relax_iterations = 0;
-  raw.snap_threshold = 0;
-  raw.repair = false;
+  RemeshOptions raw;
+  raw.stitch.relax.iterations = 0;
+  raw.stitch.snap.threshold = 0;
+  raw.stitch.flip = false;
   const RemeshRun bare = remesh("kitten.ply", 1500, raw);
-  cli::RemeshSettings relaxed = raw;
-  relaxed.relax_iterations = 10;
-  relaxed.repair = true;
+  RemeshOptions relaxed = raw;
+  relaxed.stitch.relax.iterations = 10;
+  relaxed.stitch.flip = true;
   const RemeshRun rel = remesh("kitten.ply", 1500, relaxed);
   const RemeshRun full = remesh("kitten.ply", 1500);
   EXPECT_GT(rel.quality->GetQavg(), bare.quality->GetQavg()) << "relaxation improves shapes";
@@ -196,16 +194,17 @@ TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
 {
   // The dinosaur at 30%: the first layout cuts fingers and the tail tip (4.5% of the diagonal).
   // Creases off in both runs (they change the first layout; this test is about pinning).
-  cli::RemeshSettings one_pass;
+  RemeshOptions one_pass;
   one_pass.pin_threshold = 0.0;
-  one_pass.features = false;
-  cli::RemeshSettings two_pass;
-  two_pass.features = false;
+  one_pass.stitch.features.enabled = false;
+  RemeshOptions two_pass;
+  two_pass.stitch.features.enabled = false;
   const RemeshRun a = remesh("dino.ply", 1175, one_pass);
   const RemeshRun b = remesh("dino.ply", 1175, two_pass);
-  EXPECT_EQ(a.pipeline.pinned, 0);
-  EXPECT_GT(b.pipeline.pinned, 0);
-  EXPECT_GT(b.pipeline.missed_before, 0.02);
+  EXPECT_EQ(a.pipeline.core.pinned, 0);
+  EXPECT_GT(b.pipeline.core.pinned, 0);
+  EXPECT_GT(b.pipeline.core.missed_before, 0.02);
+  EXPECT_LE(b.pipeline.core.full_runs, 3);
   expect_same_topology(b);
   expect_near_target(b, 1175);
   // Measured: 4.5 -> 2.3 % of the diagonal before the sliver guard of the last vertex moves,
@@ -229,12 +228,11 @@ TEST(Remesh, BoundaryEdgesDoNotCutAcrossRoundHoles)
 TEST(Remesh, ImpossibleTargetIsAUsageError)
 {
   auto in = cli::read_mesh(test::data_path("pinion.ply"));
-  cli::RemeshSettings s;
+  RemeshOptions s;
   s.target_vertices = 100000000;
-  s.report = false;
   try
   {
-    cli::run_remesh(in, s);
+    cli::run_remesh(in, s, false, false);
     FAIL();
   }
   catch (const cli::Failure& f)
@@ -251,27 +249,17 @@ TEST(Remesh, ZeroAreaRepairDropsAFlatEarWithItsTip)
   // 0 (so the points must be renumbered), apex (0, 0, 0) on the ear's boundary edge (as the
   // dragon's shredded boundary left it). The ear and its tip go; Euler characteristic (1) and
   // the one boundary loop stay.
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  for (const auto& p : std::vector<std::array<double, 3>>{
-         { -1, 0, 0 }, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } })
-  {
-    points->InsertNextPoint(p.data());
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  for (const auto& f : std::vector<std::array<vtkIdType, 3>>{ { 1, 2, 3 }, { 1, 3, 4 }, { 2, 1, 0 } })
-  {
-    polys->InsertNextCell(3, f.data());
-  }
-  auto in = vtkSmartPointer<vtkPolyData>::New();
-  in->SetPoints(points);
-  in->SetPolys(polys);
-  int flipped = -1, removed = -1;
-  vtkSmartPointer<vtkPolyData> out = cli::repair_zero_area(in, flipped, removed);
-  EXPECT_EQ(flipped, 0);
-  EXPECT_EQ(removed, 1);
-  ASSERT_EQ(out->GetNumberOfPoints(), 4);
-  ASSERT_EQ(out->GetNumberOfPolys(), 2);
-  const TriMesh m = cli::to_trimesh(out);
+  TriMesh in;
+  in.points = { Vec3(-1, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0) };
+  in.faces = { { 1, 2, 3 }, { 1, 3, 4 }, { 2, 1, 0 } };
+  std::vector<int> data = { 10, 11, 12 };
+  TriMesh m = in;
+  const ZeroAreaRepair r = repair_zero_area(m, &data);
+  EXPECT_EQ(r.flipped, 0);
+  EXPECT_EQ(r.removed, 1);
+  ASSERT_EQ(m.num_vertices(), 4);
+  ASSERT_EQ(m.num_faces(), 2);
+  EXPECT_EQ(data, (std::vector<int>{ 10, 11 })) << "face data follow the faces";
   const Topology topo(m);
   EXPECT_EQ(topo.euler_characteristic(), 1);
   EXPECT_EQ(topo.boundary_loops().size(), 1u);
@@ -280,10 +268,54 @@ TEST(Remesh, ZeroAreaRepairDropsAFlatEarWithItsTip)
     EXPECT_TRUE(topo.is_used(v));
     EXPECT_GE(m.points[v].x(), 0.0) << "the tip is gone";
   }
-  EXPECT_NO_THROW(cli::check_output_mesh(out, "repaired"));
-  // A mesh with nothing to repair comes back as it is.
-  EXPECT_EQ(cli::repair_zero_area(out, flipped, removed).Get(), out.Get());
-  EXPECT_EQ(flipped + removed, 0);
+  EXPECT_NO_THROW(check_output_mesh(m, "repaired"));
+  EXPECT_THROW(check_output_mesh(in, "the ear"), ProcessingError);
+  // A mesh with nothing to repair stays as it is.
+  const TriMesh before = m;
+  const ZeroAreaRepair again = repair_zero_area(m);
+  EXPECT_EQ(again.flipped + again.removed, 0);
+  EXPECT_EQ(m.faces, before.faces);
+}
+
+TEST(Remesh, ZeroAreaRepairFlipsAnInteriorSliver)
+{
+  // Two triangles over the diagonal of a square whose fifth point lies on it: the zero-area
+  // triangle (0, 4, 2) inside is repaired by flipping its longest edge, the surface unchanged.
+  TriMesh m;
+  m.points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(0.5, 0.5, 0) };
+  m.faces = { { 0, 1, 2 }, { 0, 2, 4 }, { 0, 4, 3 }, { 4, 2, 3 } };
+  const ZeroAreaRepair r = repair_zero_area(m);
+  EXPECT_EQ(r.flipped, 1);
+  EXPECT_EQ(r.removed, 0);
+  EXPECT_NO_THROW(check_output_mesh(m, "flipped"));
+}
+
+TEST(Remesh, OutputCheckNamesWhatIsWrong)
+{
+  TriMesh m;
+  m.points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0) };
+  m.faces = { { 0, 1, 1 } };
+  try
+  {
+    check_output_mesh(m, "the mesh");
+    FAIL();
+  }
+  catch (const ProcessingError& e)
+  {
+    EXPECT_STREQ(e.what(),
+      "the mesh has 1 triangles with a repeated corner (a bug: please report it with the input)");
+  }
+  m.faces = { { 0, 1, 2 }, { 0, 1, 2 }, { 0, 1, 2 } };
+  try
+  {
+    check_output_mesh(m, "the mesh");
+    FAIL();
+  }
+  catch (const ProcessingError& e)
+  {
+    EXPECT_STREQ(e.what(), "the mesh is not a valid mesh (3 non-manifold edges, 3 non-manifold "
+                           "vertices, 0 degenerate triangles); nothing was written");
+  }
 }
 
 namespace

@@ -116,7 +116,6 @@ QualityResult compute_quality(const TriMesh& mesh, const QualityOptions& options
   r.quality.resize(nf);
   r.min_angle.resize(nf);
   const double diag = bounding_box_diagonal(mesh.points);
-  const double degenerate_limit = options.degenerate_tolerance * diag * diag;
   r.q_min = std::numeric_limits<double>::infinity();
   r.theta_min = std::numeric_limits<double>::infinity();
   double q_sum = 0.0, theta_sum = 0.0;
@@ -135,7 +134,7 @@ QualityResult compute_quality(const TriMesh& mesh, const QualityOptions& options
     q_sum += q;
     theta_sum += t;
     below_30 += t < 30.0;
-    r.degenerate_triangles += (b - a).cross(c - a).norm() <= degenerate_limit;
+    r.degenerate_triangles += degenerate_triangle(a, b, c, diag, options.degenerate_tolerance);
   }
   r.q_avg = q_sum / nf;
   r.theta_min_avg = theta_sum / nf;

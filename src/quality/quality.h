@@ -17,11 +17,23 @@ double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c);
 /// atan2(|u x v|, u . v), exact for slivers; a corner with a zero-length side counts as 0.
 double triangle_min_angle(const Vec3& a, const Vec3& b, const Vec3& c);
 
+/// Default relative tolerance of degenerate_triangle().
+constexpr double kDegenerateTolerance = 1e-12;
+
+/// The one zero-area predicate of srmesh (`srmesh stats`, the remesher's repair and its output
+/// check): |(b - a) x (c - a)| (twice the area) is at most tolerance * diag^2, `diag` the
+/// bounding-box diagonal of the mesh.
+inline bool degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c, double diag,
+  double tolerance = kDegenerateTolerance)
+{
+  return (b - a).cross(c - a).norm() <= tolerance * diag * diag;
+}
+
 struct QualityOptions
 {
-  /// A triangle is degenerate when |(b - a) x (c - a)| (twice its area) is at most
+  /// A triangle is degenerate (degenerate_triangle()) when twice its area is at most
   /// degenerate_tolerance * D^2, D the bounding-box diagonal of the mesh's points.
-  double degenerate_tolerance = 1e-12;
+  double degenerate_tolerance = kDegenerateTolerance;
   /// Report progress through this callback (optional).
   ProgressCallback progress;
 };

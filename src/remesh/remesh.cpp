@@ -1,135 +1,491 @@
 #include "remesh/remesh.h"
 
-#include "mesh/closest_point.h"
-#include "mesh/topology.h"
+#include "quality/quality.h"
+#include "remesh/output_check.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <thread>
+#include <sstream>
+#include <utility>
 
 namespace srmesh
 {
 
 namespace
 {
-// Vertex count after `levels` Loop refinements of a mesh with v vertices, e edges, f faces.
-long refined_vertex_count(long v, long e, long f, int levels)
-{
-  for (int l = 0; l < levels; ++l)
-  {
-    const long v2 = v + e;
-    const long e2 = 2 * e + 3 * f;
-    f *= 4;
-    v = v2;
-    e = e2;
-  }
-  return v;
-}
-} // namespace
+using Clock = std::chrono::steady_clock;
 
-
-long predicted_refined_vertices(const TriMesh& control, int levels)
+double since(Clock::time_point t)
 {
-  const Topology topo(control);
-  long v = 0;
-  for (int i = 0; i < control.num_vertices(); ++i)
-  {
-    v += topo.is_used(i);
-  }
-  return refined_vertex_count(v, topo.num_edges(), topo.num_faces(), levels);
+  return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-long predicted_unshared_vertices(const std::vector<int>& sides_per_patch, int levels)
+// One pass of stages 3-5 (segmentation, patches, fit, stitch, zero-area repair).
+struct Pass
 {
-  long total = 0;
-  for (int n : sides_per_patch)
+  int sites = 0; ///< sites requested
+  Segmentation segmentation;
+  PatchLayout layout;
+  std::vector<Submesh> submeshes;
+  StitchResult stitch;
+  TriMesh mesh;
+  std::vector<int> face_segment;
+  ZeroAreaRepair zero_area;
+};
+
+// A stage's share of the progress bar: the whole run is mapped onto [0, 1] as clean 0-0.03,
+// curvature 0.03-0.06, first pass 0.06-0.7, pinned passes 0.7-1.
+struct ProgressSpan
+{
+  double begin = 0, end = 1;
+};
+
+class Remesher
+{
+public:
+  Remesher(const TriMesh& input, const RemeshOptions& options)
+    : input_(input)
+    , o_(options)
   {
-    total += refined_vertex_count(n + 1, 2L * n, n, levels); // a fan of n triangles
   }
-  return total;
+
+  RemeshResult run();
+
+private:
+  void clean_input();
+  void check_settings();
+  void compute_curvature_density();
+  void first_pass();
+  void pin_missed_tips();
+
+  void segment_to_target(Pass& pass, int sites, long target);
+  void segment(Pass& pass, int sites);
+  void fit_and_stitch(Pass& pass);
+  Pass run_pass(int sites, long target);
+
+  void note(const std::string& text);
+  ProgressCallback stage_progress(const char* stage, double begin, double end) const;
+  ProgressCallback pass_progress(const char* stage, double begin, double end) const;
+  double hausdorff(const TriMesh& mesh) const;
+
+  const TriMesh& input_;
+  const RemeshOptions& o_;
+  RemeshResult r_;
+  std::vector<double> density_;
+  std::vector<int> pins_;
+  int seed_ = 1;
+  long target_ = 0; ///< 0 with exact sites
+  double diag_ = 0;
+  Pass kept_;
+  ProgressSpan pass_span_{ 0.06, 0.7 };
+};
+
+void Remesher::note(const std::string& text)
+{
+  r_.notes.push_back(text);
+  if (o_.log)
+  {
+    o_.log(text);
+  }
 }
 
-int initial_sites_for_target(long target_vertices, int levels)
+ProgressCallback Remesher::stage_progress(const char* stage, double begin, double end) const
 {
-  const double per_site = 3.0 * std::pow(4.0, levels);
-  return static_cast<int>(std::max(1.0, std::round(target_vertices / per_site)));
+  if (!o_.progress)
+  {
+    return {};
+  }
+  const RemeshProgress& p = o_.progress;
+  const std::string name = stage;
+  return [&p, name, begin, end](double f) { return p(name, begin + (end - begin) * f); };
 }
 
-} // namespace srmesh
-
-namespace srmesh
+// Stage progress inside the current pass span: segmentation and patches take the first half,
+// fit and stitch the second.
+ProgressCallback Remesher::pass_progress(const char* stage, double begin, double end) const
 {
+  const double b = pass_span_.begin + (pass_span_.end - pass_span_.begin) * begin;
+  const double e = pass_span_.begin + (pass_span_.end - pass_span_.begin) * end;
+  return stage_progress(stage, b, e);
+}
 
-MissedPoints missed_points(const TriMesh& input, const TriMesh& output, double threshold,
-  double spacing, int max_points, int threads)
+void Remesher::clean_input()
 {
-  if (!(threshold >= 0.0) || !(spacing >= 0.0))
+  const auto t = Clock::now();
+  CleanOptions co = o_.clean;
+  co.progress = stage_progress("clean", 0.0, 0.03);
+  r_.clean = clean_mesh(input_, co);
+  r_.seconds.clean += since(t);
+  if (o_.cleaned)
   {
-    throw InvalidParameter("missed points: the threshold and the spacing must be at least 0");
+    o_.cleaned(r_.clean);
   }
-  const ClosestPointQuery query(output);
-  if (query.empty())
+  diag_ = bounding_box_diagonal(r_.clean.mesh.points);
+}
+
+void Remesher::check_settings()
+{
+  const long used = r_.clean.mesh.num_vertices();
+  const int levels = o_.fit.levels;
+  const bool exact = o_.sites > 0;
+  target_ = o_.target_vertices > 0 ? o_.target_vertices
+                                   : std::max(4L, std::lround(o_.default_target_fraction * used));
+  if (!exact && o_.target_vertices > 0 && target_ > 4L * used * (1L << (2 * levels)))
   {
-    throw ProcessingError("missed points: the output has no triangles");
+    throw InvalidParameter("the vertex target " + std::to_string(target_) + " is far above what " +
+      std::to_string(levels) + " level(s) can give from " + std::to_string(used) +
+      " input vertices");
   }
-  const int n = input.num_vertices();
-  std::vector<char> used(n, 0);
-  for (const Face& f : input.faces)
+  // About 3 * 4^L output vertices per site (sites are capped at the input's vertex count),
+  // twice as many triangles; checked before anything large is allocated.
+  const double expected = exact
+    ? 3.0 * std::pow(4.0, levels) * double(std::min<long>(o_.sites, used))
+    : double(target_);
+  if (2.0 * expected > o_.max_output_triangles)
   {
-    used[f[0]] = used[f[1]] = used[f[2]] = 1;
+    throw InvalidParameter("the output would have about " +
+      std::to_string(static_cast<long long>(expected)) + " vertices and " +
+      std::to_string(static_cast<long long>(2 * expected)) + " triangles (over the limit of " +
+      std::to_string(static_cast<long long>(o_.max_output_triangles)) +
+      " triangles, several GB): lower the levels, the sites or the vertex target");
   }
-  std::vector<double> dist(n, 0.0);
-  const int workers = std::max(1, threads);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < workers; ++t)
+  if (exact)
   {
-    pool.emplace_back([&, t]() {
-      for (int v = t; v < n; v += workers)
-      {
-        if (used[v])
-        {
-          dist[v] = std::sqrt(query.closest(input.points[v]).distance2);
-        }
-      }
-    });
+    target_ = 0;
   }
-  for (std::thread& th : pool)
+}
+
+void Remesher::compute_curvature_density()
+{
+  const auto t = Clock::now();
+  CurvatureOptions co = o_.curvature;
+  co.progress = stage_progress("curvature", 0.03, 0.06);
+  CurvatureResult c = compute_curvature(r_.clean.mesh, co);
+  density_ = c.density;
+  if (o_.keep_stages)
   {
-    th.join();
+    r_.stages.curvature = std::move(c);
   }
-  MissedPoints r;
-  std::vector<int> far;
-  for (int v = 0; v < n; ++v)
+  r_.seconds.curvature += since(t);
+}
+
+void Remesher::segment(Pass& pass, int sites)
+{
+  SegmentationOptions so = o_.segmentation;
+  so.sites = sites;
+  so.seed = static_cast<std::uint64_t>(seed_);
+  so.pinned_sites = pins_;
+  so.curvature_density = density_;
+  so.crease_angle = o_.stitch.features.enabled ? o_.stitch.features.angle : 0.0;
+  so.progress = pass_progress("segmentation", 0.0, 0.4);
+  auto t = Clock::now();
+  pass.segmentation = segment_mesh(r_.clean.mesh, so);
+  r_.seconds.segmentation += since(t);
+  ++r_.segmentations;
+
+  PatchOptions po = o_.patches;
+  po.progress = pass_progress("patches", 0.4, 0.5);
+  t = Clock::now();
+  pass.layout = build_patches(r_.clean.mesh, pass.segmentation, po);
+  r_.seconds.patches += since(t);
+  pass.sites = sites;
+}
+
+// Segmentation and patch layout with `sites` sites (capped at the input's vertex count) and,
+// when target > 0, corrections of the site count towards the target from the layout's
+// predicted vertex count; a round within the tolerance stops. The segmentation may add sites
+// (disk invariant), so the count is not proportional: the closest round is kept.
+void Remesher::segment_to_target(Pass& pass, int sites, long target)
+{
+  const long used = r_.clean.mesh.num_vertices();
+  const int levels = o_.fit.levels;
+  const bool strips = o_.stitch.mode == StitchMode::PaperStrips;
+  Pass best;
+  bool have_best = false;
+  double best_err = 0.0;
+  for (int round = 0; round < (target > 0 ? o_.calibration_rounds : 1); ++round)
   {
-    r.max_distance = std::max(r.max_distance, dist[v]);
-    if (used[v] && dist[v] > threshold)
+    sites = static_cast<int>(std::max(1L, std::min<long>(sites, used)));
+    Pass current;
+    segment(current, sites);
+    if (target <= 0)
     {
-      far.push_back(v);
+      pass = std::move(current);
+      return;
     }
-  }
-  std::stable_sort(far.begin(), far.end(), [&](int a, int b) { return dist[a] > dist[b]; });
-  const double s2 = spacing * spacing;
-  for (const int v : far)
-  {
-    if (static_cast<int>(r.vertices.size()) >= max_points)
+    long predicted = 0;
+    if (strips)
+    {
+      std::vector<int> sides;
+      for (const Patch& p : current.layout.patches)
+      {
+        sides.push_back(static_cast<int>(p.sides.size()));
+      }
+      predicted = predicted_unshared_vertices(sides, levels);
+    }
+    else
+    {
+      predicted = predicted_refined_vertices(control_mesh(current.layout), levels);
+    }
+    const double ratio = double(target) / double(std::max(1L, predicted));
+    // Falling short of the target costs more than overshooting it: too few segments on a
+    // shape with thin parts cut them off.
+    const double err = std::abs(std::log(ratio)) * (ratio > 1.0 ? 1.5 : 1.0);
+    const int next = static_cast<int>(std::lround(sites * ratio));
+    if (!have_best || err < best_err)
+    {
+      best = std::move(current);
+      have_best = true;
+      best_err = err;
+    }
+    if (std::abs(ratio - 1.0) <= o_.calibration_tolerance || next == sites || next < 1)
     {
       break;
     }
-    bool clear = true;
-    for (const int w : r.vertices)
+    sites = next;
+  }
+  pass = std::move(best);
+}
+
+void Remesher::fit_and_stitch(Pass& pass)
+{
+  FitOptions fo = o_.fit;
+  fo.progress = pass_progress("fitting", 0.5, 0.8);
+  auto t = Clock::now();
+  pass.submeshes = fit_submeshes(r_.clean.mesh, pass.segmentation, pass.layout, fo);
+  r_.seconds.fit += since(t);
+
+  StitchOptions so = o_.stitch;
+  so.progress = pass_progress("stitching", 0.8, 1.0);
+  t = Clock::now();
+  pass.stitch = stitch_submeshes(r_.clean.mesh, pass.layout, pass.submeshes, so);
+  r_.seconds.stitch += since(t);
+  ++r_.full_runs;
+
+  pass.mesh = pass.stitch.mesh;
+  pass.face_segment = pass.stitch.face_segment;
+  pass.zero_area = repair_zero_area(pass.mesh, &pass.face_segment);
+  check_output_mesh(pass.mesh, "the remeshed surface");
+}
+
+// Stages 3-5 with `sites` sites, corrected towards `target` when > 0.
+Pass Remesher::run_pass(int sites, long target)
+{
+  Pass pass;
+  segment_to_target(pass, sites, target);
+  fit_and_stitch(pass);
+  return pass;
+}
+
+// The first pass; a seed whose later stages fail is replaced by the next one.
+void Remesher::first_pass()
+{
+  const int initial = o_.sites > 0 ? static_cast<int>(std::min<long>(o_.sites, 2147483647L))
+                                   : initial_sites_for_target(target_, o_.fit.levels);
+  for (int retries = 0;; ++retries)
+  {
+    try
     {
-      if ((input.points[v] - input.points[w]).squaredNorm() < s2)
+      kept_ = run_pass(initial, target_);
+      break;
+    }
+    catch (const Aborted&)
+    {
+      throw;
+    }
+    catch (const InvalidParameter&)
+    {
+      throw;
+    }
+    catch (const Error& e)
+    {
+      if (retries + 1 > o_.max_seed_retries)
       {
-        clear = false;
+        throw ProcessingError(e.what());
+      }
+      seed_ = static_cast<int>(o_.segmentation.seed) + retries + 1;
+      note(std::string("warning: ") + e.what() + "; segmenting again with seed " +
+        std::to_string(seed_));
+    }
+  }
+  if (kept_.zero_area.flipped + kept_.zero_area.removed > 0)
+  {
+    note("repaired " + std::to_string(kept_.zero_area.flipped + kept_.zero_area.removed) +
+      " zero-area triangles (" + std::to_string(kept_.zero_area.flipped) + " edge flips, " +
+      std::to_string(kept_.zero_area.removed) + " boundary caps removed)");
+  }
+}
+
+// Two-sided Hausdorff distance to the cleaned input (fraction of the diagonal), on a moderate
+// sample of both surfaces: a pinned layout can reach a tip and still cut a crease elsewhere.
+double Remesher::hausdorff(const TriMesh& mesh) const
+{
+  DistanceOptions d;
+  d.samples = static_cast<int>(std::clamp<std::size_t>(
+    2 * std::max(mesh.faces.size(), r_.clean.mesh.faces.size()), 20000, 200000));
+  d.threads = 2;
+  return compute_distance(mesh, r_.clean.mesh, d).hausdorff / diag_;
+}
+
+// Thin tips and fingers inside one large segment are cut off by its patch (a fitted surface of
+// a few control points cannot reach them). Pinning a site at each such tip puts a patch centre
+// on it. Each round thins the input vertices still missed by more than the threshold (no two
+// closer than two output edges), pins them with the earlier pins and runs stages 3-5 again. A
+// round is kept when it lowers the two-sided Hausdorff distance by a tenth, costs at most 0.01
+// of Qavg (0.03 when the distance was over 1.5%: a limb cut off) and keeps the vertex count
+// within 10% of the target (or no farther from it than the first pass).
+void Remesher::pin_missed_tips()
+{
+  const TriMesh& input = r_.clean.mesh;
+  std::vector<int> best_pins;
+  double best = -1.0, best_qavg = 0.0;
+  const long made = kept_.mesh.num_vertices();
+  const double tolerance = target_ <= 0 ? 0.0
+    : std::max(0.10 * double(target_), 1.02 * std::abs(double(made) - double(target_)));
+  const int segments = static_cast<int>(kept_.segmentation.sites.size());
+  const int first_sites = kept_.sites;
+  const double span = (1.0 - 0.7) / std::max(1, o_.pin_rounds);
+  for (int round = 0; round < o_.pin_rounds; ++round)
+  {
+    const TriMesh& current = kept_.mesh;
+    double edge = 0.0;
+    for (const Face& f : current.faces)
+    {
+      edge += (current.points[f[0]] - current.points[f[1]]).norm();
+    }
+    edge /= std::max<std::size_t>(1, current.faces.size());
+    const MissedPoints missed = missed_points(input, current, o_.pin_threshold * diag_,
+      2.0 * edge, std::max(4, segments / 10 - static_cast<int>(pins_.size())));
+    if (round == 0)
+    {
+      r_.missed_before = missed.max_distance / diag_;
+      if (!missed.vertices.empty())
+      {
+        best = hausdorff(current);
+        best_qavg = compute_quality(current).q_avg;
+      }
+      if (best <= o_.pin_worthwhile)
+      {
         break;
       }
     }
-    if (clear)
+    std::vector<int> next = pins_;
+    for (const int v : missed.vertices)
     {
-      r.vertices.push_back(v);
+      bool clear = true;
+      for (const int w : pins_)
+      {
+        clear = clear && (input.points[v] - input.points[w]).norm() >= 2.0 * edge;
+      }
+      if (clear)
+      {
+        next.push_back(v);
+      }
+    }
+    if (next.size() == pins_.size())
+    {
+      break;
+    }
+    pins_ = next;
+    pass_span_ = { 0.7 + round * span, 0.7 + (round + 1) * span };
+    Pass pinned;
+    try
+    {
+      pinned = run_pass(first_sites, target_);
+    }
+    catch (const Aborted&)
+    {
+      throw;
+    }
+    catch (const Error&)
+    {
+      break;
+    }
+    const long n = pinned.mesh.num_vertices();
+    const double after = hausdorff(pinned.mesh);
+    const double qavg = compute_quality(pinned.mesh).q_avg;
+    const double qavg_cost = best > 0.015 ? 0.03 : 0.01;
+    if (after < 0.9 * best && qavg >= best_qavg - qavg_cost &&
+      (target_ <= 0 || std::abs(double(n) - double(target_)) <= tolerance))
+    {
+      best = after;
+      best_qavg = qavg;
+      best_pins = pins_;
+      kept_ = std::move(pinned);
+    }
+    else
+    {
+      break; // more pins on top of a pass that did not help will not either
     }
   }
-  return r;
+  r_.pinned = static_cast<int>(best_pins.size());
+  if (!pins_.empty())
+  {
+    std::ostringstream missed;
+    missed << 100.0 * r_.missed_before;
+    note("the first result missed the input by up to " + missed.str() + "% of the diagonal; " +
+      (r_.pinned ? std::to_string(r_.pinned) + " sites pinned at missed tips (Hausdorff " +
+            std::to_string(100.0 * best) + "%)"
+                 : std::string("pinning sites at missed tips did not help")));
+  }
+}
+
+RemeshResult Remesher::run()
+{
+  const auto start = Clock::now();
+  seed_ = static_cast<int>(o_.segmentation.seed);
+  clean_input();
+  check_settings();
+  compute_curvature_density();
+  first_pass();
+  if (o_.pin_threshold > 0 && o_.stitch.mode != StitchMode::PaperStrips)
+  {
+    pin_missed_tips();
+  }
+  r_.sites = kept_.sites;
+  r_.segments = static_cast<int>(kept_.segmentation.sites.size());
+  r_.target = target_;
+  r_.seed = seed_;
+  r_.zero_area = kept_.zero_area;
+  r_.mesh = std::move(kept_.mesh);
+  r_.face_segment = std::move(kept_.face_segment);
+  const long made = r_.mesh.num_vertices();
+  if (target_ > 0 && std::abs(double(made - target_)) > 0.15 * double(target_))
+  {
+    // Every segment must be a disk meeting two neighbours: components, handles, holes and thin
+    // parts set a floor on the segment count, and so on the vertex count.
+    note("warning: " + std::to_string(made) + " vertices, " +
+      std::to_string(std::lround(100.0 * (made - target_) / target_)) + "% off the target " +
+      std::to_string(target_) + ": " + std::to_string(r_.segments) +
+      " segments were needed to make every segment a disk meeting two neighbours "
+      "(components, handles, holes and thin parts set a floor)");
+  }
+  if (o_.keep_stages)
+  {
+    r_.stages.segmentation = std::move(kept_.segmentation);
+    r_.stages.layout = std::move(kept_.layout);
+    r_.stages.submeshes = std::move(kept_.submeshes);
+  }
+  else
+  {
+    kept_.stitch.mesh = TriMesh();
+    kept_.stitch.face_segment.clear();
+  }
+  r_.stitch = std::move(kept_.stitch);
+  if (o_.progress && !o_.progress("done", 1.0))
+  {
+    throw Aborted();
+  }
+  r_.seconds.total = since(start);
+  return std::move(r_);
+}
+} // namespace
+
+RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
+{
+  Remesher remesher(input, options);
+  return remesher.run();
 }
 
 } // namespace srmesh

@@ -1,45 +1,125 @@
-// Vertex-count prediction for the remesher: the number of sites is chosen so the output has a
-// requested number of vertices (apps/remesh_pipeline calibrates with these).
+// The whole method as one call: clean -> curvature -> segmentation -> patches -> fit -> stitch,
+// with the site count calibrated to a vertex target, new seeds when a segmentation fails,
+// a pinned second pass for missed tips, the zero-area repair and the final validity check.
+// `srmesh remesh`, vtkSRRemesher and the benchmarks all run this.
 #pragma once
 
-#include "mesh/tri_mesh.h"
+#include "clean/clean.h"
+#include "curvature/curvature.h"
+#include "fit/subdivision_fit.h"
+#include "patch/patch_builder.h"
+#include "remesh/calibration.h"
+#include "remesh/missed_points.h"
+#include "remesh/zero_area.h"
+#include "segment/segmentation.h"
+#include "stitch/stitch.h"
 
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace srmesh
 {
 
-/// Vertices of `control` (used ones) after `levels` Loop refinements: V' = V + E, E' = 2E + 3F,
-/// F' = 4F per level.
-long predicted_refined_vertices(const TriMesh& control, int levels);
-/// Vertices of the submeshes when none are shared (the paper's strips keep every submesh's
-/// boundary apart): each patch with n sides is a fan of n triangles refined `levels` times.
-long predicted_unshared_vertices(const std::vector<int>& sides_per_patch, int levels);
+/// Progress of the whole run: the stage running ("clean", "curvature", "segmentation",
+/// "patches", "fitting", "stitching") and the fraction of the whole run done, in [0, 1].
+/// Returning false aborts the run (remesh() throws Aborted).
+using RemeshProgress = std::function<bool(const std::string& stage, double fraction)>;
 
-/// First guess of the number of sites for a target vertex count: a closed layout has about
-/// 3 control vertices per site, and every Loop level multiplies the vertex count by about 4.
-int initial_sites_for_target(long target_vertices, int levels);
-
-} // namespace srmesh
-
-namespace srmesh
+/// Every setting of the remesher, with its default; the CLI's help and vtkSRRemesher read
+/// their defaults from here.
+struct RemeshOptions
 {
+  /// Vertices wanted in the output; 0: `default_target_fraction` of the cleaned input's
+  /// vertices. The site count is calibrated to it from the patch layout (exact: V' = V + E per
+  /// Loop level) in up to `calibration_rounds` segmentations.
+  long target_vertices = 0;
+  double default_target_fraction = 0.3;
+  /// > 0: exactly this many sites, no calibration (target_vertices is ignored).
+  long sites = 0;
+  /// Calibration stops when the predicted vertex count is within this fraction of the target.
+  double calibration_tolerance = 0.04;
+  int calibration_rounds = 3;
+  /// A segmentation whose later stages fail (no valid layout, a fit or stitch failure, an
+  /// invalid output) is drawn again from the next seed, at most this many times.
+  int max_seed_retries = 3;
+  /// Second pass for missed tips: when input vertices lie farther than this (fraction of the
+  /// bounding-box diagonal) from the first result, sites are pinned at the farthest of them and
+  /// stages 3-5 run again (up to `pin_rounds` times); a pinned result is kept when it lowers the
+  /// two-sided Hausdorff distance by a tenth. 0 = one pass. Ignored with paper strips.
+  double pin_threshold = 0.009;
+  int pin_rounds = 2;
+  /// A pinned pass is tried only when the first result's two-sided Hausdorff distance is above
+  /// this fraction of the diagonal.
+  double pin_worthwhile = 0.012;
+  /// Refuses (InvalidParameter) runs whose output would have more triangles than this.
+  double max_output_triangles = 1e7;
+  /// Keep the stage results of the kept pass in RemeshResult::stages (for inspection / files).
+  bool keep_stages = false;
 
-struct MissedPoints
-{
-  /// Input vertices farther than the threshold from the output, farthest first, no two closer
-  /// than the spacing (Euclidean).
-  std::vector<int> vertices;
-  /// Largest distance of an input vertex to the output (absolute units).
-  double max_distance = 0.0;
+  /// The stages' own options. The driver sets segmentation.sites, segmentation.pinned_sites,
+  /// segmentation.curvature_density and segmentation.crease_angle (the creases the stitcher
+  /// keeps, stitch.features.angle, or 0 without features: they are not curvature to adapt to).
+  /// fit.levels is the number of Loop levels; segmentation.seed the first seed.
+  CleanOptions clean;
+  CurvatureOptions curvature;
+  SegmentationOptions segmentation;
+  PatchOptions patches;
+  FitOptions fit;
+  StitchOptions stitch;
+
+  RemeshProgress progress;
+  /// Called once the input is cleaned, before the later stages (e.g. to report the cleaning).
+  std::function<void(const CleanResult&)> cleaned;
+  /// Receives the run's notes as they happen (seed retries, the pinned pass, repairs, a vertex
+  /// count far off the target); they are also in RemeshResult::notes.
+  std::function<void(const std::string&)> log;
 };
 
-/// The places where `output` misses `input` (one-sided Hausdorff, input vertices to the output
-/// surface): vertices of `input` farther than `threshold` from `output`, greedily thinned to a
-/// `spacing`, at most `max_points` of them. The remesher pins segmentation sites there and
-/// runs again (thin tips and fingers that the first layout cut off). Throws InvalidParameter
-/// for a negative threshold or spacing, ProcessingError when `output` has no triangles.
-MissedPoints missed_points(const TriMesh& input, const TriMesh& output, double threshold,
-  double spacing, int max_points, int threads = 2);
+/// Wall-clock seconds per stage, summed over every pass that ran.
+struct RemeshSeconds
+{
+  double clean = 0, curvature = 0, segmentation = 0, patches = 0, fit = 0, stitch = 0;
+  double total = 0;
+};
+
+/// The stage results of the kept pass (with RemeshOptions::keep_stages).
+struct RemeshStages
+{
+  CurvatureResult curvature;
+  Segmentation segmentation;
+  PatchLayout layout;
+  std::vector<Submesh> submeshes;
+};
+
+struct RemeshResult
+{
+  TriMesh mesh;                  ///< the remeshed surface (valid: check_output_mesh passed)
+  std::vector<int> face_segment; ///< segment of each face (-1 for strip and corner faces)
+  CleanResult clean;             ///< the cleaned input every stage worked on
+  int sites = 0;                 ///< sites of the kept segmentation request
+  int segments = 0;              ///< segments made (sites plus those the disk rule added)
+  long target = 0;               ///< vertex target (0 with exact sites)
+  int seed = 1;                  ///< seed of the kept segmentation
+  int pinned = 0;                ///< sites pinned at missed tips in the kept result
+  /// Largest distance of a cleaned-input vertex to the first result, fraction of the diagonal
+  /// (0 when pinning is off).
+  double missed_before = 0;
+  int segmentations = 0;         ///< segmentation + patch layout runs
+  int full_runs = 0;             ///< fit + stitch runs (single-pass equivalents of stages 4-5)
+  /// The kept pass's stitching counts; its mesh (before the zero-area repair) and face data
+  /// only with RemeshOptions::keep_stages.
+  StitchResult stitch;
+  ZeroAreaRepair zero_area;
+  RemeshSeconds seconds;
+  std::vector<std::string> notes;
+  RemeshStages stages;           ///< filled with RemeshOptions::keep_stages
+};
+
+/// Remeshes `input`. Throws InvalidInput when nothing usable is left after cleaning,
+/// InvalidParameter for impossible settings (a target far above what the levels can give, an
+/// output over max_output_triangles), ProcessingError when every seed failed (with the last
+/// stage's message), Aborted when `progress` asked to stop.
+RemeshResult remesh(const TriMesh& input, const RemeshOptions& options = {});
 
 } // namespace srmesh
