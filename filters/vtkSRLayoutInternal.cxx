@@ -2,6 +2,7 @@
 
 #include "vtkSRMeshConvertInternal.h"
 
+#include <cmath>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -278,6 +279,33 @@ PatchLayout layout_from_polydata(vtkPolyData* data)
   return layout;
 }
 
+std::vector<double> whole_fit_error(const std::vector<Submesh>& submeshes)
+{
+  std::size_t iterations = 0;
+  double weight = 0;
+  for (const Submesh& sm : submeshes)
+  {
+    iterations = std::max(iterations, sm.fit_error.size());
+    weight += sm.fit_error.empty() ? 0 : sm.mesh.num_vertices();
+  }
+  std::vector<double> whole(iterations, 0.0);
+  for (std::size_t k = 0; k < iterations && weight > 0; ++k)
+  {
+    double sum = 0;
+    for (const Submesh& sm : submeshes)
+    {
+      if (!sm.fit_error.empty())
+      {
+        // A segment that stopped early keeps its last error.
+        const double e = sm.fit_error[std::min(k, sm.fit_error.size() - 1)];
+        sum += sm.mesh.num_vertices() * e * e;
+      }
+    }
+    whole[k] = std::sqrt(sum / weight);
+  }
+  return whole;
+}
+
 vtkSmartPointer<vtkPolyData> submeshes_to_polydata(const std::vector<Submesh>& submeshes)
 {
   auto points = vtkSmartPointer<vtkPoints>::New();
@@ -315,8 +343,9 @@ vtkSmartPointer<vtkPolyData> submeshes_to_polydata(const std::vector<Submesh>& s
   pd->AddArray(make_int_array("CornerId", corner));
   pd->AddArray(make_int_array("ArcId", arc));
   pd->AddArray(make_int_array("ArcParam", param));
-  out->GetFieldData()->AddArray(make_array("FitError", fit_error));
-  out->GetFieldData()->AddArray(make_int_array("FitErrorOffsets", offsets));
+  out->GetFieldData()->AddArray(make_array("FitError", whole_fit_error(submeshes)));
+  out->GetFieldData()->AddArray(make_array("SegmentFitError", fit_error));
+  out->GetFieldData()->AddArray(make_int_array("SegmentFitErrorOffsets", offsets));
   return out;
 }
 
@@ -332,12 +361,12 @@ std::vector<Submesh> submeshes_from_polydata(vtkPolyData* data)
   vtkDataArray* corner = need(pd, "CornerId", npts);
   vtkDataArray* arc = need(pd, "ArcId", npts);
   vtkDataArray* param = need(pd, "ArcParam", npts);
-  vtkDataArray* offsets = need(data->GetFieldData(), "FitErrorOffsets", -1);
-  vtkDataArray* fit_error = need(data->GetFieldData(), "FitError", -1);
+  vtkDataArray* offsets = need(data->GetFieldData(), "SegmentFitErrorOffsets", -1);
+  vtkDataArray* fit_error = need(data->GetFieldData(), "SegmentFitError", -1);
   const int ns = static_cast<int>(offsets->GetNumberOfTuples()) - 1;
   if (ns < 0)
   {
-    throw InvalidInput("array FitErrorOffsets is empty");
+    throw InvalidInput("array SegmentFitErrorOffsets is empty");
   }
   std::vector<Submesh> out(ns);
   std::vector<int> local(npts, -1);
@@ -377,7 +406,7 @@ std::vector<Submesh> submeshes_from_polydata(vtkPolyData* data)
     const int b = iv(offsets, s), e = iv(offsets, s + 1);
     if (b < 0 || e < b || e > fit_error->GetNumberOfTuples())
     {
-      throw InvalidInput("bad FitErrorOffsets");
+      throw InvalidInput("bad SegmentFitErrorOffsets");
     }
     for (int i = b; i < e; ++i)
     {

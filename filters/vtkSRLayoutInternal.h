@@ -17,9 +17,11 @@
 //
 // Submesh polydata (output of vtkSRSubdivisionFit): every submesh's points and triangles in
 // segment order; cell array SegmentId; point arrays SegmentId, CornerId, ArcId, ArcParam (-1
-// where not applicable); field arrays FitError (all iterations of segment 0, then 1, ...;
-// FitError[0] of a segment is the error before the first iteration) and FitErrorOffsets
-// (num_segments + 1 entries: segment s has FitError[FitErrorOffsets[s] .. FitErrorOffsets[s+1])).
+// where not applicable); field arrays FitError (the whole fit: after each iteration, the RMS
+// over all submeshes of their errors weighted by their vertex counts, a segment that stopped
+// keeping its last value; FitError[0] is the error before the first iteration; non-increasing),
+// SegmentFitError (all iterations of segment 0, then 1, ...) and SegmentFitErrorOffsets
+// (num_segments + 1 entries: segment s has SegmentFitError[Offsets[s] .. Offsets[s+1])).
 #pragma once
 
 #include "patch/patch_layout.h"
@@ -45,6 +47,8 @@ vtkSmartPointer<vtkPolyData> layout_to_polydata(const PatchLayout& layout);
 PatchLayout layout_from_polydata(vtkPolyData* data);
 
 vtkSmartPointer<vtkPolyData> submeshes_to_polydata(const std::vector<Submesh>& submeshes);
+/// The FitError series of the whole fit (see above).
+std::vector<double> whole_fit_error(const std::vector<Submesh>& submeshes);
 /// Throws InvalidInput when an array is missing or inconsistent.
 std::vector<Submesh> submeshes_from_polydata(vtkPolyData* data);
 

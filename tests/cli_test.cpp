@@ -5,6 +5,8 @@
 #include "test_meshes.h"
 #include "vtkSRMeshQuality.h"
 
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkPolyData.h>
 
 #include <vtkImageData.h>
@@ -266,4 +268,36 @@ TEST(Cli, FilterErrorsBecomeFailures)
     EXPECT_EQ(f.code, srmesh::cli::kProcessing);
     EXPECT_STREQ(f.what(), "the mesh is empty (0 points, 0 triangles)");
   }
+}
+
+TEST(Cli, KeepStagesWritesTheKeptPass)
+{
+  // The cow takes the pinned pass (3 fit/stitch runs): the stage files must still be those of
+  // the kept result, and FitError describes that one fit.
+  const std::string dir = temp_dir();
+  const std::string stages = dir + "/stages";
+  const CliRun r = run_srmesh("remesh " + q(srmesh::test::data_path("cow.obj")) + " -o " +
+    q(dir + "/cow.vtp") + " --keep-stages " + q(stages) + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* name : { "clean", "curvature", "segments", "patches", "submeshes", "remeshed" })
+  {
+    struct stat st;
+    EXPECT_EQ(::stat((stages + "/" + name + ".vtp").c_str(), &st), 0) << name;
+  }
+  vtkSmartPointer<vtkPolyData> subs = srmesh::cli::read_mesh(stages + "/submeshes.vtp");
+  vtkDataArray* fit = subs->GetFieldData()->GetArray("FitError");
+  ASSERT_NE(fit, nullptr);
+  ASSERT_GT(fit->GetNumberOfTuples(), 1);
+  for (vtkIdType i = 1; i < fit->GetNumberOfTuples(); ++i)
+  {
+    EXPECT_LE(fit->GetTuple1(i), fit->GetTuple1(i - 1)) << "iteration " << i;
+  }
+  EXPECT_LT(fit->GetTuple1(fit->GetNumberOfTuples() - 1), fit->GetTuple1(0));
+  // The kept segmentation is the one the remeshed surface was made from.
+  vtkSmartPointer<vtkPolyData> segments = srmesh::cli::read_mesh(stages + "/segments.vtp");
+  vtkSmartPointer<vtkPolyData> out = srmesh::cli::read_mesh(dir + "/cow.vtp");
+  const vtkIdType sites = segments->GetFieldData()->GetArray("SiteVertexId")->GetNumberOfTuples();
+  EXPECT_EQ(sites, out->GetFieldData()->GetArray("RemeshSegments")->GetTuple1(0));
+  EXPECT_EQ(out->GetNumberOfPoints(), srmesh::cli::read_mesh(stages + "/remeshed.vtp")->GetNumberOfPoints());
+  EXPECT_GE(out->GetFieldData()->GetArray("RemeshFullRuns")->GetTuple1(0), 2);
 }

@@ -79,6 +79,7 @@ private:
   double diag_ = 0;
   Pass kept_;
   ProgressSpan pass_span_{ 0.06, 0.7 };
+  mutable double progress_high_ = 0;
 };
 
 void Remesher::note(const std::string& text)
@@ -97,8 +98,13 @@ ProgressCallback Remesher::stage_progress(const char* stage, double begin, doubl
     return {};
   }
   const RemeshProgress& p = o_.progress;
+  double* high = &progress_high_;
   const std::string name = stage;
-  return [&p, name, begin, end](double f) { return p(name, begin + (end - begin) * f); };
+  // Calibration rounds, retries and pinned passes revisit a span: the bar never goes back.
+  return [&p, high, name, begin, end](double f) {
+    *high = std::max(*high, begin + (end - begin) * f);
+    return p(name, *high);
+  };
 }
 
 // Stage progress inside the current pass span: segmentation and patches take the first half,

@@ -54,12 +54,16 @@ def main():
     out = fit.GetOutput()
     cell_seg = ns.vtk_to_numpy(out.GetCellData().GetArray("SegmentId"))
     assert np.array_equal(np.bincount(cell_seg), sides * 16)
-    err = ns.vtk_to_numpy(out.GetFieldData().GetArray("FitError"))
-    off = ns.vtk_to_numpy(out.GetFieldData().GetArray("FitErrorOffsets"))
+    err = ns.vtk_to_numpy(out.GetFieldData().GetArray("SegmentFitError"))
+    off = ns.vtk_to_numpy(out.GetFieldData().GetArray("SegmentFitErrorOffsets"))
     assert len(off) == 31
     for s in range(30):
         e = err[off[s]:off[s + 1]]
         assert np.all(np.diff(e) <= 0), e
+    whole = ns.vtk_to_numpy(out.GetFieldData().GetArray("FitError"))
+    assert len(whole) == max(np.diff(off)), (len(whole), off)
+    assert np.all(np.diff(whole) <= 0), whole
+    assert whole[-1] < whole[0], whole
     r = np.linalg.norm(ns.vtk_to_numpy(out.GetPoints().GetData()), axis=1)
     rms = math.sqrt(np.mean((r - 1.0) ** 2))
     print("rms radius error", rms)

@@ -1,0 +1,113 @@
+"""vtkSRRemesher from Python: the whole method in one filter, the same mesh as `srmesh remesh`."""
+import os
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+from srmesh import vtkSRRemesher
+
+DATA = os.environ.get("SRMESH_TESTING_DATA", os.path.join(os.path.dirname(__file__), "..", "..",
+                                                            "testing_data"))
+BINARY = os.environ.get("SRMESH_BINARY", "srmesh")
+
+
+def points_and_triangles(mesh):
+    pts = vtk_to_numpy(mesh.GetPoints().GetData())
+    tris = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    return pts, tris
+
+
+class Remesher(unittest.TestCase):
+    def test_same_mesh_as_the_command_line(self):
+        path = os.path.join(DATA, "kitten.ply")
+        reader = vtkPLYReader()
+        reader.SetFileName(path)
+        remesher = vtkSRRemesher()
+        remesher.SetInputConnection(reader.GetOutputPort())
+        remesher.SetTargetVertices(1500)
+        remesher.Update()
+        out = remesher.GetOutput()
+        self.assertLess(abs(out.GetNumberOfPoints() - 1500), 0.15 * 1500)
+        self.assertIsNotNone(out.GetCellData().GetArray("SegmentId"))
+        self.assertGreaterEqual(remesher.GetNumberOfFullRuns(), 1)
+        self.assertLessEqual(remesher.GetNumberOfFullRuns(), 3)
+
+        with tempfile.TemporaryDirectory() as tmp:
+            cli_out = os.path.join(tmp, "kitten.vtp")
+            subprocess.run([BINARY, "remesh", path, "--target-vertices", "1500", "-o", cli_out,
+                            "--quiet"], check=True, capture_output=True)
+            r = vtkXMLPolyDataReader()
+            r.SetFileName(cli_out)
+            r.Update()
+            p_cli, t_cli = points_and_triangles(r.GetOutput())
+        p_f, t_f = points_and_triangles(out)
+        self.assertEqual(p_f.shape, p_cli.shape)
+        self.assertTrue(np.array_equal(t_f, t_cli), "same triangles")
+        self.assertTrue(np.array_equal(p_f, p_cli), "same points, bit for bit")
+
+    def test_defaults_are_the_cores(self):
+        r = vtkSRRemesher()
+        self.assertEqual(r.GetTargetVertices(), 0)
+        self.assertEqual(r.GetNumberOfSites(), 0)
+        self.assertEqual(r.GetLevels(), 1)
+        self.assertEqual(r.GetLloydIterations(), 15)
+        self.assertEqual(r.GetSeed(), 1)
+        self.assertAlmostEqual(r.GetSnapThreshold(), 0.008)
+        self.assertAlmostEqual(r.GetPinThreshold(), 0.009)
+        self.assertAlmostEqual(r.GetFeatureAngle(), 45.0)
+        self.assertEqual(r.GetPreserveFeatures(), 1)
+
+    def test_chains_after_a_source_with_progress_and_stages(self):
+        sphere = vtkSphereSource()
+        sphere.SetThetaResolution(40)
+        sphere.SetPhiResolution(40)
+        remesher = vtkSRRemesher()
+        remesher.SetInputConnection(sphere.GetOutputPort())
+        remesher.SetNumberOfSites(30)
+        remesher.KeepStagesOn()
+        seen = []
+        remesher.AddObserver(vtkCommand.ProgressEvent,
+                             lambda o, e: seen.append((o.GetProgressText(), o.GetProgress())))
+        remesher.Update()
+        out = remesher.GetOutput()
+        self.assertGreater(out.GetNumberOfPolys(), 0)
+        stages = {s for s, _ in seen}
+        for stage in ("clean", "curvature", "segmentation", "patches", "fitting", "stitching"):
+            self.assertIn(stage, stages)
+        fractions = [f for _, f in seen]
+        self.assertEqual(fractions, sorted(fractions), "progress never goes back")
+        for name in ("clean", "curvature", "segments", "patches", "submeshes"):
+            self.assertIsNotNone(remesher.GetStageOutput(name), name)
+        self.assertIsNone(remesher.GetStageOutput("nothing"))
+        seg = remesher.GetStageOutput("segments")
+        self.assertIsNotNone(seg.GetPointData().GetArray("SegmentId"))
+        self.assertGreaterEqual(remesher.GetNumberOfSegments(), 30)
+
+    def test_abort_stops_the_run(self):
+        sphere = vtkSphereSource()
+        sphere.SetThetaResolution(40)
+        sphere.SetPhiResolution(40)
+        remesher = vtkSRRemesher()
+        remesher.SetInputConnection(sphere.GetOutputPort())
+        remesher.SetNumberOfSites(30)
+
+        def stop(o, e):
+            if o.GetProgressText() == "segmentation":
+                o.SetAbortExecute(1)
+        remesher.AddObserver(vtkCommand.ProgressEvent, stop)
+        errors = []
+        remesher.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+        remesher.Update()
+        self.assertEqual(remesher.GetOutput().GetNumberOfPoints(), 0)
+        self.assertTrue(errors, "an aborted run reports an error")
+
+
+if __name__ == "__main__":
+    unittest.main()
