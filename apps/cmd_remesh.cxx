@@ -162,6 +162,11 @@ int remesh_main(int argc, char** argv)
             << result->GetNumberOfPolys() << " triangles from " << pipeline.core.sites
             << " sites (" << pipeline.core.segments << " segments, " << pipeline.core.full_runs
             << " fit/stitch runs) in " << pipeline.core.seconds.total << " s\n";
+  const srmesh::RemeshSeconds& t = pipeline.core.seconds;
+  std::cerr << "remesh: seconds: clean " << t.clean << ", curvature " << t.curvature
+            << ", segmentation " << t.segmentation << " (" << pipeline.core.segmentations
+            << " runs), patches " << t.patches << ", fit " << t.fit << ", stitch " << t.stitch
+            << "\n";
   if (!stages.empty())
   {
     srmesh::cli::write_stages(pipeline, stages);

@@ -393,6 +393,10 @@ void Remesher::pin_missed_tips()
     {
       break;
     }
+    if (r_.full_runs >= o_.max_full_runs)
+    {
+      break;
+    }
     pins_ = next;
     pass_span_ = { 0.7 + round * span, 0.7 + (round + 1) * span };
     Pass pinned;

@@ -49,6 +49,10 @@ struct RemeshOptions
   /// two-sided Hausdorff distance by a tenth. 0 = one pass. Ignored with paper strips.
   double pin_threshold = 0.009;
   int pin_rounds = 2;
+  /// Bound on the fit + stitch runs of one call: pinned passes are tried only while the runs so
+  /// far (the first pass and its failed seeds included) stay under it. Seed retries are bounded
+  /// by max_seed_retries alone (a result beats none).
+  int max_full_runs = 3;
   /// A pinned pass is tried only when the first result's two-sided Hausdorff distance is above
   /// this fraction of the diagonal.
   double pin_worthwhile = 0.012;
