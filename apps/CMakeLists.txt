@@ -21,7 +21,7 @@ endforeach()
 # find_package(CGAL) fails the cgal_isotropic row is reported absent (cgal_available() false).
 add_library(srmesh_peers STATIC ${SRMESH_PEER_SOURCES})
 target_include_directories(srmesh_peers PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(srmesh_peers PUBLIC ${VTK_LIBRARIES} PRIVATE srmesh_core)
+target_link_libraries(srmesh_peers PUBLIC ${VTK_LIBRARIES} PRIVATE srmesh_core SRMesh::Filters)
 # CGAL's config declares option(BUILD_TESTING ... OFF), which would switch the tests off on a
 # fresh configure (include(CTest) runs later): declare CTest's default first.
 if(NOT DEFINED BUILD_TESTING)

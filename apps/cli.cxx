@@ -1,7 +1,7 @@
 #include "cli.h"
 
 #include "io/off.h"
-#include "mesh_convert.h"
+#include "vtkSRMeshConvertInternal.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkLogger.h>
@@ -636,7 +636,7 @@ vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
   {
     throw input_error(e.what());
   }
-  return to_polydata(mesh);
+  return bridge::to_polydata(mesh);
 }
 } // namespace
 
@@ -746,6 +746,11 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
     throw input_error("'" + path + "' holds no triangles (empty mesh)");
   }
   return out;
+}
+
+TriMesh read_trimesh(const std::string& path)
+{
+  return bridge::to_trimesh(read_mesh(path), false);
 }
 
 void write_mesh(vtkPolyData* mesh, const std::string& path)

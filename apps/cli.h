@@ -2,6 +2,8 @@
 // running a VTK filter with its error turned into an exception.
 #pragma once
 
+#include "mesh/tri_mesh.h"
+
 #include <vtkSmartPointer.h>
 
 #include <map>
@@ -78,6 +80,8 @@ private:
 /// Reads PLY, OBJ, STL, VTP, legacy VTK and OFF by extension; polygons are triangulated.
 /// Throws input errors for missing, unreadable, empty or non-finite meshes.
 vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path);
+/// read_mesh() as a core TriMesh (points and triangles).
+TriMesh read_trimesh(const std::string& path);
 /// Writes by extension (.vtp, .ply, .obj, .stl, .vtk), atomically (temporary file + rename).
 void write_mesh(vtkPolyData* mesh, const std::string& path);
 

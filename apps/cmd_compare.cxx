@@ -3,7 +3,7 @@
 // (QEM, CGAL isotropic remeshing, CVT clustering) on the same cleaned input at the same vertex
 // count, every row measured by the code of `srmesh stats` (vtkSRMeshQuality, input as reference).
 #include "cli.h"
-#include "mesh_convert.h"
+#include "vtkSRMeshConvertInternal.h"
 #include "histogram.h"
 #include "peers.h"
 #include "remesh_pipeline.h"
@@ -146,7 +146,7 @@ vtkSmartPointer<vtkPolyData> run_cvt_clustering(
     sites = next;
   }
   seconds = since(t0);
-  return srmesh::cli::to_polydata(out);
+  return srmesh::bridge::to_polydata(out);
 }
 
 std::vector<std::string> split_methods(const std::string& s)
@@ -349,7 +349,7 @@ int compare_main(int argc, char** argv)
       {
         throw std::invalid_argument("target above the input's vertex count");
       }
-      r.mesh = run_cvt_clustering(srmesh::cli::to_trimesh(cleaned), target, seed, r.seconds);
+      r.mesh = run_cvt_clustering(srmesh::bridge::to_trimesh(cleaned), target, seed, r.seconds);
       r.ran = true;
     }
     catch (const std::exception& e)

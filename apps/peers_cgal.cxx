@@ -3,6 +3,8 @@
 
 #include "peers.h"
 
+#include "vtkSRMeshConvertInternal.h"
+
 #include "clean/clean.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -40,26 +42,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 // relaxation on dragon_vrip_res3 with constrained borders.
 Mesh to_cgal(vtkPolyData* in)
 {
-  TriMesh tri;
-  tri.points.resize(in->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    in->GetPoint(i, p);
-    tri.points[i] = Vec3(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(in->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    for (vtkIdType k = 1; k + 1 < n; ++k)
-    {
-      tri.faces.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[k]),
-        static_cast<int>(ids[k + 1]) });
-    }
-  }
+  const TriMesh tri = bridge::to_trimesh(in, false);
   CleanOptions options;
   options.min_component_faces = 1;
   CleanResult clean;

@@ -8,6 +8,7 @@
 // Spearman rank correlation between segment area and the segment's area-weighted mean
 // Curvature_Density, and the size gradation between neighbouring segments (median and 90th
 // percentile of max(area)/min(area) over adjacent segment pairs).
+#include "cli.h"
 #include "vtkSRMeshConvertInternal.h"
 
 #include "curvature/curvature.h"
@@ -15,12 +16,8 @@
 #include "segment/segmentation.h"
 
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <chrono>
@@ -38,36 +35,7 @@ namespace
 
 vtkSmartPointer<vtkPolyData> read(const std::string& path)
 {
-  auto ends = [&](const std::string& e)
-  { return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0; };
-  vtkSmartPointer<vtkPolyDataAlgorithm> reader;
-  if (ends(".ply"))
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ends(".obj"))
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ends(".stl"))
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    return r->GetOutput();
-  }
-  reader->Update();
-  return reader->GetOutput();
+  return srmesh::cli::read_mesh(path);
 }
 
 std::vector<double> ranks(const std::vector<double>& x)

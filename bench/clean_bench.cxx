@@ -1,16 +1,13 @@
 // Cleaning-stage benchmark on the shared nasty meshes (not part of ctest).
 // usage: clean_bench [MESH_DIR | MESH_FILE...]   (default: the nasty meshes of
 // /work/shared/meshes); prints a Markdown table.
+#include "cli.h"
 #include "clean/clean.h"
-#include "mesh_convert.h"
 #include "mesh/topology.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 
 #include <chrono>
@@ -25,33 +22,7 @@ namespace
 {
 TriMesh read(const std::string& path)
 {
-  vtkSmartPointer<vtkPolyData> pd;
-  auto ends = [&](const char* e) {
-    const std::string s(e);
-    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
-  };
-  if (ends(".obj"))
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    pd = r->GetOutput();
-  }
-  else if (ends(".stl"))
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    pd = r->GetOutput();
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    pd = r->GetOutput();
-  }
-  return srmesh::cli::to_trimesh(pd);
+  return srmesh::cli::read_trimesh(path);
 }
 } // namespace
 

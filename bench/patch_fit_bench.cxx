@@ -4,6 +4,7 @@
 // The segmentation is the test-only graph-geodesic nearest-site labelling of farthest-point
 // sites (tests/test_labelling.h), or with SR_CVT=1 the CVT segmentation of src/segment
 // (segment_mesh, default options).
+#include "cli.h"
 #include "../tests/test_labelling.h"
 
 #include "fit/subdivision_fit.h"
@@ -14,8 +15,6 @@
 #include "vtkSRMeshConvertInternal.h"
 
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -46,22 +45,7 @@ int main(int argc, char** argv)
   {
     levels = { 1, 2 };
   }
-  vtkSmartPointer<vtkPolyData> pd;
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
-  {
-    vtkNew<vtkOBJReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    pd = r->GetOutput();
-  }
-  else
-  {
-    vtkNew<vtkPLYReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    pd = r->GetOutput();
-  }
-  const TriMesh mesh = bridge::to_trimesh(pd);
+  const TriMesh mesh = srmesh::cli::read_trimesh(path);
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
   Segmentation seg;

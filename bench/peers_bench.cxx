@@ -2,12 +2,11 @@
 // usage: peers_bench [MESH ...]   (default fandisk.obj and bunny_closed.ply from
 // /work/shared/meshes); targets 10% and 30% of the input vertices (and 1942 on fandisk).
 // Prints a Markdown table. Not part of ctest.
+#include "cli.h"
 #include "peers.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
@@ -26,26 +25,7 @@ namespace
 {
 vtkSmartPointer<vtkPolyData> read(const std::string& path)
 {
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  auto tri = vtkSmartPointer<vtkTriangleFilter>::New();
-  tri->SetInputConnection(reader->GetOutputPort());
-  tri->PassLinesOff();
-  tri->PassVertsOff();
-  tri->Update();
-  vtkSmartPointer<vtkPolyData> out = tri->GetOutput();
-  return out;
+  return srmesh::cli::read_mesh(path);
 }
 
 double average_quality(vtkPolyData* pd)

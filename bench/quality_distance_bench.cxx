@@ -1,12 +1,11 @@
 // Times vtkSRMeshQuality's statistics and two-sided distance on a large mesh against its own
 // quadric decimation. Usage: quality_distance_bench MESH.ply [REDUCTION=0.9] [SAMPLES=0]
+#include "cli.h"
 #include "vtkSRMeshQuality.h"
 
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 #include <vtkQuadricDecimation.h>
 #include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <chrono>
 #include <ctime>
@@ -24,21 +23,7 @@ int main(int argc, char** argv)
   const std::string path = argv[1];
   const double reduction = argc > 2 ? std::atof(argv[2]) : 0.9;
   const int samples = argc > 3 ? std::atoi(argv[3]) : 0;
-  vtkSmartPointer<vtkPolyData> mesh;
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".vtp")
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    mesh = r->GetOutput();
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    mesh = r->GetOutput();
-  }
+  vtkSmartPointer<vtkPolyData> mesh = srmesh::cli::read_mesh(path);
   auto dec = vtkSmartPointer<vtkQuadricDecimation>::New();
   dec->SetInputData(mesh);
   dec->SetTargetReduction(reduction);

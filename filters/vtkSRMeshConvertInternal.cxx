@@ -13,7 +13,7 @@ namespace srmesh
 namespace bridge
 {
 
-TriMesh to_trimesh(vtkPolyData* input)
+TriMesh to_trimesh(vtkPolyData* input, bool validate)
 {
   TriMesh mesh;
   if (!input)
@@ -70,7 +70,10 @@ TriMesh to_trimesh(vtkPolyData* input)
       }
     }
   }
-  validate_mesh(mesh);
+  if (validate)
+  {
+    validate_mesh(mesh);
+  }
   return mesh;
 }
 

@@ -18,9 +18,10 @@ namespace bridge
 {
 
 /// Copies the points and triangles of `input` into a TriMesh. Polygons with more than three
-/// corners are fan-triangulated; lines, vertices and strips are ignored (strips triangulated).
-/// Throws InvalidInput (empty, non-finite coordinates) with the core's messages.
-TriMesh to_trimesh(vtkPolyData* input);
+/// corners are fan-triangulated, strips triangulated; lines and vertices are ignored. With
+/// `validate`, throws InvalidInput (empty, non-finite coordinates, bad indices) with the core's
+/// messages (validate_mesh); without, the mesh is copied as it is.
+TriMesh to_trimesh(vtkPolyData* input, bool validate = true);
 
 /// A polydata with the mesh's points (double precision) and triangles.
 vtkSmartPointer<vtkPolyData> to_polydata(const TriMesh& mesh);

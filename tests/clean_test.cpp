@@ -1,5 +1,5 @@
 #include "clean/clean.h"
-#include "mesh_convert.h"
+#include "vtkSRMeshConvertInternal.h"
 #include "mesh/topology.h"
 #include "test_meshes.h"
 
@@ -39,7 +39,7 @@ TriMesh read_vtk(const std::string& name)
     r->Update();
     pd = r->GetOutput();
   }
-  return cli::to_trimesh(pd);
+  return bridge::to_trimesh(pd, false);
 }
 
 // The invariants every cleaned mesh has.
@@ -463,7 +463,7 @@ TEST(Clean, FilterCountsArraysAndPointData)
 {
   // cubes_complex_edge with a point scalar equal to the point id.
   const TriMesh m = read_vtk("cubes_complex_edge.obj");
-  auto pd = cli::to_polydata(m);
+  auto pd = bridge::to_polydata(m);
   auto ids = vtkSmartPointer<vtkDoubleArray>::New();
   ids->SetName("Id");
   for (int i = 0; i < m.num_vertices(); ++i)
@@ -504,7 +504,7 @@ TEST(Clean, FilterErrorReturnsNothing)
   m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } };
   m.faces = { { 0, 1, 2 } };
   auto f = vtkSmartPointer<vtkSRClean>::New();
-  f->SetInputData(cli::to_polydata(m));
+  f->SetInputData(bridge::to_polydata(m));
   ErrorText err;
   auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
   cb->SetCallback(&ErrorText::cb);

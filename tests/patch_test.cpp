@@ -1,3 +1,4 @@
+#include "cli.h"
 #include "mesh/topology.h"
 #include "patch/patch_builder.h"
 #include "test_labelling.h"
@@ -16,7 +17,6 @@
 #include <vtkPointData.h>
 
 #include <vtkNew.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -31,10 +31,7 @@ namespace
 {
 TriMesh read_ply(const std::string& name)
 {
-  vtkNew<vtkPLYReader> reader;
-  reader->SetFileName(test::data_path(name).c_str());
-  reader->Update();
-  return bridge::to_trimesh(reader->GetOutput());
+  return cli::read_trimesh(test::data_path(name));
 }
 
 struct Stats

@@ -1,5 +1,5 @@
 // Comparison peers (apps/peers.h): vertex-count calibration and quality.
-#include "mesh_convert.h"
+#include "vtkSRMeshConvertInternal.h"
 #include "peers.h"
 #include "test_meshes.h"
 
@@ -69,12 +69,12 @@ TEST(Peers, QualityHelperOnEquilateral)
   TriMesh m;
   m.points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, std::sqrt(3.0) / 2, 0 } };
   m.faces = { { 0, 1, 2 } };
-  EXPECT_NEAR(average_quality(cli::to_polydata(m)), 1.0, 1e-12);
+  EXPECT_NEAR(average_quality(bridge::to_polydata(m)), 1.0, 1e-12);
 }
 
 TEST(Peers, QemHitsVertexCount)
 {
-  auto in = cli::to_polydata(bumpy_sphere()); // 10242 vertices
+  auto in = bridge::to_polydata(bumpy_sphere()); // 10242 vertices
   for (int target : { 1024, 3000 })
   {
     peers::PeerInfo info;
@@ -89,14 +89,14 @@ TEST(Peers, QemHitsVertexCount)
 
 TEST(Peers, QemOpenMesh)
 {
-  auto in = cli::to_polydata(test::grid(40, 40)); // 1681 vertices, a border
+  auto in = bridge::to_polydata(test::grid(40, 40)); // 1681 vertices, a border
   auto out = peers::run_qem(in, 400);
   EXPECT_NEAR(out->GetNumberOfPoints(), 400, 20);
 }
 
 TEST(Peers, QemRejectsBadTargets)
 {
-  auto in = cli::to_polydata(test::icosphere(2));
+  auto in = bridge::to_polydata(test::icosphere(2));
   EXPECT_THROW(peers::run_qem(in, 0), std::invalid_argument);
   EXPECT_THROW(peers::run_qem(in, 100000), std::invalid_argument);
 }
@@ -105,10 +105,10 @@ TEST(Peers, CgalIsotropic)
 {
   if (!peers::cgal_available())
   {
-    EXPECT_THROW(peers::run_cgal_isotropic(cli::to_polydata(test::icosphere(2)), 100), std::runtime_error);
+    EXPECT_THROW(peers::run_cgal_isotropic(bridge::to_polydata(test::icosphere(2)), 100), std::runtime_error);
     GTEST_SKIP() << "built without CGAL";
   }
-  auto in = cli::to_polydata(bumpy_sphere());
+  auto in = bridge::to_polydata(bumpy_sphere());
   const int target = 2000;
   peers::PeerInfo info;
   auto out = peers::run_cgal_isotropic(in, target, 5, &info);
@@ -127,7 +127,7 @@ TEST(Peers, CgalIsotropicOpenMesh)
   {
     GTEST_SKIP() << "built without CGAL";
   }
-  auto out = peers::run_cgal_isotropic(cli::to_polydata(test::grid(40, 40)), 400);
+  auto out = peers::run_cgal_isotropic(bridge::to_polydata(test::grid(40, 40)), 400);
   EXPECT_NEAR(out->GetNumberOfPoints(), 400, 60);
   EXPECT_GT(average_quality(out), 0.7) << "protected square border: corner triangles are poor";
 }

@@ -3,7 +3,7 @@
 // determinism, the paper's strips measured against mid-curve merging, and image regression of
 // the final meshes (needs X: ctest runs under xvfb-run -a).
 #include "cli.h"
-#include "mesh_convert.h"
+#include "vtkSRMeshConvertInternal.h"
 #include "remesh_pipeline.h"
 #include "render.h"
 #include "test_meshes.h"

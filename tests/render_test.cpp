@@ -3,7 +3,7 @@
 // image to build/Testing/Temporary/ and the test fail: look at it, then copy it into
 // testing_data/baselines/ and commit it. Needs X: ctest runs under xvfb-run -a.
 #include "cli.h"
-#include "mesh_convert.h"
+#include "vtkSRMeshConvertInternal.h"
 #include "render.h"
 #include "test_meshes.h"
 
@@ -26,7 +26,7 @@ namespace
 {
 vtkSmartPointer<vtkPolyData> polydata(const srmesh::TriMesh& m)
 {
-  return srmesh::cli::to_polydata(m);
+  return srmesh::bridge::to_polydata(m);
 }
 
 std::string temp_dir()
