@@ -13,7 +13,12 @@ namespace srmesh
 namespace clean_internal
 {
 
-std::vector<int> weld(const std::vector<Vec3>& p, const std::vector<char>& used, double h)
+namespace
+{
+
+// Used points with exactly equal coordinates welded: the representative (smallest index) of
+// every point.
+std::vector<int> exact_weld(const std::vector<Vec3>& p, const std::vector<char>& used)
 {
   const int n = static_cast<int>(p.size());
   std::vector<int> rep(n);
@@ -49,10 +54,15 @@ std::vector<int> weld(const std::vector<Vec3>& p, const std::vector<char>& used,
       rep[order[i].v] = rep[order[i - 1].v];
     }
   }
-  if (!(h > 0.0))
-  {
-    return rep;
-  }
+  return rep;
+}
+
+// Exact representatives closer than h joined (transitively) into the smallest index among
+// them; `rep` of every used point follows.
+void tolerance_weld(
+  const std::vector<Vec3>& p, const std::vector<char>& used, double h, std::vector<int>& rep)
+{
+  const int n = static_cast<int>(p.size());
   // Tolerance weld among the exact representatives: uniform grid of cell size h, 27 cells.
   MinUnionFind uf(n);
   struct KeyHash
@@ -97,6 +107,17 @@ std::vector<int> weld(const std::vector<Vec3>& p, const std::vector<char>& used,
     {
       rep[v] = uf.find(rep[v]);
     }
+  }
+}
+
+} // namespace
+
+std::vector<int> weld(const std::vector<Vec3>& p, const std::vector<char>& used, double h)
+{
+  std::vector<int> rep = exact_weld(p, used);
+  if (h > 0.0)
+  {
+    tolerance_weld(p, used, h, rep);
   }
   return rep;
 }

@@ -90,30 +90,25 @@ void membrane_start(const Far::TopologyRefiner& refiner, int L, const std::vecto
     for (int e = 0; e < last.GetNumEdges(); ++e)
     {
       const auto ev = last.GetEdgeVertices(e);
-      const int a = ev[0], b = ev[1];
-      const int ia = index[a], ib = index[b];
-      if (ia >= 0)
+      // Each free end x of the edge gets its row: +1 on x, -1 on the other end y when y is
+      // free, y's fixed position on the right-hand side otherwise.
+      const int ends[2][2] = { { ev[0], ev[1] }, { ev[1], ev[0] } };
+      for (const auto& xy : ends)
       {
-        trip.push_back({ ia, ia, 1.0 });
-        if (ib >= 0)
+        const int x = xy[0], y = xy[1];
+        const int ix = index[x], iy = index[y];
+        if (ix < 0)
         {
-          trip.push_back({ ia, ib, -1.0 });
+          continue;
+        }
+        trip.push_back({ ix, ix, 1.0 });
+        if (iy >= 0)
+        {
+          trip.push_back({ ix, iy, -1.0 });
         }
         else
         {
-          rhs.row(ia) += P[b].transpose();
-        }
-      }
-      if (ib >= 0)
-      {
-        trip.push_back({ ib, ib, 1.0 });
-        if (ia >= 0)
-        {
-          trip.push_back({ ib, ia, -1.0 });
-        }
-        else
-        {
-          rhs.row(ib) += P[a].transpose();
+          rhs.row(ix) += P[y].transpose();
         }
       }
     }

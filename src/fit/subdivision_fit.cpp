@@ -133,6 +133,27 @@ std::vector<Submesh> fit_patches(const PatchFitter& fitter, int ns, const FitOpt
   std::exception_ptr failure;
   std::mutex failure_mutex;
   std::atomic<int> done(0);
+  // Fits patch s (the calling thread also reports progress); the first failure is kept and
+  // stops every thread.
+  auto fit_one = [&](int s, bool report) {
+    try
+    {
+      out[s] = fitter.fit(s);
+      if (report)
+      {
+        report_progress(options.progress, static_cast<double>(++done) / ns);
+      }
+    }
+    catch (...)
+    {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure)
+      {
+        failure = std::current_exception();
+      }
+      stop = true;
+    }
+  };
   auto work = [&]() {
     while (!stop)
     {
@@ -141,19 +162,7 @@ std::vector<Submesh> fit_patches(const PatchFitter& fitter, int ns, const FitOpt
       {
         return;
       }
-      try
-      {
-        out[s] = fitter.fit(s);
-      }
-      catch (...)
-      {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure)
-        {
-          failure = std::current_exception();
-        }
-        stop = true;
-      }
+      fit_one(s, false);
       ++done;
     }
   };
@@ -170,20 +179,7 @@ std::vector<Submesh> fit_patches(const PatchFitter& fitter, int ns, const FitOpt
     {
       break;
     }
-    try
-    {
-      out[s] = fitter.fit(s);
-      report_progress(options.progress, static_cast<double>(++done) / ns);
-    }
-    catch (...)
-    {
-      std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure)
-      {
-        failure = std::current_exception();
-      }
-      stop = true;
-    }
+    fit_one(s, true);
   }
   for (std::thread& t : workers)
   {

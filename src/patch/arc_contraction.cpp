@@ -87,32 +87,27 @@ bool PatchBuilder::can_contract(int a) const
   }
   // Another arc between the same two corners would become a loop, and a corner joined to both
   // would be joined twice to the merged corner (a multi-edge in the control mesh).
+  // The corners joined to corner c by arcs other than a; false when one of them is parallel to a.
+  const auto other_ends = [&](int c, std::set<int>& ends) {
+    for (int b : corner_arcs_[c])
+    {
+      if (b == a || !arcs_[b].alive)
+      {
+        continue;
+      }
+      const ArcB& o = arcs_[b];
+      if ((o.c0 == arc.c0 && o.c1 == arc.c1) || (o.c0 == arc.c1 && o.c1 == arc.c0))
+      {
+        return false;
+      }
+      ends.insert(o.c0 == c ? o.c1 : o.c0);
+    }
+    return true;
+  };
   std::set<int> n0, n1;
-  for (int b : corner_arcs_[arc.c0])
+  if (!other_ends(arc.c0, n0) || !other_ends(arc.c1, n1))
   {
-    if (b == a || !arcs_[b].alive)
-    {
-      continue;
-    }
-    const ArcB& o = arcs_[b];
-    if ((o.c0 == arc.c0 && o.c1 == arc.c1) || (o.c0 == arc.c1 && o.c1 == arc.c0))
-    {
-      return false;
-    }
-    n0.insert(o.c0 == arc.c0 ? o.c1 : o.c0);
-  }
-  for (int b : corner_arcs_[arc.c1])
-  {
-    if (b == a || !arcs_[b].alive)
-    {
-      continue;
-    }
-    const ArcB& o = arcs_[b];
-    if ((o.c0 == arc.c0 && o.c1 == arc.c1) || (o.c0 == arc.c1 && o.c1 == arc.c0))
-    {
-      return false;
-    }
-    n1.insert(o.c0 == arc.c1 ? o.c1 : o.c0);
+    return false;
   }
   for (int x : n0)
   {

@@ -11,8 +11,12 @@ namespace srmesh
 namespace segmentation_internal
 {
 
-std::vector<double> crease_free_density(const TriMesh& mesh, const Topology& topo,
-  const std::vector<double>& density, double angle)
+namespace
+{
+
+// The vertices of sharp crease lines: connected edges whose faces' normals differ by more than
+// `angle` degrees, at least kMinEdges of them. Empty when there are none.
+std::vector<char> crease_vertices(const TriMesh& mesh, const Topology& topo, double angle)
 {
   const int n = mesh.num_vertices();
   std::vector<Vec3> normal(mesh.faces.size());
@@ -65,6 +69,20 @@ std::vector<double> crease_free_density(const TriMesh& mesh, const Topology& top
     }
   }
   if (creased == 0)
+  {
+    return {};
+  }
+  return crease;
+}
+
+} // namespace
+
+std::vector<double> crease_free_density(const TriMesh& mesh, const Topology& topo,
+  const std::vector<double>& density, double angle)
+{
+  const int n = mesh.num_vertices();
+  const std::vector<char> crease = crease_vertices(mesh, topo, angle);
+  if (crease.empty())
   {
     return density;
   }

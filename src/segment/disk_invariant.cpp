@@ -108,29 +108,15 @@ void reassign_islands(const TriMesh& mesh, const Topology& topo, const std::vect
   }
 }
 
-/// For each segment in `bad` (a connected segment whose vertex-induced subcomplex is not a
-/// disk), the vertex at which a new site cuts its handle or hole: the far end of the shortest
-/// non-contractible loop through the site (tree-cotree, Erickson & Whittlesey 2005). A shortest-
-/// path tree from the site inside the segment, a dual spanning tree over the segment's faces and
-/// one outer node (its boundary) built greedily from the longest loops down; each edge left over
-/// closes a non-contractible loop of length d(u) + |uv| + d(v), and the new site goes at the far
-/// endpoint of the shortest one. On a thin tube that is the vertex across the tube from the site
-/// (the farthest vertex of the segment lies along the tube instead, and cutting there leaves two
-/// bands, which are split again and again down to tiny segments). -1 when no loop is found
-/// (a disk segment with a single neighbour, or a closed component): the caller falls back.
-std::vector<int> handle_cut_vertices(const TriMesh& mesh, const Topology& topo,
-  const std::vector<int>& sites, const std::vector<int>& label, const std::vector<int>& bad)
+/// Shortest-path trees from the sites of the segments in `bad` inside their segments, all at
+/// once (segments do not share vertices): distance `d` and tree parent of every vertex reached.
+void segment_shortest_path_trees(const TriMesh& mesh, const Topology& topo,
+  const std::vector<int>& sites, const std::vector<int>& label, const std::vector<int>& bad,
+  std::vector<double>& d, std::vector<int>& parent)
 {
   const int n = mesh.num_vertices();
-  const int m = static_cast<int>(sites.size());
-  std::vector<int> slot(m, -1);
-  for (std::size_t k = 0; k < bad.size(); ++k)
-  {
-    slot[bad[k]] = static_cast<int>(k);
-  }
-  // Shortest-path trees inside the segments, all at once (segments do not share vertices).
-  std::vector<double> d(n, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(n, -1);
+  d.assign(n, std::numeric_limits<double>::infinity());
+  parent.assign(n, -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
   for (int i : bad)
@@ -161,6 +147,30 @@ std::vector<int> handle_cut_vertices(const TriMesh& mesh, const Topology& topo,
       }
     }
   }
+}
+
+/// For each segment in `bad` (a connected segment whose vertex-induced subcomplex is not a
+/// disk), the vertex at which a new site cuts its handle or hole: the far end of the shortest
+/// non-contractible loop through the site (tree-cotree, Erickson & Whittlesey 2005). A shortest-
+/// path tree from the site inside the segment, a dual spanning tree over the segment's faces and
+/// one outer node (its boundary) built greedily from the longest loops down; each edge left over
+/// closes a non-contractible loop of length d(u) + |uv| + d(v), and the new site goes at the far
+/// endpoint of the shortest one. On a thin tube that is the vertex across the tube from the site
+/// (the farthest vertex of the segment lies along the tube instead, and cutting there leaves two
+/// bands, which are split again and again down to tiny segments). -1 when no loop is found
+/// (a disk segment with a single neighbour, or a closed component): the caller falls back.
+std::vector<int> handle_cut_vertices(const TriMesh& mesh, const Topology& topo,
+  const std::vector<int>& sites, const std::vector<int>& label, const std::vector<int>& bad)
+{
+  const int m = static_cast<int>(sites.size());
+  std::vector<int> slot(m, -1);
+  for (std::size_t k = 0; k < bad.size(); ++k)
+  {
+    slot[bad[k]] = static_cast<int>(k);
+  }
+  std::vector<double> d;
+  std::vector<int> parent;
+  segment_shortest_path_trees(mesh, topo, sites, label, bad, d, parent);
   // Dual nodes: faces inside a bad segment, then one outer node per bad segment.
   const int nf = static_cast<int>(mesh.faces.size());
   auto inside = [&](int f)
