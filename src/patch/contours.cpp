@@ -97,7 +97,8 @@ std::vector<std::vector<int>> PatchBuilder::mixed_faces() const
 // The contour of segment s as the faces it crosses, one step per face of `mixed` (the faces of
 // s with a corner elsewhere), each with the edge it enters by. Throws when the contour does not
 // close or does not visit every mixed face (the segment is not a disk).
-std::vector<PatchBuilder::Step> PatchBuilder::walk_contour(int s, const std::vector<int>& mixed) const
+std::vector<PatchBuilder::Step> PatchBuilder::walk_contour(
+  int s, const std::vector<int>& mixed) const
 {
   if (mixed.empty())
   {
@@ -282,6 +283,7 @@ void PatchBuilder::index_corner_arcs()
   }
 }
 
+// Length of the polyline corner c0, interior points, corner c1.
 double PatchBuilder::arc_length(const ArcB& a) const
 {
   double len = 0.0;

@@ -149,6 +149,8 @@ void PatchBuilder::cluster_type3_faces()
   cluster_corner_.assign(cluster_id.size(), -1);
 }
 
+// The corner of type III cluster cl, made on first use (corners are numbered in the order the
+// contours meet them).
 int PatchBuilder::corner_of_cluster(int cl)
 {
   if (cluster_corner_[cl] >= 0)
@@ -201,6 +203,7 @@ int PatchBuilder::corner_of_cluster(int cl)
   return cluster_corner_[cl];
 }
 
+// The faces of cluster cl (all clusters' lists built on first use).
 const std::vector<int>& PatchBuilder::cluster_faces(int cl)
 {
   if (cluster_faces_.empty())

@@ -178,6 +178,7 @@ void PatchBuilder::split_while(Pred want)
   }
 }
 
+// The median length of the live arcs.
 double PatchBuilder::median_arc_length() const
 {
   std::vector<double> lengths;

@@ -21,6 +21,8 @@ PatchBuilder::PatchBuilder(const TriMesh& mesh, const Topology& topo, const Segm
 {
 }
 
+// The builder's steps: close the mesh and find the corners, trace the contours into arcs,
+// contract short arcs, add corners by the median rule, assemble and check the layout.
 PatchLayout PatchBuilder::run()
 {
   num_segments_ = static_cast<int>(seg_.sites.size());

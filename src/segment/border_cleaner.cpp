@@ -15,9 +15,10 @@ namespace
 /// Local border clean-up by safe single-vertex relabellings. A vertex is *defective* when the
 /// faces of its own segment around it do not form exactly one fan (none: it dangles off the
 /// segment; two or more: the segment is pinched there) or when an edge of it inside its segment
-/// lies on no face of the segment (a bridge between two parts of the segment). Moving a vertex v from segment s to t
-/// keeps both subcomplexes connected with unchanged V - E + F when, in v's (manifold) one-ring,
-/// the s-neighbours form exactly one arc and the t-neighbours form exactly one arc: removing v
+/// lies on no face of the segment (a bridge between two parts of the segment). Moving a vertex
+/// v from segment s to t keeps both subcomplexes connected with unchanged V - E + F when, in
+/// v's (manifold) one-ring, the s-neighbours form exactly one arc and the t-neighbours form
+/// exactly one arc: removing v
 /// from s changes V - E + F by -1 + n_s - f_s = -1 + arcs_s and adding it to t by
 /// 1 - n_t + f_t = 1 - arcs_t (n = neighbours, f = faces whose two other corners carry the
 /// label), and the arc keeps s's neighbours of v connected. Moves of a defective vertex, or of a

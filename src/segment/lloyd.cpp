@@ -102,7 +102,8 @@ bool lloyd_iteration(const TriMesh& mesh, const FastMarching& marching,
       moved[i] = sites[i];
     }
   }
-  const std::vector<std::pair<double, int>> gain = moves_by_gain(mesh, weight, sites, moved, fm.source);
+  const std::vector<std::pair<double, int>> gain =
+    moves_by_gain(mesh, weight, sites, moved, fm.source);
   for (std::size_t count = gain.size(); count > 0; count /= 2)
   {
     std::vector<int> next = sites;

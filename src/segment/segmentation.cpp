@@ -54,6 +54,7 @@ void check_options(const SegmentationOptions& o, int used)
   }
 }
 
+// Number of vertices used by a face.
 int count_used_vertices(const Topology& topo, int n)
 {
   int used = 0;
