@@ -104,6 +104,47 @@ void remove_duplicate_faces(TriMesh& m, std::vector<int>& fmap, CleanResult& r)
   fmap.resize(w);
 }
 
+namespace
+{
+
+// The corner of `by_x` (sorted by x, `xs` their x) strictly inside edge (a, b) and within
+// area_limit of its line that is nearest a, other than c; -1 when there is none or when a split
+// there would leave a triangle (a, p, c) or (p, b, c) of zero area.
+int corner_inside_edge(const TriMesh& m, const std::vector<int>& by_x,
+  const std::vector<double>& xs, double slack, double area_limit, int a, int b, int c)
+{
+  const Vec3 ab = m.points[b] - m.points[a];
+  const double x0 = std::min(m.points[a][0], m.points[b][0]) - slack;
+  const double x1 = std::max(m.points[a][0], m.points[b][0]) + slack;
+  int best = -1;
+  double best_t = 2.0;
+  for (std::size_t i = std::lower_bound(xs.begin(), xs.end(), x0) - xs.begin();
+       i < xs.size() && xs[i] <= x1; ++i)
+  {
+    const int p = by_x[i];
+    if (p == a || p == b || p == c)
+    {
+      continue;
+    }
+    const Vec3 ap = m.points[p] - m.points[a];
+    const double t = ap.dot(ab) / ab.squaredNorm();
+    if (t > 0.0 && t < 1.0 && ab.cross(ap).norm() <= area_limit && t < best_t)
+    {
+      best = p;
+      best_t = t;
+    }
+  }
+  if (best < 0)
+  {
+    return -1;
+  }
+  const Vec3 n1 = (m.points[best] - m.points[a]).cross(m.points[c] - m.points[a]);
+  const Vec3 n2 = (m.points[b] - m.points[best]).cross(m.points[c] - m.points[best]);
+  return n1.norm() > area_limit && n2.norm() > area_limit ? best : -1;
+}
+
+} // namespace
+
 // A zero-area triangle whose corner lies inside its opposite edge leaves a crack when removed:
 // the faces on either side meet the line in different vertices (T-junctions). Such a crack is
 // closed by splitting every boundary edge between corners of removed triangles at the corners
@@ -125,7 +166,8 @@ void close_sliver_cracks(TriMesh& m, std::vector<int>& fmap, std::vector<int> co
   };
   // Corners sorted by x: the candidates for an edge are found by binary search on its x range.
   std::vector<int> by_x = corners;
-  std::sort(by_x.begin(), by_x.end(), [&](int u, int w) { return m.points[u][0] < m.points[w][0]; });
+  std::sort(by_x.begin(), by_x.end(),
+    [&](int u, int w) { return m.points[u][0] < m.points[w][0]; });
   std::vector<double> xs(by_x.size());
   for (std::size_t i = 0; i < by_x.size(); ++i)
   {
@@ -160,32 +202,8 @@ void close_sliver_cracks(TriMesh& m, std::vector<int>& fmap, std::vector<int> co
         ++k;
         continue;
       }
-      const Vec3 ab = m.points[b] - m.points[a];
-      const double x0 = std::min(m.points[a][0], m.points[b][0]) - slack;
-      const double x1 = std::max(m.points[a][0], m.points[b][0]) + slack;
-      int best = -1;
-      double best_t = 2.0;
-      for (std::size_t i = std::lower_bound(xs.begin(), xs.end(), x0) - xs.begin();
-           i < xs.size() && xs[i] <= x1; ++i)
-      {
-        const int p = by_x[i];
-        if (p == a || p == b || p == c)
-        {
-          continue;
-        }
-        const Vec3 ap = m.points[p] - m.points[a];
-        const double t = ap.dot(ab) / ab.squaredNorm();
-        if (t > 0.0 && t < 1.0 && ab.cross(ap).norm() <= area_limit && t < best_t)
-        {
-          best = p;
-          best_t = t;
-        }
-      }
-      const Vec3 n1 = best < 0 ? Vec3::Zero()
-                               : Vec3((m.points[best] - m.points[a]).cross(m.points[c] - m.points[a]));
-      const Vec3 n2 = best < 0 ? Vec3::Zero()
-                               : Vec3((m.points[b] - m.points[best]).cross(m.points[c] - m.points[best]));
-      if (best < 0 || !(n1.norm() > area_limit && n2.norm() > area_limit))
+      const int best = corner_inside_edge(m, by_x, xs, slack, area_limit, a, b, c);
+      if (best < 0)
       {
         ++k;
         continue;
