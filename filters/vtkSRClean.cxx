@@ -24,9 +24,15 @@ public:
   std::vector<int> ComponentSizes;
 };
 
+// The defaults are the core's (CleanOptions).
 vtkSRClean::vtkSRClean()
   : Internals(new vtkInternals)
 {
+  const srmesh::CleanOptions d;
+  this->WeldTolerance = d.weld_tolerance;
+  this->AreaTolerance = d.area_tolerance;
+  this->MinimumComponentFaces = d.min_component_faces;
+  this->Orient = d.orient;
 }
 
 vtkSRClean::~vtkSRClean()

@@ -100,10 +100,10 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double WeldTolerance = 0.0;
-  double AreaTolerance = 1e-12;
-  int MinimumComponentFaces = 10;
-  bool Orient = true;
+  double WeldTolerance;
+  double AreaTolerance;
+  int MinimumComponentFaces;
+  bool Orient;
 
   int NumberOfInputPoints = 0;
   int NumberOfInputTriangles = 0;

@@ -15,6 +15,15 @@
 
 vtkStandardNewMacro(vtkSRPatchBuilder);
 
+// The defaults are the core's (PatchOptions).
+vtkSRPatchBuilder::vtkSRPatchBuilder()
+{
+  const srmesh::PatchOptions d;
+  this->TargetCorners = d.target_corners;
+  this->MergeRatio = d.merge_ratio;
+  this->PreferDeficientNeighbors = d.prefer_deficient_neighbors;
+}
+
 void vtkSRPatchBuilder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -66,14 +66,14 @@ public:
   ///@}
 
 protected:
-  vtkSRPatchBuilder() = default;
+  vtkSRPatchBuilder();
   ~vtkSRPatchBuilder() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int TargetCorners = 6;
-  double MergeRatio = 0.35;
-  bool PreferDeficientNeighbors = true;
+  int TargetCorners;
+  double MergeRatio;
+  bool PreferDeficientNeighbors;
 
 private:
   vtkSRPatchBuilder(const vtkSRPatchBuilder&) = delete;

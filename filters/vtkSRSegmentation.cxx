@@ -23,9 +23,19 @@
 
 vtkStandardNewMacro(vtkSRSegmentation);
 
+// The defaults are the core's (SegmentationOptions); NumberOfSites has none there.
 vtkSRSegmentation::vtkSRSegmentation()
   : PinnedSites(vtkSmartPointer<vtkIdList>::New())
 {
+  const srmesh::SegmentationOptions d;
+  this->LloydIterations = d.lloyd_iterations;
+  this->Seed = static_cast<int>(d.seed);
+  this->DensityMode = d.density_mode == srmesh::DensityMode::Paper ? DENSITY_PAPER : DENSITY_ADAPTED;
+  this->DensityFloor = d.density_floor;
+  this->DensityExponent = d.density_exponent;
+  this->DensityClamp = d.density_clamp;
+  this->MaxSplitRounds = d.max_split_rounds;
+  this->CreaseAngle = d.crease_angle;
 }
 
 void vtkSRSegmentation::SetPinnedSites(vtkIdList* ids)

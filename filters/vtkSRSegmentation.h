@@ -122,14 +122,14 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfSites = 100;
-  int LloydIterations = 15;
-  int Seed = 1;
-  int DensityMode = DENSITY_ADAPTED;
-  double DensityFloor = 2.0;
-  double DensityExponent = 1.0;
-  double DensityClamp = 20.0;
-  int MaxSplitRounds = 64;
-  double CreaseAngle = 45.0;
+  int LloydIterations;
+  int Seed;
+  int DensityMode;
+  double DensityFloor;
+  double DensityExponent;
+  double DensityClamp;
+  int MaxSplitRounds;
+  double CreaseAngle;
   vtkSmartPointer<vtkIdList> PinnedSites;
 
 private:

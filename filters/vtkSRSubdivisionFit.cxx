@@ -13,9 +13,17 @@
 
 vtkStandardNewMacro(vtkSRSubdivisionFit);
 
+// The defaults are the core's (FitOptions).
 vtkSRSubdivisionFit::vtkSRSubdivisionFit()
 {
   this->SetNumberOfInputPorts(2);
+  const srmesh::FitOptions d;
+  this->Levels = d.levels;
+  this->MaxIterations = d.max_iterations;
+  this->Tolerance = d.tolerance;
+  this->TangentWeight = d.tangent_weight;
+  this->Fairness = d.fairness;
+  this->NumberOfThreads = d.threads;
 }
 
 void vtkSRSubdivisionFit::PrintSelf(ostream& os, vtkIndent indent)

@@ -80,12 +80,12 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Levels = 1;
-  int MaxIterations = 10;
-  double Tolerance = 1e-3;
-  double TangentWeight = 0.2;
-  double Fairness = 1e-4;
-  int NumberOfThreads = 2;
+  int Levels;
+  int MaxIterations;
+  double Tolerance;
+  double TangentWeight;
+  double Fairness;
+  int NumberOfThreads;
 
 private:
   vtkSRSubdivisionFit(const vtkSRSubdivisionFit&) = delete;
