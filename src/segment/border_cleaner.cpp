@@ -97,7 +97,7 @@ private:
       {
         continue;
       }
-      const std::vector<int> ef = topo_.edge_faces(e);
+      const int* ef = topo_.edge_faces_begin(e);
       shared += (own_face(ef[0], s) && own_face(ef[1], s)) ? 1 : 0;
     }
     const int runs = faces - shared;
@@ -119,9 +119,10 @@ private:
         continue;
       }
       bool on_face = false;
-      for (int f : topo_.edge_faces(topo_.find_edge(v, *u)))
+      const int e = topo_.find_edge(v, *u);
+      for (const int* f = topo_.edge_faces_begin(e); f != topo_.edge_faces_end(e); ++f)
       {
-        on_face = on_face || own_face(f, s);
+        on_face = on_face || own_face(*f, s);
       }
       if (!on_face)
       {
@@ -130,7 +131,22 @@ private:
     }
     return false;
   }
-  bool defective(int v) const { return simple_[v] && (fans(v) != 1 || bare_edge(v)); }
+  /// A simple vertex whose neighbours all share its label has one fan and no bare edge.
+  bool inside(int v) const
+  {
+    for (const int* u = topo_.neighbors_begin(v); u != topo_.neighbors_end(v); ++u)
+    {
+      if (label_[*u] != label_[v])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  bool defective(int v) const
+  {
+    return simple_[v] && !inside(v) && (fans(v) != 1 || bare_edge(v));
+  }
   /// Arcs of label x among v's neighbours (0 for none and for a full ring).
   int arcs(int v, int x) const
   {
