@@ -52,7 +52,44 @@ std::vector<std::string>& output_paths()
   static std::vector<std::string> paths;
   return paths;
 }
+
+// The input files named on the command line (positional words).
+std::vector<std::string>& input_paths()
+{
+  static std::vector<std::string> paths;
+  return paths;
+}
+
+// The files this run put in place (renamed over their path), with the file they are.
+struct Written
+{
+  std::string path;
+  dev_t dev;
+  ino_t ino;
+};
+std::vector<Written>& written_files()
+{
+  static std::vector<Written> files;
+  return files;
+}
+
+bool same_file(const std::string& a, const std::string& b)
+{
+  struct stat sa, sb;
+  return a == b ||
+    (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+      sa.st_ino == sb.st_ino);
+}
 } // namespace
+
+void note_written(const std::string& path)
+{
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0)
+  {
+    written_files().push_back({ path, st.st_dev, st.st_ino });
+  }
+}
 
 // ---------------------------------------------------------------------------------------------
 Args::Args(const std::string& command, int argc, char** argv, const std::vector<std::string>& flags)
@@ -120,6 +157,7 @@ Args::Args(const std::string& command, int argc, char** argv, const std::vector<
       throw usage_error("unknown option '" + a + "' (see srmesh " + command_ + " --help)");
     }
     positionals_.push_back(a);
+    input_paths().push_back(a);
   }
 }
 
@@ -810,6 +848,7 @@ void write_mesh(vtkPolyData* mesh, const std::string& path)
     std::remove(tmp.c_str());
     throw processing_error("cannot write '" + path + "': " + why);
   }
+  note_written(path);
 }
 
 namespace
@@ -861,37 +900,28 @@ void claim_output(const std::string& path, const std::vector<std::string>& exten
   {
     throw usage_error("cannot write '" + path + "': directory '" + dir + "' is not writable");
   }
+  for (const std::string& in : input_paths())
+  {
+    if (same_file(in, path))
+    {
+      throw usage_error("cannot write '" + path + "': it is the input '" + in +
+        "' (choose another output path)");
+    }
+  }
   output_paths().push_back(path);
 }
 
-void discard_outputs(int argc, char** argv)
+void discard_outputs(int, char**)
 {
-  std::vector<std::string> done;
-  for (const std::string& path : output_paths())
+  // Only what this run put in place, and only while it is still the file this run wrote: a
+  // file that was there before, or that another run wrote since, stays.
+  for (const Written& w : written_files())
   {
-    if (path.empty() || std::find(done.begin(), done.end(), path) != done.end())
-    {
-      continue;
-    }
-    done.push_back(path);
     struct stat st;
-    if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+    if (::lstat(w.path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_dev == w.dev &&
+      st.st_ino == w.ino)
     {
-      continue;
-    }
-    // Never remove a file that the command line also names otherwise (e.g. as the input).
-    int names = 0;
-    for (int i = 1; i < argc; ++i)
-    {
-      struct stat other;
-      if (::stat(argv[i], &other) == 0 && other.st_dev == st.st_dev && other.st_ino == st.st_ino)
-      {
-        ++names;
-      }
-    }
-    if (names <= 1)
-    {
-      std::remove(path.c_str());
+      std::remove(w.path.c_str());
     }
   }
 }

@@ -87,14 +87,16 @@ void write_mesh(vtkPolyData* mesh, const std::string& path);
 
 /// Declares a file this run will write (the main output, --stats, --render) and checks it before
 /// any work is done: a known extension (from `extensions`, lower case without the dot), an
-/// existing directory, not a directory itself. Throws a usage error otherwise. If the run then
-/// fails, main calls discard_outputs(), which removes what is at the claimed paths.
+/// existing directory, not a directory itself, not one of the input files named on the command
+/// line. Throws a usage error otherwise.
 void claim_output(const std::string& path,
   const std::vector<std::string>& extensions = { "vtp", "ply", "obj", "stl", "vtk" });
-/// After a failure: removes the regular files at every claimed path (and at every -o/--output
-/// value seen on the command line), so that a failed run never leaves a partial or stale output
-/// that could be mistaken for its result. A path that is also one of the other command-line
-/// words (the output given as the input too) is never removed. Directories are never touched.
+/// Records a file this run has just put in place at `path` (after the rename of an atomic write).
+void note_written(const std::string& path);
+/// After a failure: removes the files this run put in place (note_written) that are still the
+/// files it wrote, so a failed run leaves no output of its own that could be mistaken for its
+/// result; a file that was at a path before the run, or that another process wrote there since,
+/// is never removed (writes are atomic, so a failed write leaves the old file as it was).
 void discard_outputs(int argc, char** argv);
 
 /// Turns a message into one printable line (control and non-ASCII bytes become '?'), for the

@@ -154,6 +154,10 @@ int remesh_main(int argc, char** argv)
     throw srmesh::cli::processing_error("--render needs an X display (DISPLAY is not set): run "
                                         "under 'xvfb-run -a' (Debian's VTK has no OSMesa/EGL)");
   }
+  if (!stages.empty())
+  {
+    srmesh::cli::prepare_stage_directory(stages);
+  }
   auto input = srmesh::cli::read_mesh(in_path);
   o.keep_stages = !stages.empty();
   const srmesh::cli::RemeshRun pipeline = srmesh::cli::run_remesh(input, o, bars);
@@ -191,6 +195,7 @@ int remesh_main(int argc, char** argv)
       std::remove(tmp.c_str());
       throw srmesh::cli::processing_error("cannot write '" + stats_path + "': " + std::strerror(errno));
     }
+    srmesh::cli::note_written(stats_path);
   }
   if (!render_path.empty())
   {

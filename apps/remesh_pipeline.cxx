@@ -8,6 +8,7 @@
 #include "vtkSRStagesInternal.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -60,12 +61,40 @@ RemeshRun run_remesh(vtkPolyData* input, RemeshOptions options, bool bars, bool 
   return run;
 }
 
-void write_stages(const RemeshRun& run, const std::string& dir)
+const std::vector<std::string>& stage_file_names()
+{
+  static const std::vector<std::string> names = { "clean.vtp", "curvature.vtp", "segments.vtp",
+    "patches.vtp", "submeshes.vtp", "remeshed.vtp" };
+  return names;
+}
+
+void prepare_stage_directory(const std::string& dir)
 {
   if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
   {
-    throw processing_error("cannot create '" + dir + "': " + std::strerror(errno));
+    throw usage_error("--keep-stages: cannot create '" + dir + "': " + std::strerror(errno));
   }
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+  {
+    throw usage_error("--keep-stages: '" + dir + "' is not a directory");
+  }
+  if (::access(dir.c_str(), W_OK) != 0)
+  {
+    throw usage_error("--keep-stages: '" + dir + "' is not writable");
+  }
+  for (const std::string& name : stage_file_names())
+  {
+    if (::lstat((dir + "/" + name).c_str(), &st) == 0)
+    {
+      throw usage_error("--keep-stages: '" + dir + "' already holds " + name +
+        " (choose a new or empty directory; nothing is overwritten)");
+    }
+  }
+}
+
+void write_stages(const RemeshRun& run, const std::string& dir)
+{
   for (const bridge::StageOutput& s : bridge::stages_to_polydata(run.core, run.input))
   {
     write_mesh(s.data, dir + "/" + s.name + ".vtp");

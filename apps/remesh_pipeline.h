@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 namespace srmesh
 {
@@ -32,8 +33,14 @@ struct RemeshRun
 RemeshRun run_remesh(vtkPolyData* input, RemeshOptions options, bool bars = false,
   bool report = true);
 
+/// The files write_stages() writes, in order.
+const std::vector<std::string>& stage_file_names();
+/// Checks `directory` for write_stages() before any work: creates it when missing (its parent
+/// must exist), and throws a usage error when it cannot be made or written, or already holds
+/// one of the stage files (nothing is overwritten).
+void prepare_stage_directory(const std::string& directory);
 /// Writes clean.vtp, curvature.vtp, segments.vtp, patches.vtp, submeshes.vtp and remeshed.vtp
-/// of a run made with options.keep_stages into `directory` (created when missing).
+/// of a run made with options.keep_stages into `directory` (see prepare_stage_directory).
 void write_stages(const RemeshRun& run, const std::string& directory);
 
 } // namespace cli

@@ -269,6 +269,7 @@ void render_to_png(vtkPolyData* mesh, const RenderOptions& options, const std::s
     std::remove(tmp.c_str());
     throw processing_error("cannot write '" + png + "': " + why);
   }
+  note_written(png);
 }
 
 } // namespace cli

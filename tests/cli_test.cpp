@@ -276,6 +276,7 @@ TEST(Cli, KeepStagesWritesTheKeptPass)
   // the kept result, and FitError describes that one fit.
   const std::string dir = temp_dir();
   const std::string stages = dir + "/stages";
+  ASSERT_EQ(std::system(("rm -rf " + q(stages)).c_str()), 0); // a new directory each run
   const CliRun r = run_srmesh("remesh " + q(srmesh::test::data_path("cow.obj")) + " -o " +
     q(dir + "/cow.vtp") + " --keep-stages " + q(stages) + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -300,4 +301,49 @@ TEST(Cli, KeepStagesWritesTheKeptPass)
   EXPECT_EQ(sites, out->GetFieldData()->GetArray("RemeshSegments")->GetTuple1(0));
   EXPECT_EQ(out->GetNumberOfPoints(), srmesh::cli::read_mesh(stages + "/remeshed.vtp")->GetNumberOfPoints());
   EXPECT_GE(out->GetFieldData()->GetArray("RemeshFullRuns")->GetTuple1(0), 2);
+}
+
+TEST(Cli, TheInputIsNeverAnOutput)
+{
+  const std::string dir = temp_dir();
+  const std::string in = dir + "/in.ply";
+  write_file(in, slurp(srmesh::test::data_path("eight.ply")));
+  const std::string before = slurp(in);
+  for (const std::string& args : { "remesh " + q(in) + " -o " + q(in),
+         "remesh " + q(in) + " --output=" + q(in), "clean " + q(in) + " -o " + q(dir + "/./in.ply") })
+  {
+    const CliRun r = run_srmesh(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find("it is the input"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(in), before) << "the input is untouched: " << args;
+  }
+}
+
+TEST(Cli, AFailedRunKeepsTheFileThatWasThere)
+{
+  const std::string dir = temp_dir();
+  const std::string out = dir + "/out.vtp";
+  write_file(out, "an earlier result\n");
+  const CliRun r = run_srmesh("remesh " + q(srmesh::test::data_path("eight.ply")) +
+    " --target-vertices 100000000 -o " + q(out));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(slurp(out), "an earlier result\n");
+}
+
+TEST(Cli, KeepStagesIsCheckedBeforeTheWorkAndOverwritesNothing)
+{
+  const std::string dir = temp_dir();
+  const std::string mesh = q(srmesh::test::data_path("eight.ply"));
+  CliRun r = run_srmesh("remesh " + mesh + " -o " + q(dir + "/a.vtp") + " --keep-stages " +
+    q(dir + "/missing/deeper"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--keep-stages: cannot create"), std::string::npos) << r.err;
+  const std::string stages = dir + "/stages";
+  ASSERT_EQ(std::system(("rm -rf " + q(stages)).c_str()), 0);
+  ::mkdir(stages.c_str(), 0755);
+  write_file(stages + "/segments.vtp", "mine\n");
+  r = run_srmesh("remesh " + mesh + " -o " + q(dir + "/a.vtp") + " --keep-stages " + q(stages));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("already holds segments.vtp"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(stages + "/segments.vtp"), "mine\n");
 }

@@ -7,8 +7,8 @@ Every run must
   fan per vertex, no triangle with 2*area <= 1e-12 * diag^2), checked here with numpy;
 - or exit with a code in 1..127, stderr holding exactly one line starting `srmesh: error:` (the
   last line) and otherwise only the documented report lines (starting `clean: ` or `remesh: `),
-  and leave no output file: neither a partial one, nor a temporary, nor the stale file that was
-  there before the run (a failed run removes it, so it cannot be mistaken for a result).
+  and leave no output file of its own (neither a partial one nor a temporary); a file that was
+  at the output path before the run (the stale one) stays exactly as it was.
 
 Cases marked "ok" must succeed (and some must keep the input's Euler characteristic and number of
 boundary loops); "error" must fail cleanly with the given exit code; "any" may do either.
@@ -314,6 +314,9 @@ def mesh_problems(pts, faces):
 
 
 # ---------------------------------------------------------------------------------------------
+STALE = "stale output of an earlier run\n"
+
+
 class Case:
     def __init__(self, name, make, args=None, expect="any", code=None, topology=None,
                  output="out.vtp", stale=False, command="remesh", note=""):
@@ -528,7 +531,7 @@ def run_case(case, root):
         cmd += ["-o", out]
         if case.stale and not os.path.isdir(out) and os.path.isdir(os.path.dirname(out)):
             with open(out, "w") as f:
-                f.write("stale output of an earlier run\n")
+                f.write(STALE)
     before = set(os.listdir(d))
     t0 = time.time()
     res = {"case": case, "dir": d, "out": out, "problems": [], "cmd": cmd}
@@ -591,9 +594,18 @@ def run_case(case, root):
         if case.code is not None and p.returncode != case.code:
             problems.append("exit code %d, expected %d" % (p.returncode, case.code))
         res["outcome"] = "exit %d: %s" % (p.returncode, errors[0][len("srmesh: error: "):] if errors else "?")
-        # No output, no stale file, no temporary left behind.
+        # No output of its own and no temporary left behind; a file that was at the output path
+        # before the run (the stale one) is the user's and stays as it was.
         if out is not None and os.path.isfile(out):
-            problems.append("a failed run left a file at the output path")
+            if not case.stale:
+                problems.append("a failed run left a file at the output path")
+            else:
+                with open(out) as f:
+                    if f.read() != STALE:
+                        problems.append("a failed run changed the file at the output path")
+        elif out is not None and case.stale and not os.path.isdir(out) and \
+                os.path.isdir(os.path.dirname(out)):
+            problems.append("a failed run removed the file that was at the output path")
         leftover = set(os.listdir(d)) - before
         if leftover:
             problems.append("a failed run left files: %s" % sorted(leftover))
