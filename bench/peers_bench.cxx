@@ -2,6 +2,8 @@
 // usage: peers_bench [MESH ...]   (default fandisk.obj and bunny_closed.ply from
 // /work/shared/meshes); targets 10% and 30% of the input vertices (and 1942 on fandisk).
 // Prints a Markdown table. Not part of ctest.
+#include "vtkSRMeshConvertInternal.h"
+#include "quality/quality.h"
 #include "cli.h"
 #include "peers.h"
 
@@ -28,31 +30,10 @@ vtkSmartPointer<vtkPolyData> read(const std::string& path)
   return srmesh::cli::read_mesh(path);
 }
 
+// Mean triangle quality Q = (6 / sqrt(3)) * inradius / longest edge of `pd` (quality/).
 double average_quality(vtkPolyData* pd)
 {
-  double sum = 0.0;
-  int n = 0;
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType np;
-    const vtkIdType* ids;
-    it->GetCurrentCell(np, ids);
-    if (np != 3)
-      continue;
-    Eigen::Vector3d p[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      double x[3];
-      pd->GetPoint(ids[k], x);
-      p[k] = Eigen::Vector3d(x[0], x[1], x[2]);
-    }
-    const double a = (p[1] - p[0]).norm(), b = (p[2] - p[1]).norm(), c = (p[0] - p[2]).norm();
-    const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
-    sum += 6.0 / std::sqrt(3.0) * (2.0 * area / (a + b + c)) / std::max({ a, b, c });
-    ++n;
-  }
-  return n ? sum / n : 0.0;
+  return srmesh::compute_quality(srmesh::bridge::to_trimesh(pd, false)).q_avg;
 }
 } // namespace
 

@@ -1,4 +1,5 @@
 // Comparison peers (apps/peers.h): vertex-count calibration and quality.
+#include "quality/quality.h"
 #include "vtkSRMeshConvertInternal.h"
 #include "peers.h"
 #include "test_meshes.h"
@@ -19,36 +20,10 @@ using namespace srmesh;
 namespace
 {
 
-// Triangle quality of the paper (Frey & Borouchaki): Q = 6/sqrt(3) * inradius / longest edge,
-// 1 for an equilateral triangle. Returns the average over the triangles of `pd`.
+// Mean triangle quality Q = (6 / sqrt(3)) * inradius / longest edge of `pd` (quality/).
 double average_quality(vtkPolyData* pd)
 {
-  double sum = 0.0;
-  int n = 0;
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType np;
-    const vtkIdType* ids;
-    it->GetCurrentCell(np, ids);
-    if (np != 3)
-    {
-      continue;
-    }
-    Vec3 p[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      double x[3];
-      pd->GetPoint(ids[k], x);
-      p[k] = Vec3(x[0], x[1], x[2]);
-    }
-    const double a = (p[1] - p[0]).norm(), b = (p[2] - p[1]).norm(), c = (p[0] - p[2]).norm();
-    const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
-    const double inradius = 2.0 * area / (a + b + c);
-    sum += 6.0 / std::sqrt(3.0) * inradius / std::max({ a, b, c });
-    ++n;
-  }
-  return n ? sum / n : 0.0;
+  return srmesh::compute_quality(srmesh::bridge::to_trimesh(pd, false)).q_avg;
 }
 
 // An icosphere with a smooth bump field: sphere-like but not already uniform.

@@ -24,6 +24,17 @@ def points_and_triangles(mesh):
     return pts, tris
 
 
+def sphere_remesher():
+    """A UV sphere of 40 x 40 and a remesher with 30 sites after it."""
+    sphere = vtkSphereSource()
+    sphere.SetThetaResolution(40)
+    sphere.SetPhiResolution(40)
+    remesher = vtkSRRemesher()
+    remesher.SetInputConnection(sphere.GetOutputPort())
+    remesher.SetNumberOfSites(30)
+    return sphere, remesher
+
+
 class Remesher(unittest.TestCase):
     def test_same_mesh_as_the_command_line(self):
         path = os.path.join(DATA, "kitten.ply")
@@ -65,12 +76,7 @@ class Remesher(unittest.TestCase):
         self.assertEqual(r.GetPreserveFeatures(), 1)
 
     def test_chains_after_a_source_with_progress_and_stages(self):
-        sphere = vtkSphereSource()
-        sphere.SetThetaResolution(40)
-        sphere.SetPhiResolution(40)
-        remesher = vtkSRRemesher()
-        remesher.SetInputConnection(sphere.GetOutputPort())
-        remesher.SetNumberOfSites(30)
+        sphere, remesher = sphere_remesher()
         remesher.KeepStagesOn()
         seen = []
         remesher.AddObserver(vtkCommand.ProgressEvent,
@@ -91,12 +97,7 @@ class Remesher(unittest.TestCase):
         self.assertGreaterEqual(remesher.GetNumberOfSegments(), 30)
 
     def test_abort_stops_the_run(self):
-        sphere = vtkSphereSource()
-        sphere.SetThetaResolution(40)
-        sphere.SetPhiResolution(40)
-        remesher = vtkSRRemesher()
-        remesher.SetInputConnection(sphere.GetOutputPort())
-        remesher.SetNumberOfSites(30)
+        sphere, remesher = sphere_remesher()
 
         def stop(o, e):
             if o.GetProgressText() == "segmentation":
