@@ -1,9 +1,10 @@
-// Feature-preserving stitching (stitch/features.h) on procedural meshes with known creases.
+// Feature-preserving stitching (stitch/feature_*.h, stitch/finish.h) on procedural meshes with
+// known creases.
 #include "mesh/closest_point.h"
 #include "mesh/topology.h"
 #include "quality/quality.h"
-#include "stitch/features.h"
-#include "stitch/relax.h"
+#include "stitch/feature_relax.h"
+#include "stitch/projection.h"
 #include "stitch/stitch.h"
 #include "test_meshes.h"
 
@@ -192,11 +193,11 @@ TEST(FeatureConstraints, ReproduceTheCreasesOfABox)
   FeatureConstraints fc = constrain_to_features(feat, fp);
   EXPECT_EQ(fc.chains_found, 12);
   EXPECT_EQ(fc.chains_skipped, 0);
-  relax_with_features(feat, projector, fp, fc, 10, 0.5);
+  relax_with_features(feat, projector, fp, fc, RelaxOptions{ 10, 0.5 });
   absorb_flat_apexes(feat, fp, fc);
-  relax_with_features(feat, projector, fp, fc, 5, 0.5);
+  relax_with_features(feat, projector, fp, fc, RelaxOptions{ 5, 0.5 });
   flip_with_features(feat, fc);
-  optimize_with_features(feat, projector, fp, fc, 30.0, 8);
+  optimize_with_features(feat, projector, fp, fc, OptimizeOptions{ 30.0, 8 });
   const double feat_error = max_distance_from(input, feat);
 
   EXPECT_GT(plain_error, 0.02 * diag) << "the ordinary relaxation cuts the box's corners";
@@ -248,7 +249,7 @@ TEST(FeatureConstraints, EdgesAlongTheLinesAreNeverFlipped)
   const FeatureProjector fp(input, lines);
   FeatureConstraints fc = constrain_to_features(m, fp);
   ASSERT_FALSE(fc.line_edges.empty());
-  flip_with_features(m, fc, 60.0, 0.0, 5); // flip whatever can be flipped
+  flip_with_features(m, fc, FlipOptions{ 60.0, 0.0, 5 }); // flip whatever can be flipped
   const Topology topo(m);
   for (const auto& e : fc.line_edges)
   {
@@ -263,11 +264,11 @@ TEST(FeatureConstraints, FinishDeclinesSmoothInput)
   const SurfaceProjector projector(sphere);
   StitchOptions options;
   StitchResult result;
-  const TriMesh before = out;
-  EXPECT_FALSE(finish_with_features(out, sphere, projector, options, result));
-  EXPECT_EQ(out.points, before.points);
+  result.mesh = out;
+  EXPECT_FALSE(finish_with_features(result, sphere, projector, options));
+  EXPECT_EQ(result.mesh.points, out.points);
   options.features.enabled = false;
-  EXPECT_FALSE(finish_with_features(out, box(4), SurfaceProjector(box(4)), options, result));
+  EXPECT_FALSE(finish_with_features(result, box(4), SurfaceProjector(box(4)), options));
 }
 
 TEST(FeatureSelection, ScoreOfAKnownMesh)
@@ -354,7 +355,7 @@ struct ConstrainedBox
       p = projector.onto_surface(p).point;
     }
     fc = constrain_to_features(mesh, fp);
-    relax_with_features(mesh, projector, fp, fc, 10, 0.5);
+    relax_with_features(mesh, projector, fp, fc, RelaxOptions{ 10, 0.5 });
   }
 
   // Number of the box's sides a point lies on (2 on an edge line, 3 at a corner).

@@ -1,6 +1,6 @@
 #include "mesh/topology.h"
 #include "quality/quality.h"
-#include "stitch/relax.h"
+#include "stitch/projection.h"
 #include "remesh/remesh.h"
 #include "stitch/stitch.h"
 #include "test_meshes.h"
@@ -507,7 +507,7 @@ TEST(OptimizeBadTriangles, NeverMakesASliverItDoesNotHave)
       folded += (b - a).cross(c - a).dot((a + b + c) / 3.0) <= 0;
     }
     folded_cases += folded > 0;
-    optimize_bad_triangles(m, projector, 30.0, 4);
+    optimize_bad_triangles(m, projector, OptimizeOptions{ 30.0, 4 });
     double after = 180;
     for (const Face& f : m.faces)
     {
@@ -559,7 +559,7 @@ TEST(SplitFarBoundaryEdges, ChordsAcrossARoundHoleAreSplitOnTheInputRim)
   std::vector<int> data(m.faces.size(), 7);
   const Topology before(m);
   // The coarse copy's diagonals make 11-degree halves at the hole: the angle floor is 5 here.
-  const int splits = split_far_boundary_edges(m, projector, 0.004, 5.0, 2, &data);
+  const int splits = split_far_boundary_edges(m, projector, HoleChordOptions{ 0.004, 5.0, 2 }, &data);
   EXPECT_GE(splits, 10);
   const Topology after(m);
   EXPECT_TRUE(after.is_manifold());
@@ -593,7 +593,7 @@ TEST(SplitFarBoundaryEdges, ChordsAcrossARoundHoleAreSplitOnTheInputRim)
   ASSERT_TRUE(cb.is_manifold());
   ASSERT_FALSE(cb.is_boundary_vertex(1));
   const SurfaceProjector fine(fan); // holds a reference to the mesh
-  EXPECT_EQ(split_far_boundary_edges(cut, fine, 1e-5, 12.0, 2, nullptr), 1);
+  EXPECT_EQ(split_far_boundary_edges(cut, fine, HoleChordOptions{ 1e-5, 12.0, 2 }, nullptr), 1);
   const Topology ca(cut);
   EXPECT_TRUE(ca.is_boundary_vertex(1));
   EXPECT_EQ(ca.euler_characteristic(), cb.euler_characteristic());
@@ -621,7 +621,7 @@ TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
   }
   const Topology before(m);
   ASSERT_TRUE(before.is_manifold());
-  EXPECT_EQ(absorb_boundary_apexes(m, projector, 150.0, &data), 2);
+  EXPECT_EQ(absorb_boundary_apexes(m, projector, BoundaryApexOptions{ 150.0 }, &data), 2);
   const Topology after(m);
   EXPECT_TRUE(after.is_manifold());
   EXPECT_TRUE(after.is_consistently_oriented(m));

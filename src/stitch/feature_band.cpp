@@ -1,12 +1,16 @@
-// Local isotropic remeshing of the band around the feature lines (stitch/features.h,
-// remesh_feature_band; docs/features.md, "Feature band").
+// Local isotropic remeshing of the band around the feature lines (docs/features.md, "Feature
+// band").
+#include "stitch/feature_band.h"
+
 #include "quality/quality.h"
-#include "stitch/features.h"
-#include "stitch/relax.h"
+#include "stitch/feature_constraints.h"
+#include "stitch/feature_relax.h"
+#include "stitch/projection.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -790,7 +794,10 @@ FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& sur
     }
     if (options.relax_iterations > 0)
     {
-      relax_with_features(mesh, surface, features, fc, options.relax_iterations, options.relax_step);
+      RelaxOptions relax;
+      relax.iterations = options.relax_iterations;
+      relax.step = options.relax_step;
+      relax_with_features(mesh, surface, features, fc, relax);
     }
     if (changes == 0)
     {

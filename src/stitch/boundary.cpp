@@ -1,0 +1,252 @@
+#include "stitch/boundary.h"
+
+#include "mesh/topology.h"
+#include "quality/quality.h"
+#include "stitch/edit_mesh.h"
+#include "stitch/mesh_geometry.h"
+#include "stitch/projection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace srmesh
+{
+
+int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
+  const BoundaryApexOptions& options, std::vector<int>* face_data)
+{
+  if (!surface.has_boundary() || mesh.faces.empty())
+  {
+    return 0;
+  }
+  if (face_data && face_data->size() != mesh.faces.size())
+  {
+    face_data = nullptr;
+  }
+  const double cos_limit = std::cos(options.min_apex_angle * kStitchPi / 180.0);
+  int dropped_total = 0;
+  for (int pass = 0; pass < options.passes; ++pass)
+  {
+    const Topology topo(mesh);
+    std::vector<char> touched(mesh.points.size(), 0);
+    std::vector<char> drop(mesh.faces.size(), 0);
+    int dropped = 0;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+    {
+      const Face& t = mesh.faces[f];
+      // An ear: a boundary vertex x with this face only, almost on the segment between its two
+      // neighbours, whose edge is interior. The face goes, and x with it.
+      for (int k = 0; k < 3 && !drop[f]; ++k)
+      {
+        const int x = t[k], b = t[(k + 1) % 3], a = t[(k + 2) % 3];
+        if (topo.vertex_face_count(x) != 1 || touched[a] || touched[b] || touched[x] ||
+          topo.is_boundary_edge(topo.face_edge(f, (k + 1) % 3)))
+        {
+          continue;
+        }
+        const Vec3 u = (mesh.points[a] - mesh.points[x]).normalized();
+        const Vec3 w = (mesh.points[b] - mesh.points[x]).normalized();
+        if (u.dot(w) <= cos_limit)
+        {
+          drop[f] = 1;
+          touched[a] = touched[b] = touched[x] = 1;
+          ++dropped;
+        }
+      }
+      for (int k = 0; k < 3 && !drop[f]; ++k)
+      {
+        const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+        const int e = topo.face_edge(f, k);
+        if (!topo.is_boundary_edge(e) || topo.is_boundary_vertex(c) ||
+          topo.vertex_face_count(c) < 4 || touched[a] || touched[b] || touched[c])
+        {
+          continue;
+        }
+        const Vec3 u = (mesh.points[a] - mesh.points[c]).normalized();
+        const Vec3 w = (mesh.points[b] - mesh.points[c]).normalized();
+        if (u.dot(w) > cos_limit)
+        {
+          continue;
+        }
+        bool ok = false;
+        const Vec3 p = surface.onto_boundary(mesh.points[c], &ok);
+        if (!ok)
+        {
+          continue;
+        }
+        drop[f] = 1;
+        touched[a] = touched[b] = touched[c] = 1;
+        mesh.points[c] = p;
+        ++dropped;
+        break;
+      }
+    }
+    if (dropped == 0)
+    {
+      break;
+    }
+    remove_faces(mesh, drop, face_data);
+    dropped_total += dropped;
+  }
+  if (dropped_total > 0)
+  {
+    remove_unused_vertices(mesh); // ears leave their tip unused
+  }
+  return dropped_total;
+}
+
+
+int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
+  const HoleChordOptions& options, std::vector<int>* face_data)
+{
+  const double threshold = options.threshold, min_angle = options.min_angle;
+  const int passes = options.passes;
+  if (threshold <= 0 || passes <= 0 || mesh.faces.empty() || !surface.has_boundary())
+  {
+    return 0;
+  }
+  if (face_data && face_data->size() != mesh.faces.size())
+  {
+    face_data = nullptr;
+  }
+  const TriMesh& input = surface.surface();
+  const double tau = threshold * bounding_box_diagonal(input.points);
+  // The input's boundary loops, and for each loop vertex its loop and position in it.
+  const std::vector<std::vector<int>> loops = Topology(input).boundary_loops();
+  std::vector<std::pair<int, int>> where(input.points.size(), { -1, -1 });
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    for (std::size_t i = 0; i < loops[l].size(); ++i)
+    {
+      where[loops[l][i]] = { static_cast<int>(l), static_cast<int>(i) };
+    }
+  }
+  // The loop vertex nearest the input boundary point closest to p; the first in loop order on
+  // a tie (coincident copies of a split vertex lie on different loops). A linear scan: it runs
+  // only for the few boundary edges farther than tau from the input boundary.
+  const auto nearest_loop_vertex = [&](const Vec3& p)
+  {
+    const Vec3 q = surface.onto_boundary(p);
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const auto& loop : loops)
+    {
+      for (int v : loop)
+      {
+        const double d = (input.points[v] - q).squaredNorm();
+        if (d < best_d)
+        {
+          best_d = d;
+          best = v;
+        }
+      }
+    }
+    return best;
+  };
+  const auto segment_distance = [](const Vec3& p, const Vec3& a, const Vec3& b)
+  {
+    const Vec3 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    return (a + t * ab - p).norm();
+  };
+  int splits = 0;
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    const Topology topo(mesh);
+    const int faces_before = mesh.num_faces();
+    std::vector<char> drop(faces_before, 0), dropped(mesh.points.size(), 0);
+    int done = 0;
+    for (int f = 0; f < faces_before; ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (!topo.is_boundary_edge(topo.face_edge(f, k)) || dropped[mesh.faces[f][0]] ||
+          dropped[mesh.faces[f][1]] || dropped[mesh.faces[f][2]])
+        {
+          continue;
+        }
+        const Face t = mesh.faces[f];
+        const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+        const Vec3 pa = mesh.points[a], pb = mesh.points[b], pc = mesh.points[c];
+        const Vec3 mid = 0.5 * (pa + pb);
+        if ((surface.onto_boundary(mid) - mid).norm() <= tau)
+        {
+          continue;
+        }
+        // The input boundary between the ends' nearest loop vertices, the shorter way round:
+        // its vertex farthest from the edge is where the edge cuts across the hole.
+        const int ia = nearest_loop_vertex(pa), ib = nearest_loop_vertex(pb);
+        if (ia < 0 || ib < 0 || ia == ib || where[ia].first != where[ib].first)
+        {
+          continue;
+        }
+        const std::vector<int>& loop = loops[where[ia].first];
+        const int n = static_cast<int>(loop.size());
+        const int forward = (where[ib].second - where[ia].second + n) % n;
+        const int step = forward <= n - forward ? 1 : n - 1;
+        const int count = std::min(forward, n - forward);
+        int far = -1;
+        double far_d = tau;
+        for (int i = 1, j = (where[ia].second + step) % n; i < count; ++i, j = (j + step) % n)
+        {
+          const double d = segment_distance(input.points[loop[j]], pa, pb);
+          if (d > far_d)
+          {
+            far_d = d;
+            far = loop[j];
+          }
+        }
+        if (far < 0)
+        {
+          continue;
+        }
+        const Vec3 m = input.points[far];
+        if ((m - pc).norm() <= 1e-3 * tau)
+        {
+          // The apex already lies on that boundary point: the triangle covers part of the hole
+          // and goes (the apex joins the boundary: one face and one edge fewer, Euler
+          // characteristic and loops kept), unless the apex is on the boundary already.
+          if (!topo.is_boundary_vertex(c) && !dropped[c])
+          {
+            drop[f] = 1;
+            dropped[a] = dropped[b] = dropped[c] = 1;
+            ++done;
+            break;
+          }
+          continue;
+        }
+        if (triangle_min_angle(pa, m, pc) < min_angle || triangle_min_angle(m, pb, pc) < min_angle)
+        {
+          continue;
+        }
+        // Both halves face the way the triangle did.
+        const Vec3 n0 = (pb - pa).cross(pc - pa);
+        if ((m - pa).cross(pc - pa).dot(n0) <= 0 || (pb - m).cross(pc - m).dot(n0) <= 0)
+        {
+          continue;
+        }
+        const int v = mesh.num_vertices();
+        mesh.points.push_back(m);
+        mesh.faces[f] = { a, v, c };
+        mesh.faces.push_back({ v, b, c });
+        if (face_data)
+        {
+          face_data->push_back((*face_data)[f]);
+        }
+        ++done;
+        break; // one edge per face and pass
+      }
+    }
+    remove_faces(mesh, drop, face_data);
+    splits += done;
+    if (done == 0)
+    {
+      break;
+    }
+  }
+  return splits;
+}
+
+
+} // namespace srmesh

@@ -1,0 +1,49 @@
+// Local isotropic remeshing of the band of vertices around the feature lines.
+#pragma once
+
+#include "mesh/tri_mesh.h"
+
+#include <vector>
+
+namespace srmesh
+{
+
+class SurfaceProjector;
+class FeatureProjector;
+struct FeatureConstraints;
+
+/// Local isotropic remeshing of the band around the feature lines (Botsch & Kobbelt 2004
+/// restricted to the vertices within `rings` rings of a line or corner vertex): long edges are
+/// split, short ones collapsed, edges flipped towards valence 6, then relax_with_features. The
+/// semi-regular connectivity is kept away from the creases; next to them the rows of vertices
+/// left by the patch layout rarely match the spacing along the line, and only a change of
+/// connectivity makes those triangles well shaped. Target edge lengths are the mesh's own local
+/// lengths (mean incident edge length, smoothed over the neighbours), so the curvature-adapted
+/// density is kept. Line edges are split into line edges; a line vertex only collapses onto a
+/// neighbour along its line, corners and boundary vertices never move or go.
+struct FeatureBandOptions
+{
+  int rings = 2;              ///< band width in rings of vertices around the lines. Default 2.
+  int iterations = 6;         ///< split/collapse/flip/relax rounds. Default 6.
+  int flip_passes = 3;        ///< valence flip passes per round. Default 3.
+  double split_ratio = 4.0 / 3.0;  ///< edges longer than this times the local target are split
+  double collapse_ratio = 0.8;     ///< edges shorter than this times the target are collapsed
+  int relax_iterations = 4;   ///< relaxation iterations after every round. Default 4.
+  double relax_step = 0.5;    ///< relaxation step. Default 0.5.
+};
+
+struct FeatureBandResult
+{
+  int splits = 0;
+  int collapses = 0;
+  int flips = 0;
+  int band_vertices = 0;  ///< vertices in the band at the first round
+};
+/// `face_data` (optional, one value per face) follows the faces: a split face's halves keep
+/// its value. Unused vertices are removed at the end and `fc` is renumbered with the mesh.
+FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& surface,
+  const FeatureProjector& features, FeatureConstraints& fc, const FeatureBandOptions& options = {},
+  std::vector<int>* face_data = nullptr);
+
+
+} // namespace srmesh

@@ -1,0 +1,194 @@
+// The finishing passes of stitching, run on the merged mesh once it lies on the input: the
+// plain finish and the feature-preserving finish, each a fixed list of named passes, and the
+// choice between their results. docs/stitching-repair.md lists the passes in order and what
+// each guarantees.
+#pragma once
+
+#include "mesh/tri_mesh.h"
+#include "stitch/boundary.h"
+#include "stitch/feature_band.h"
+#include "stitch/feature_constraints.h"
+#include "stitch/feature_flips.h"
+#include "stitch/far_edges.h"
+#include "stitch/flips.h"
+#include "stitch/relaxation.h"
+#include "stitch/repair.h"
+#include "stitch/snapping.h"
+
+#include <string>
+#include <vector>
+
+namespace srmesh
+{
+
+class SurfaceProjector;
+
+/// Options of the feature-preserving finish (docs/features.md).
+struct FeatureOptions
+{
+  /// Enable the feature-preserving finish. Default on.
+  bool enabled = true;
+  /// Dihedral angle (degrees between face normals) above which an input edge is a feature.
+  /// Default 45.
+  double angle = 45.0;
+  /// A feature vertex where its line turns by more than this (degrees) is a corner. Default 60.
+  double corner_angle = 60.0;
+  /// Which feature lines the output reproduces, and how far its paths may stray.
+  ChainOptions chains;
+  /// The first flip pass improves triangles whose smallest angle is below
+  /// max(this, FinishOptions::flips.max_min_angle) degrees. Default 30.
+  double flip_angle = 30.0;
+  /// Smooth vertices almost on a line edge join the line (absorb_flat_apexes).
+  FlatApexOptions flat_apexes;
+  /// A snapped smooth vertex goes back where it was when one of its triangles then has a
+  /// smallest angle under this (degrees): it was snapped onto a point next to a line. Default 10.
+  double snap_undo_angle = 10.0;
+  /// The last constrained vertex moves (optimize_with_features). Default: triangles under 30
+  /// degrees, 8 passes.
+  OptimizeOptions optimize{ 30.0, 8 };
+  /// Local remeshing of the band around the lines (remesh_feature_band); iterations = 0
+  /// turns it off.
+  FeatureBandOptions band;
+};
+
+/// The project's acceptance targets, as score_finish counts them.
+struct FinishTargets
+{
+  double mean_quality = 0.85;     ///< mean shape quality at least this
+  double min_angle = 10.0;        ///< smallest angle at least this (degrees)
+  double bad_angle = 30.0;        ///< a triangle with a smallest angle under this is bad
+  double max_bad_pct = 2.0;       ///< at most this share of bad triangles (%)
+  double max_distance_pct = 1.5;  ///< largest input-vertex distance, % of the bbox diagonal
+  double min_regular_pct = 70.0;  ///< at least this share of regular vertices (%)
+};
+
+/// How the feature-preserving finish is chosen over the plain one (prefer_features).
+struct FinishChoice
+{
+  FinishTargets targets;
+  /// On a tie in targets missed, the feature finish wins when its distance is below this
+  /// fraction of the plain one's. Default 0.8.
+  double distance_win = 0.8;
+  /// and loses when its distance is above this fraction of the plain one's. Default 1.1.
+  double distance_loss = 1.1;
+};
+
+/// Options of both finishes. Every pass's defaults are in its own options struct.
+struct FinishOptions
+{
+  /// Tangential relaxation (connectivity kept). Default: 10 sweeps, step 0.5. Passes that relax
+  /// again use half the sweeps (at least one).
+  RelaxOptions relax;
+  /// The connectivity repairs: flips, vertex moves, far-edge flips and the local repair.
+  /// Default on.
+  bool flip = true;
+  /// The first flip pass; the later flip passes use min(max_min_angle, last_flip_angle).
+  FlipOptions flips;
+  /// Angle (degrees) of the flip pass after snapping: only the worst triangles, since flips
+  /// after snapping cost regularity. Default 10.
+  double last_flip_angle = 10.0;
+  /// Vertex moves after the last flips (optimize_bad_triangles).
+  OptimizeOptions optimize;
+  /// Snapping onto input points the surface misses (snap_to_missed_points).
+  SnapOptions snap;
+  /// With `flip`: error-driven flips of edges far from the input (flip_far_edges).
+  FarEdgeOptions far_edges;
+  /// With `flip`: the local repair of the triangles still bad (repair_bad_triangles). Its
+  /// `fixed` is set by the finish (the snapped vertices).
+  RepairOptions repair;
+  /// With `flip`: after the repair, the points still missed by more than
+  /// `snap.partial_threshold` are snapped once more and the repair runs again. Default on.
+  bool second_snap = true;
+  /// The second snap moves at most max(second_snap_min, vertices / second_snap_vertices)
+  /// vertices. Defaults 5 and 200 (0.5 % of the vertices).
+  int second_snap_min = 5;
+  int second_snap_vertices = 200;
+  /// In the repair after the second snap, snapped vertices may shift this fraction of their
+  /// mean edge per round in their tangent plane. Default 0.2.
+  double second_repair_fixed_radius = 0.2;
+  /// Slivers over boundary edges (absorb_boundary_apexes).
+  BoundaryApexOptions boundary_apexes;
+  /// Boundary edges across holes of the input (split_far_boundary_edges).
+  HoleChordOptions hole_chords;
+  /// Feature lines (sharp creases) of the input are reproduced by output edge chains and the
+  /// relaxation keeps to them (the feature-preserving finish). Default on.
+  FeatureOptions features;
+  /// The choice between the two finishes.
+  FinishChoice choice;
+  /// Check the invariants (manifold, orientation, Euler characteristic, boundary loops) after
+  /// every pass and throw ProcessingError naming the pass that broke one. Always on in Debug
+  /// builds. Default off.
+  bool check_invariants = false;
+  ProgressCallback progress;
+};
+
+/// What one pass did: its name and the number of elements it changed (moves, flips, splits,
+/// snaps, triangles dropped; for a relaxation, the moves it rejected).
+struct PassReport
+{
+  std::string name;
+  int count = 0;
+};
+
+/// A mesh being finished, the segment of each of its faces (which follows face edits) and what
+/// the passes did.
+struct FinishResult
+{
+  TriMesh mesh;
+  std::vector<int> face_segment;  ///< segment of each face (-1 for strip and corner faces)
+  int relax_rejected_moves = 0;
+  int flips = 0;                  ///< edges flipped to improve bad triangles
+  SnapResult snap;
+  RepairResult repair;            ///< the last local repair of bad triangles
+  int far_edge_flips = 0;         ///< edges flipped because they ran far from the input
+  int far_edge_splits = 0;        ///< and split (one vertex each)
+  int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
+  int feature_chains = 0;         ///< input feature lines reproduced by an output edge chain
+  int feature_chains_skipped = 0; ///< feature lines too short or without an output path
+  int feature_vertices = 0;       ///< output vertices on feature lines (corners included)
+  bool features_used = false;     ///< the feature-preserving finish was kept (prefer_features)
+  int band_splits = 0;            ///< feature band remeshing (remesh_feature_band): edge splits,
+  int band_collapses = 0;         ///< collapses
+  int band_flips = 0;             ///< and valence flips
+  int boundary_apexes = 0;        ///< slivers over boundary edges dropped (absorb_boundary_apexes)
+  int boundary_splits = 0;        ///< chords across holes split or dropped (split_far_boundary_edges)
+  std::vector<PassReport> passes; ///< every pass run, in order
+  int invariant_checks = 0;       ///< passes after which the invariants were checked
+};
+
+/// The plain finish of `r.mesh` (already projected onto `input`): relax, flip, relax, snap,
+/// relax around the snaps, the last flips and vertex moves, far-edge flips, the local repair,
+/// the second snap and repair, the boundary passes and the zero-area safety net.
+void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector& projector,
+  const FinishOptions& options);
+
+/// The same passes with feature constraints (constrained relaxation, the feature band, flips
+/// that never cut a line, the local repair without flips). Returns false and leaves `r.mesh`
+/// untouched when the finish is off or `input` has no feature line the output can follow
+/// (`r.feature_chains` and `r.feature_chains_skipped` are set all the same).
+bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfaceProjector& projector,
+  const FinishOptions& options);
+
+/// How good a finished mesh is, in the terms of the acceptance targets: mean shape quality,
+/// smallest angle, share of bad triangles, largest distance from an input vertex to the mesh
+/// (% of the input's bounding-box diagonal) and regular vertices; `failures` counts the
+/// targets missed.
+struct FinishScore
+{
+  double mean_quality = 0;
+  double min_angle = 0;
+  double pct_under_30 = 0;        ///< share of triangles under FinishTargets::bad_angle (%)
+  double max_distance_pct = 0;
+  double regular_pct = 0;
+  int failures = 0;
+};
+FinishScore score_finish(const TriMesh& input, const TriMesh& mesh,
+  const FinishTargets& targets = {});
+
+/// The feature-preserving finish is kept over the plain one when it misses fewer targets; on a
+/// tie when its distance is below `distance_win` x the plain one's, not when it is above
+/// `distance_loss` x, else when its mean quality is not lower.
+bool prefer_features(const FinishScore& feat, const FinishScore& plain,
+  const FinishChoice& choice = {});
+
+} // namespace srmesh

@@ -1,0 +1,38 @@
+// Small geometric helpers shared by the stitching passes.
+#pragma once
+
+#include "mesh/tri_mesh.h"
+
+#include <vector>
+
+namespace srmesh
+{
+
+constexpr double kStitchPi = 3.14159265358979323846;
+
+/// Twice the area vector of face `f` of `m` (not normalised).
+inline Vec3 face_normal(const TriMesh& m, const Face& f)
+{
+  return (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
+}
+
+/// Unit normal of face `f` (zero for a face of zero area).
+inline Vec3 unit_normal(const TriMesh& m, const Face& f)
+{
+  const Vec3 n = face_normal(m, f);
+  const double len = n.norm();
+  return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+/// Length of the polyline through the vertices `chain` of `m`.
+inline double polyline_length(const TriMesh& m, const std::vector<int>& chain)
+{
+  double len = 0;
+  for (std::size_t i = 1; i < chain.size(); ++i)
+  {
+    len += (m.points[chain[i]] - m.points[chain[i - 1]]).norm();
+  }
+  return len;
+}
+
+} // namespace srmesh

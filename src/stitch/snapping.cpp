@@ -1,0 +1,235 @@
+#include "stitch/snapping.h"
+
+#include "mesh/closest_point.h"
+#include "mesh/topology.h"
+#include "quality/quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace srmesh
+{
+
+SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options)
+{
+  SnapResult result;
+  if (options.threshold <= 0 || options.passes <= 0 || mesh.faces.empty())
+  {
+    return result;
+  }
+  const double tau = options.threshold * bounding_box_diagonal(input.points);
+  const double tau_partial = options.partial_threshold * bounding_box_diagonal(input.points);
+  const double partial_angle = options.min_angle;
+  const ClosestPointQuery in_query(input);
+  const Topology topo(mesh);
+  const Topology in_topo(input);
+  const int n_in = input.num_vertices();
+  std::vector<char> moved(mesh.points.size(), 0);
+  // Pass 0 measures every input vertex; later passes only those that were farther than half
+  // the threshold (snaps and the relaxation around them are local moves, so the others stay
+  // well inside it; on the 557k-vertex bunny this saves two full rounds of queries).
+  std::vector<double> dist(n_in, 0.0);
+  std::vector<int> face(n_in, -1);
+  std::vector<int> active;
+  for (int v = 0; v < n_in; ++v)
+  {
+    if (in_topo.is_used(v))
+    {
+      active.push_back(v);
+    }
+  }
+  for (int pass = 0; pass < options.passes; ++pass)
+  {
+    const ClosestPointQuery query(mesh);
+    const int threads = std::max(1, options.threads);
+    const int n_active = static_cast<int>(active.size());
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+    {
+      pool.emplace_back([&, t] {
+        for (int i = t; i < n_active; i += threads)
+        {
+          const int v = active[i];
+          const ClosestPointQuery::Hit hit = query.closest(input.points[v]);
+          dist[v] = std::sqrt(hit.distance2);
+          face[v] = hit.face;
+        }
+      });
+    }
+    for (auto& th : pool)
+    {
+      th.join();
+    }
+    if (pass == 0)
+    {
+      std::vector<int> near_miss;
+      for (const int v : active)
+      {
+        if (dist[v] > 0.5 * tau)
+        {
+          near_miss.push_back(v);
+        }
+      }
+      active = std::move(near_miss);
+    }
+    const double worst = *std::max_element(dist.begin(), dist.end());
+    if (pass == 0)
+    {
+      result.max_distance_before = worst;
+    }
+    result.max_distance_after = worst;
+    std::vector<int> order;
+    for (int v = 0; v < n_in; ++v)
+    {
+      if (dist[v] > tau)
+      {
+        order.push_back(v);
+      }
+    }
+    if (order.empty())
+    {
+      break;
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return dist[a] > dist[b]; });
+    int pass_snaps = 0;
+    for (int p : order)
+    {
+      if (options.max_snaps >= 0 && result.snapped + pass_snaps >= options.max_snaps)
+      {
+        break;
+      }
+      const Vec3& target = input.points[p];
+      // Candidates: the vertices of the face the input point projects to and their
+      // neighbours, nearest first; the first whose move keeps its triangles well shaped wins.
+      std::vector<std::pair<double, int>> cands;
+      for (int v : mesh.faces[face[p]])
+      {
+        cands.emplace_back((mesh.points[v] - target).squaredNorm(), v);
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+        {
+          cands.emplace_back((mesh.points[*w] - target).squaredNorm(), *w);
+        }
+      }
+      std::sort(cands.begin(), cands.end());
+      cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
+      int tried = 0;
+      bool done = false;
+      // Phase 0: full snaps of the candidates; phase 1: a partial move of the nearest one.
+      for (int phase = 0; phase < 2 && !done; ++phase)
+      {
+      if (phase == 1 && !(options.partial_threshold > 0 && dist[p] > tau_partial))
+      {
+        break;
+      }
+      tried = 0;
+      for (const auto& cand : cands)
+      {
+        const int best = cand.second;
+        if (moved[best] || topo.is_boundary_vertex(best))
+        {
+          continue;
+        }
+        if (++tried > options.candidates)
+        {
+          break;
+        }
+        const Vec3 old = mesh.points[best];
+        std::vector<double> before;
+        std::vector<Vec3> before_n;
+        for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
+        {
+          const Face& t = mesh.faces[*f];
+          before.push_back(triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+          before_n.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
+        }
+        // Does `best` at x keep its triangles well shaped and unturned?
+        auto acceptable = [&](const Vec3& x, double min_angle) {
+          mesh.points[best] = x;
+          int k = 0;
+          for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f, ++k)
+          {
+            const Face& t = mesh.faces[*f];
+            const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+            const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+            // No triangle may turn over (tips and groove bottoms make steep but unfolded ones).
+            const double len = n.norm() * before_n[k].norm();
+            const double turn = len > 0 ? n.dot(before_n[k]) / len : -1.0;
+            if ((a < min_angle && a < before[k]) || turn < 0.1)
+            {
+              mesh.points[best] = old;
+              return false;
+            }
+          }
+          return true;
+        };
+        // A partial move leaves the vertex off the surface: its triangles may not run farther
+        // from the input than the point is missed by now (or the partial threshold).
+        const double ring_bound = std::max(tau_partial, 0.75 * dist[p]);
+        auto ring_close = [&] {
+          for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
+          {
+            const Face& t = mesh.faces[*f];
+            for (const Vec3& x : { Vec3((mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3),
+                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[0]])),
+                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[1]])),
+                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[2]])) })
+            {
+              if (in_query.closest(x).distance2 > ring_bound * ring_bound)
+              {
+                return false;
+              }
+            }
+          }
+          return true;
+        };
+        if (phase == 0 && acceptable(target, options.min_angle))
+        {
+          moved[best] = 1;
+          ++pass_snaps;
+          done = true;
+          break;
+        }
+        if (phase == 1)
+        {
+          // The nearest candidate cannot reach the point: move it as far towards it as the
+          // shape bounds allow (bisection on the fraction of the way), when that is at
+          // least a quarter of the way.
+          double lo = 0.0, hi = 1.0;
+          for (int it = 0; it < 8; ++it)
+          {
+            const double mid = 0.5 * (lo + hi);
+            const bool ok = acceptable(old + mid * (target - old), partial_angle) && ring_close();
+            (ok ? lo : hi) = mid;
+          }
+          mesh.points[best] = old;
+          if (lo >= 0.25 && acceptable(old + lo * (target - old), partial_angle))
+          {
+            moved[best] = 1;
+            ++pass_snaps;
+            ++result.partial;
+            done = true;
+            break;
+          }
+          mesh.points[best] = old;
+          break; // only the nearest candidate
+        }
+        mesh.points[best] = old;
+      }
+      }
+      if (!done)
+      {
+        ++result.rejected;
+      }
+    }
+    result.snapped += pass_snaps;
+    result.moved = moved;
+    if (pass_snaps == 0)
+    {
+      break;
+    }
+  }
+  return result;
+}
+
+} // namespace srmesh

@@ -1,0 +1,52 @@
+// Error-driven snapping: input points that the remeshed surface misses by more than a threshold
+// (narrow grooves, creases, tips smaller than the output's edges) pull the nearest output vertex
+// onto themselves, when that keeps every incident triangle well shaped and facing the surface.
+// Connectivity is kept.
+#pragma once
+
+#include "mesh/tri_mesh.h"
+
+#include <vector>
+
+namespace srmesh
+{
+
+struct SnapOptions
+{
+  /// Input vertices farther than this from the output (fraction of the input's bounding-box
+  /// diagonal) are candidates. Default 0.008 (0.8 %). 0 disables snapping.
+  double threshold = 0.008;
+  /// A snap must leave every incident triangle with a smallest angle of at least this
+  /// (degrees) or no worse than before. Default 15.
+  double min_angle = 15.0;
+  /// Output vertices tried per missed point (the hit face's and their neighbours, nearest
+  /// first). Default 6.
+  int candidates = 6;
+  /// Passes (distances are measured again after each). Default 3.
+  int passes = 3;
+  /// When no candidate can be moved onto a missed point farther than this (fraction of the
+  /// diagonal), the nearest one moves part of the way (as far as the angle and turn bounds
+  /// allow with a smallest angle of max(min_angle, 20), at least a quarter, and its triangles
+  /// within this distance of the input). Default 0.012 (1.2 %; issue 5 allows 1.5 %). 0
+  /// disables.
+  double partial_threshold = 0.012;
+  /// At most this many snaps in all (farthest points first); -1: no limit (default).
+  int max_snaps = -1;
+  /// Worker threads for the distance queries.
+  int threads = 2;
+};
+
+struct SnapResult
+{
+  int snapped = 0;           ///< vertices moved onto an input point
+  int rejected = 0;          ///< candidates whose snap would have made bad triangles
+  int partial = 0;           ///< of the snapped, moved only part of the way
+  double max_distance_before = 0; ///< largest input-vertex distance to the output, before
+  double max_distance_after = 0;  ///< and after (absolute units)
+  std::vector<char> moved;        ///< per output vertex: snapped
+};
+
+/// Moves vertices of `mesh` (which must be oriented like `input`) onto far input vertices.
+SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options = {});
+
+} // namespace srmesh
