@@ -12,6 +12,7 @@
 #include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 vtkStandardNewMacro(vtkSRStitcher);
 
@@ -43,6 +44,8 @@ void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RepairBadTriangles: " << (this->RepairBadTriangles ? "On" : "Off") << "\n";
   os << indent << "PreserveFeatures: " << (this->PreserveFeatures ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "CheckInvariants: " << (this->CheckInvariants ? "On" : "Off") << "\n";
+  os << indent << "ReportPasses: " << (this->ReportPasses ? "On" : "Off") << "\n";
 }
 
 namespace
@@ -85,6 +88,7 @@ int vtkSRStitcher::RequestData(
     options.flip = this->RepairBadTriangles != 0;
     options.features.enabled = this->PreserveFeatures != 0;
     options.features.angle = this->FeatureAngle;
+    options.check_invariants = this->CheckInvariants != 0;
     options.progress = srmesh::bridge::progress_for(this);
     const srmesh::StitchResult r = srmesh::stitch_submeshes(input, layout, submeshes, options);
     output->ShallowCopy(srmesh::bridge::to_polydata(r.mesh));
@@ -100,6 +104,24 @@ int vtkSRStitcher::RequestData(
     add_count(output->GetFieldData(), "RepairFlips", r.repair.flips);
     add_count(output->GetFieldData(), "FeatureChains", r.feature_chains);
     add_count(output->GetFieldData(), "FeatureVertices", r.features_used ? r.feature_vertices : 0);
+    if (this->CheckInvariants)
+    {
+      add_count(output->GetFieldData(), "InvariantChecks", r.invariant_checks);
+    }
+    if (this->ReportPasses)
+    {
+      auto names = vtkSmartPointer<vtkStringArray>::New();
+      names->SetName("StitchPassNames");
+      auto counts = vtkSmartPointer<vtkIntArray>::New();
+      counts->SetName("StitchPassCounts");
+      for (const srmesh::PassReport& pass : r.passes)
+      {
+        names->InsertNextValue(pass.name);
+        counts->InsertNextValue(pass.count);
+      }
+      output->GetFieldData()->AddArray(names);
+      output->GetFieldData()->AddArray(counts);
+    }
   }
   catch (const srmesh::Error& e)
   {

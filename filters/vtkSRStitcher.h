@@ -101,6 +101,24 @@ public:
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
+  ///@{
+  /// Check after every stitching pass that the mesh stays manifold and consistently oriented
+  /// with its Euler characteristic and boundary loops (always on in Debug builds); a broken
+  /// invariant fails the filter with a message naming the pass. When on, the output's field
+  /// data gets `InvariantChecks` (number of passes checked). Default off.
+  vtkSetMacro(CheckInvariants, vtkTypeBool);
+  vtkGetMacro(CheckInvariants, vtkTypeBool);
+  vtkBooleanMacro(CheckInvariants, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Add the passes run, in order, to the output's field data: `StitchPassNames` (strings) and
+  /// `StitchPassCounts` (what each changed). Default off.
+  vtkSetMacro(ReportPasses, vtkTypeBool);
+  vtkGetMacro(ReportPasses, vtkTypeBool);
+  vtkBooleanMacro(ReportPasses, vtkTypeBool);
+  ///@}
+
   /// Convenience: set the layout (port 1) and the input surface (port 2).
   void SetLayoutConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
@@ -121,6 +139,8 @@ protected:
   vtkTypeBool RepairBadTriangles = 1;
   vtkTypeBool PreserveFeatures = 1;
   double FeatureAngle = 45.0;
+  vtkTypeBool CheckInvariants = 0;
+  vtkTypeBool ReportPasses = 0;
 
 private:
   vtkSRStitcher(const vtkSRStitcher&) = delete;

@@ -1,5 +1,6 @@
 #include "mesh/topology.h"
 #include "quality/quality.h"
+#include "stitch/invariants.h"
 #include "stitch/projection.h"
 #include "remesh/remesh.h"
 #include "stitch/stitch.h"
@@ -646,4 +647,59 @@ TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
   EXPECT_EQ(absorb_boundary_apexes(clean, projector), 0);
   TriMesh sphere = test::icosphere(2);
   EXPECT_EQ(absorb_boundary_apexes(sphere, SurfaceProjector(test::icosphere(3))), 0);
+}
+
+// The invariant check names the pass and the first invariant broken.
+TEST(StitchInvariants, BrokenMeshesFailWithTheExactMessage)
+{
+  const TriMesh sphere = test::icosphere(2);
+  const MeshInvariants closed = measure_invariants(sphere);
+  EXPECT_EQ(closed.euler_characteristic, 2);
+  EXPECT_EQ(closed.boundary_loops, 0);
+  EXPECT_EQ(invariant_violation(sphere, closed), "");
+  EXPECT_NO_THROW(check_invariants(sphere, closed, "flip_bad_edges"));
+  auto message = [](const TriMesh& m, const MeshInvariants& expected) {
+    try
+    {
+      check_invariants(m, expected, "flip_bad_edges");
+    }
+    catch (const ProcessingError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  TriMesh holed = sphere; // one face fewer: a hole
+  holed.faces.pop_back();
+  EXPECT_EQ(message(holed, closed),
+    "invariants broken after flip_bad_edges: Euler characteristic 1, expected 2");
+  EXPECT_EQ(message(holed, MeshInvariants{ 1, 0 }),
+    "invariants broken after flip_bad_edges: 1 boundary loops, expected 0");
+  TriMesh turned = sphere; // one face turned over
+  std::swap(turned.faces[0][1], turned.faces[0][2]);
+  EXPECT_EQ(message(turned, closed),
+    "invariants broken after flip_bad_edges: not consistently oriented");
+  TriMesh fin = sphere; // a third face on an edge (whose two ends become non-manifold too)
+  const Face& f = sphere.faces[0];
+  fin.points.push_back(Vec3(2, 2, 2));
+  fin.faces.push_back({ f[0], f[1], static_cast<int>(fin.points.size()) - 1 });
+  EXPECT_EQ(message(fin, closed),
+    "invariants broken after flip_bad_edges: not manifold (1 non-manifold edges, 2 non-manifold "
+    "vertices)");
+}
+
+// Every pass of the finish is recorded, and with check_invariants on checked.
+TEST(StitchInvariants, FinishRecordsAndChecksEveryPass)
+{
+  const TriMesh sphere = test::icosphere(4);
+  FinishResult r;
+  r.mesh = test::icosphere(2);
+  r.face_segment.assign(r.mesh.faces.size(), 0);
+  FinishOptions options;
+  options.check_invariants = true;
+  finish_plain(r, sphere, SurfaceProjector(sphere), options);
+  ASSERT_FALSE(r.passes.empty());
+  EXPECT_EQ(r.passes.front().name, "relax_on_surface");
+  EXPECT_EQ(r.passes.back().name, "fix_degenerate_triangles");
+  EXPECT_EQ(r.invariant_checks, static_cast<int>(r.passes.size()));
 }
