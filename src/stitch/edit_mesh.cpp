@@ -2,46 +2,91 @@
 
 #include "stitch/projection.h"
 
+#include <algorithm>
+#include <unordered_map>
+
 namespace srmesh
 {
 
 EdgeMesh::EdgeMesh(TriMesh& mesh)
   : mesh_(&mesh)
 {
-  edge_faces_.reserve(3 * mesh.faces.size());
-  valence_.assign(mesh.points.size(), 0);
+  vf_.assign(mesh.points.size(), {});
+  alive_.assign(mesh.faces.size(), 1);
+  std::unordered_map<std::uint64_t, int> count;
+  count.reserve(3 * mesh.faces.size());
   for (int f = 0; f < mesh.num_faces(); ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
-      auto it = edge_faces_.find(edge_key(a, b));
-      if (it == edge_faces_.end())
-      {
-        edge_faces_.emplace(edge_key(a, b), std::array<int, 2>{ f, -1 });
-        ++valence_[a];
-        ++valence_[b];
-      }
-      else
-      {
-        it->second[1] = it->second[1] < 0 ? f : -2;
-      }
+      vf_[mesh.faces[f][k]].push_back(f);
+      ++count[edge_key(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3])];
     }
   }
-  on_boundary_.assign(mesh.points.size(), 0);
-  for (const auto& kv : edge_faces_)
+  boundary_.assign(mesh.points.size(), 0);
+  for (const auto& kv : count)
   {
-    if (kv.second[1] == -1)
+    if (kv.second == 1)
     {
-      on_boundary_[kv.first & 0xffffffffu] = 1;
-      on_boundary_[kv.first >> 32] = 1;
+      boundary_[kv.first & 0xffffffffu] = 1;
+      boundary_[kv.first >> 32] = 1;
     }
   }
 }
 
+int EdgeMesh::directed_face(int a, int b, int* third) const
+{
+  for (int f : vf_[a])
+  {
+    const Face& t = mesh_->faces[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (t[k] == a && t[(k + 1) % 3] == b)
+      {
+        if (third)
+        {
+          *third = t[(k + 2) % 3];
+        }
+        return f;
+      }
+    }
+  }
+  return -1;
+}
+
 bool EdgeMesh::has_edge(int a, int b) const
 {
-  return edge_faces_.count(edge_key(a, b)) != 0;
+  for (int f : vf_[a])
+  {
+    const Face& t = mesh_->faces[f];
+    if (t[0] == b || t[1] == b || t[2] == b)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void EdgeMesh::neighbors(int v, std::vector<int>& out) const
+{
+  out.clear();
+  for (int f : vf_[v])
+  {
+    for (int x : mesh_->faces[f])
+    {
+      if (x != v && std::find(out.begin(), out.end(), x) == out.end())
+      {
+        out.push_back(x);
+      }
+    }
+  }
+}
+
+int EdgeMesh::valence(int v) const
+{
+  std::vector<int> n;
+  neighbors(v, n);
+  return static_cast<int>(n.size());
 }
 
 int EdgeMesh::third(int f, int a, int b) const
@@ -56,82 +101,131 @@ int EdgeMesh::third(int f, int a, int b) const
   return -1;
 }
 
+int EdgeMesh::edge_faces(int a, int b, int faces[2]) const
+{
+  int n = 0;
+  for (int f : vf_[a])
+  {
+    const Face& t = mesh_->faces[f];
+    if (t[0] == b || t[1] == b || t[2] == b)
+    {
+      if (n < 2)
+      {
+        faces[n] = f;
+      }
+      ++n;
+    }
+  }
+  return n;
+}
+
 bool EdgeMesh::opposite(int f, int a, int b, int& g, int& d) const
 {
-  auto it = edge_faces_.find(edge_key(a, b));
-  if (it == edge_faces_.end() || it->second[1] < 0)
+  int faces[2];
+  if (edge_faces(a, b, faces) != 2)
   {
     return false;
   }
-  g = it->second[0] == f ? it->second[1] : it->second[0];
+  g = faces[0] == f ? faces[1] : faces[0];
   d = third(g, a, b);
   return d >= 0;
 }
 
-void EdgeMesh::replace_face(int a, int b, int from, int to)
+std::vector<std::uint64_t> EdgeMesh::interior_edges() const
 {
-  for (int& x : edge_faces_[edge_key(a, b)])
+  std::vector<std::uint64_t> keys;
+  keys.reserve(3 * mesh_->faces.size());
+  for (std::size_t f = 0; f < mesh_->faces.size(); ++f)
   {
-    if (x == from)
+    if (alive_[f])
     {
-      x = to;
+      const Face& t = mesh_->faces[f];
+      for (int k = 0; k < 3; ++k)
+      {
+        keys.push_back(edge_key(t[k], t[(k + 1) % 3]));
+      }
     }
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::uint64_t> interior;
+  for (std::size_t i = 0; i < keys.size();)
+  {
+    std::size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i])
+    {
+      ++j;
+    }
+    if (j - i == 2)
+    {
+      interior.push_back(keys[i]);
+    }
+    i = j;
+  }
+  return interior;
+}
+
+int EdgeMesh::add_vertex(const Vec3& p)
+{
+  mesh_->points.push_back(p);
+  vf_.emplace_back();
+  boundary_.push_back(0);
+  return mesh_->num_vertices() - 1;
+}
+
+int EdgeMesh::add_face(const Face& t)
+{
+  mesh_->faces.push_back(t);
+  alive_.push_back(1);
+  const int f = mesh_->num_faces() - 1;
+  for (int v : t)
+  {
+    vf_[v].push_back(f);
+  }
+  return f;
+}
+
+void EdgeMesh::set_face(int f, const Face& t)
+{
+  for (int v : mesh_->faces[f])
+  {
+    erase(v, f);
+  }
+  mesh_->faces[f] = t;
+  for (int v : t)
+  {
+    vf_[v].push_back(f);
   }
 }
 
-void EdgeMesh::add_edge_face(int a, int b, int f)
+void EdgeMesh::kill_face(int f)
 {
-  auto it = edge_faces_.find(edge_key(a, b));
-  if (it == edge_faces_.end())
+  for (int v : mesh_->faces[f])
   {
-    edge_faces_.emplace(edge_key(a, b), std::array<int, 2>{ f, -1 });
+    erase(v, f);
   }
-  else
-  {
-    it->second[1] = it->second[1] == -1 ? f : -2;
-  }
+  alive_[f] = 0;
+}
+
+void EdgeMesh::erase(int v, int f)
+{
+  auto& l = vf_[v];
+  l.erase(std::remove(l.begin(), l.end(), f), l.end());
 }
 
 void EdgeMesh::flip(int f, int g, int a, int b, int c, int d)
 {
-  edge_faces_.erase(edge_key(a, b));
-  edge_faces_.emplace(edge_key(c, d), std::array<int, 2>{ f, g });
-  replace_face(b, c, f, g);
-  replace_face(a, d, g, f);
-  mesh_->faces[f] = { a, d, c };
-  mesh_->faces[g] = { d, b, c };
-  --valence_[a];
-  --valence_[b];
-  ++valence_[c];
-  ++valence_[d];
+  set_face(f, { a, d, c });
+  set_face(g, { d, b, c });
 }
 
 int EdgeMesh::split(int f, int g, int a, int b, int c, int d, const Vec3& p)
 {
-  TriMesh& m = *mesh_;
-  const int v = static_cast<int>(m.points.size());
-  const int h = m.num_faces(), k = h + 1;
-  m.points.push_back(p);
-  valence_.push_back(4);
-  on_boundary_.push_back(0);
-  ++valence_[c];
-  ++valence_[d];
-  edge_faces_.erase(edge_key(a, b));
-  m.faces[f] = { a, v, c };
-  m.faces[g] = { b, v, d };
-  m.faces.push_back({ v, b, c });
-  m.faces.push_back({ v, a, d });
-  replace_face(b, c, f, h);
-  replace_face(a, d, g, k);
-  add_edge_face(a, v, f);
-  add_edge_face(a, v, k);
-  add_edge_face(v, b, g);
-  add_edge_face(v, b, h);
-  add_edge_face(v, c, f);
-  add_edge_face(v, c, h);
-  add_edge_face(v, d, g);
-  add_edge_face(v, d, k);
-  return v;
+  const int m = add_vertex(p);
+  set_face(f, { a, m, c });
+  set_face(g, { b, m, d });
+  add_face({ m, b, c });
+  add_face({ m, a, d });
+  return m;
 }
 
 void remove_faces(TriMesh& mesh, const std::vector<char>& drop, std::vector<int>* face_data)

@@ -1,61 +1,76 @@
-// The editing mesh of the passes that flip and split edges in place.
+// The editing mesh of the passes that change the connectivity in place (edge flips, splits,
+// collapses).
 //
-// One small class rather than a halfedge library: the flip and split passes visit faces and
-// edges in a fixed order (face index, or a sorted candidate list) and their results depend on
-// that order, so they keep the indexed face list of TriMesh and edit it in place. A halfedge
-// structure (e.g. OpenMesh) would renumber and reorder on garbage collection and so change
-// which edges are flipped.
+// One small class rather than a halfedge library: the passes visit faces and edges in a fixed
+// order (face index, or a sorted candidate list) and their results depend on that order, so
+// they keep the indexed face list of TriMesh and edit it in place; a face keeps its index
+// through flips, and new faces and vertices are appended. A halfedge structure such as
+// OpenMesh renumbers on garbage collection and orders its circulators differently, which would
+// change which edges are flipped.
 #pragma once
 
 #include "mesh/tri_mesh.h"
 
-#include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace srmesh
 {
 
-/// A TriMesh under edge flips and splits. Keeps, for every edge (edge_key), its faces {f, g}
-/// (g = -1 on a boundary edge, -2 when three or more faces use it: such an edge is never
-/// edited), the valence (number of distinct edges) of every vertex and whether it lies on a
-/// boundary edge. The boundary flags are those of the mesh given to the constructor (flips and
-/// splits of interior edges do not change them).
+/// A TriMesh under local edits. Every vertex knows its live faces (in the order they were
+/// made theirs: ascending face index until a face is edited); faces may die (kill_face) and be
+/// added. Edges are not stored: they are found through the faces of their ends. boundary(v)
+/// is whether v lay on a boundary edge (an edge with one face) of the mesh given to the
+/// constructor; vertices added later are interior.
 class EdgeMesh
 {
 public:
   explicit EdgeMesh(TriMesh& mesh);
 
   TriMesh& mesh() { return *mesh_; }
-  int valence(int v) const { return valence_[v]; }
-  bool on_boundary(int v) const { return on_boundary_[v] != 0; }
-  bool has_edge(int a, int b) const;
-  /// Every edge -> its faces (see the class comment).
-  const std::unordered_map<std::uint64_t, std::array<int, 2>>& edges() const { return edge_faces_; }
+  bool boundary(int v) const { return boundary_[v] != 0; }
+  const std::vector<int>& faces_of(int v) const { return vf_[v]; }
+  bool used(int v) const { return !vf_[v].empty(); }
+  bool alive(int f) const { return alive_[f] != 0; }
 
+  /// The live face with the directed edge a -> b (-1 when none), and its third vertex.
+  int directed_face(int a, int b, int* third) const;
+  bool has_edge(int a, int b) const;
+  /// The distinct neighbours of v, in the order its faces list them.
+  void neighbors(int v, std::vector<int>& out) const;
+  /// Number of distinct neighbours (= edges) of v.
+  int valence(int v) const;
   /// The vertex of face `f` that is neither `a` nor `b` (-1 when there is none).
   int third(int f, int a, int b) const;
-  /// The face `g` across the interior edge (a, b) of face `f` and its vertex `d` off the edge;
-  /// false on a boundary or non-manifold edge, or when g has no third vertex.
+  /// The live faces of the edge (a, b) in the order of a's face list: the first two in
+  /// `faces`; returns how many there are.
+  int edge_faces(int a, int b, int faces[2]) const;
+  /// The face `g` across the edge (a, b) of face `f` and its vertex `d` off the edge; false
+  /// unless the edge has exactly two faces (a boundary or non-manifold edge) and g a third
+  /// vertex.
   bool opposite(int f, int a, int b, int& g, int& d) const;
+  /// edge_key of every edge with exactly two faces, ascending.
+  std::vector<std::uint64_t> interior_edges() const;
+
+  int add_vertex(const Vec3& p);
+  int add_face(const Face& t);
+  void set_face(int f, const Face& t);
+  void kill_face(int f);
 
   /// Flips the edge (a, b) shared by f = (a, b, c) and g = (b, a, d): f becomes (a, d, c) and
   /// g becomes (d, b, c). The caller checks that (c, d) is no edge yet.
   void flip(int f, int g, int a, int b, int c, int d);
-  /// Splits the interior edge (a, b) shared by f = (a, b, c) and g = (b, a, d) at a new vertex
-  /// at `p`: f becomes (a, m, c), g becomes (b, m, d) and (m, b, c), (m, a, d) are appended.
-  /// Returns m.
+  /// Splits the edge (a, b) shared by f = (a, b, c) and g = (b, a, d) at a new vertex m at `p`:
+  /// f becomes (a, m, c), g becomes (b, m, d) and (m, b, c), (m, a, d) are appended. Returns m.
   int split(int f, int g, int a, int b, int c, int d, const Vec3& p);
 
 private:
-  void replace_face(int a, int b, int from, int to);
-  void add_edge_face(int a, int b, int f);
+  void erase(int v, int f);
 
   TriMesh* mesh_;
-  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces_;
-  std::vector<int> valence_;
-  std::vector<char> on_boundary_;
+  std::vector<std::vector<int>> vf_;
+  std::vector<char> alive_;
+  std::vector<char> boundary_;
 };
 
 /// Removes the faces f with drop[f] set (faces past the end of `drop` stay), keeping the order

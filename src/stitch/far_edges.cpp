@@ -33,17 +33,12 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
   {
     EdgeMesh em(mesh);
     std::vector<std::pair<double, std::uint64_t>> far;
-    for (const auto& kv : em.edges())
+    for (const std::uint64_t key : em.interior_edges())
     {
-      if (kv.second[1] < 0)
-      {
-        continue;
-      }
-      const int a = static_cast<int>(kv.first & 0xffffffffu), b = static_cast<int>(kv.first >> 32);
-      const double e = edge_error(a, b);
+      const double e = edge_error(static_cast<int>(key & 0xffffffffu), static_cast<int>(key >> 32));
       if (e > tau)
       {
-        far.emplace_back(e, kv.first);
+        far.emplace_back(e, key);
       }
     }
     std::sort(far.begin(), far.end(), [](const auto& x, const auto& y) {
@@ -57,20 +52,20 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
       {
         break;
       }
-      auto it = em.edges().find(cand.second);
-      if (it == em.edges().end() || it->second[1] < 0)
+      const int lo = static_cast<int>(cand.second & 0xffffffffu);
+      const int hi = static_cast<int>(cand.second >> 32);
+      int fg[2];
+      if (em.edge_faces(lo, hi, fg) != 2)
       {
-        continue;
+        continue; // flipped or split away
       }
-      const int f = it->second[0], g = it->second[1];
+      const int f = fg[0], g = fg[1];
       if (touched[f] || touched[g])
       {
-        continue; // one flip per face and pass: the edge map stays simple
+        continue; // one edit per face and pass
       }
       // Orient: f = (a, b, c) in its own order, g uses (b, a).
       int k = 0;
-      const int lo = static_cast<int>(cand.second & 0xffffffffu);
-      const int hi = static_cast<int>(cand.second >> 32);
       for (; k < 3; ++k)
       {
         const int x = mesh.faces[f][k], y = mesh.faces[f][(k + 1) % 3];
@@ -92,8 +87,8 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
         return len > 0 && n.dot(surface.onto_surface((p + q + r) / 3).normal) > 0.2 * len;
       };
       const Vec3 pa = mesh.points[a], pb = mesh.points[b], pc = mesh.points[c], pd = mesh.points[d];
-      bool flip_ok = !em.has_edge(c, d) && em.valence(a) > (em.on_boundary(a) ? 3 : 4) &&
-        em.valence(b) > (em.on_boundary(b) ? 3 : 4) &&
+      bool flip_ok = !em.has_edge(c, d) && em.valence(a) > (em.boundary(a) ? 3 : 4) &&
+        em.valence(b) > (em.boundary(b) ? 3 : 4) &&
         edge_error(c, d) <= options.max_ratio * cand.first;
       if (flip_ok)
       {

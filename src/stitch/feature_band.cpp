@@ -3,6 +3,7 @@
 #include "stitch/feature_band.h"
 
 #include "quality/quality.h"
+#include "stitch/edit_mesh.h"
 #include "stitch/feature_constraints.h"
 #include "stitch/feature_relax.h"
 #include "stitch/projection.h"
@@ -10,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -29,154 +29,6 @@ double min_angle_of(const TriMesh& m, const Face& t)
 {
   return triangle_min_angle(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
 }
-
-// The mesh under local edits: faces may die (collapses) and be added (splits); every vertex
-// knows its live faces.
-class EditableMesh
-{
-public:
-  explicit EditableMesh(TriMesh& mesh)
-    : m_(mesh)
-  {
-    vf_.assign(m_.points.size(), {});
-    alive_.assign(m_.faces.size(), 1);
-    std::unordered_map<std::uint64_t, int> count;
-    for (int f = 0; f < m_.num_faces(); ++f)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        vf_[m_.faces[f][k]].push_back(f);
-        ++count[edge_key(m_.faces[f][k], m_.faces[f][(k + 1) % 3])];
-      }
-    }
-    boundary_.assign(m_.points.size(), 0);
-    for (const auto& kv : count)
-    {
-      if (kv.second != 2)
-      {
-        boundary_[kv.first & 0xffffffffu] = 1;
-        boundary_[kv.first >> 32] = 1;
-      }
-    }
-  }
-
-  TriMesh& mesh() { return m_; }
-  bool boundary(int v) const { return boundary_[v] != 0; }
-  const std::vector<int>& faces_of(int v) const { return vf_[v]; }
-  bool used(int v) const { return !vf_[v].empty(); }
-
-  /// The face with the directed edge a -> b (-1 when none), and its third vertex.
-  int directed_face(int a, int b, int* third) const
-  {
-    for (int f : vf_[a])
-    {
-      const Face& t = m_.faces[f];
-      for (int k = 0; k < 3; ++k)
-      {
-        if (t[k] == a && t[(k + 1) % 3] == b)
-        {
-          if (third)
-          {
-            *third = t[(k + 2) % 3];
-          }
-          return f;
-        }
-      }
-    }
-    return -1;
-  }
-
-  bool has_edge(int a, int b) const
-  {
-    for (int f : vf_[a])
-    {
-      const Face& t = m_.faces[f];
-      if (t[0] == b || t[1] == b || t[2] == b)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-
-  void neighbors(int v, std::vector<int>& out) const
-  {
-    out.clear();
-    for (int f : vf_[v])
-    {
-      for (int x : m_.faces[f])
-      {
-        if (x != v && std::find(out.begin(), out.end(), x) == out.end())
-        {
-          out.push_back(x);
-        }
-      }
-    }
-  }
-
-  int valence(int v) const
-  {
-    std::vector<int> n;
-    neighbors(v, n);
-    return static_cast<int>(n.size());
-  }
-
-  int add_vertex(const Vec3& p)
-  {
-    m_.points.push_back(p);
-    vf_.emplace_back();
-    boundary_.push_back(0);
-    return m_.num_vertices() - 1;
-  }
-
-  int add_face(const Face& t)
-  {
-    m_.faces.push_back(t);
-    alive_.push_back(1);
-    const int f = m_.num_faces() - 1;
-    for (int v : t)
-    {
-      vf_[v].push_back(f);
-    }
-    return f;
-  }
-
-  void set_face(int f, const Face& t)
-  {
-    for (int v : m_.faces[f])
-    {
-      erase(v, f);
-    }
-    m_.faces[f] = t;
-    for (int v : t)
-    {
-      vf_[v].push_back(f);
-    }
-  }
-
-  void kill_face(int f)
-  {
-    for (int v : m_.faces[f])
-    {
-      erase(v, f);
-    }
-    alive_[f] = 0;
-  }
-
-  bool alive(int f) const { return alive_[f] != 0; }
-
-private:
-  void erase(int v, int f)
-  {
-    auto& l = vf_[v];
-    l.erase(std::remove(l.begin(), l.end(), f), l.end());
-  }
-
-  TriMesh& m_;
-  std::vector<std::vector<int>> vf_;
-  std::vector<char> alive_;
-  std::vector<char> boundary_;
-};
 
 Face replaced(Face t, int from, int to)
 {
@@ -738,7 +590,7 @@ private:
     return true;
   }
 
-  EditableMesh em_;
+  EdgeMesh em_;
   const FeatureProjector& fp_;
   FeatureConstraints& fc_;
   const FeatureBandOptions& o_;

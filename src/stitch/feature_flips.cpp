@@ -30,7 +30,7 @@ int flip_with_features(TriMesh& mesh, const FeatureConstraints& fc, const FlipOp
     locked.insert(edge_key(e[0], e[1]));
   }
   auto can_lose = [&](int v) {
-    return em.valence(v) > (em.on_boundary(v) || constrained(v) ? 3 : 4);
+    return em.valence(v) > (em.boundary(v) || constrained(v) ? 3 : 4);
   };
   int flips = 0;
   for (int pass = 0; pass < passes; ++pass)

@@ -102,7 +102,7 @@ bool constrained_move(const TriMesh& mesh, const Topology& topo,
       }
       apex_mean += 0.5 * (a + b) + (std::sqrt(3.0) / 2.0) * (b - a).norm() * up;
     }
-    target = 0.5 * (target + apex_mean / std::max(1, m)); // half way: measured best on fandisk
+    target = 0.5 * (target + apex_mean / std::max(1, m)); // half way between the two targets
   }
   Vec3 d = target - old;
   d -= d.dot(here_n) * here_n;

@@ -15,7 +15,7 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
   const int nf = mesh.num_faces();
   EdgeMesh em(mesh);
   // A vertex may give up an edge while it keeps valence 4 inside, 3 on the boundary.
-  auto can_lose = [&](int v) { return em.valence(v) > (em.on_boundary(v) ? 3 : 4); };
+  auto can_lose = [&](int v) { return em.valence(v) > (em.boundary(v) ? 3 : 4); };
   int flips = 0;
   for (int pass = 0; pass < options.passes; ++pass)
   {
@@ -62,7 +62,7 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
       if (options.valence_penalty > 0)
       {
         auto dev = [&](int v, int change) {
-          return std::abs(em.valence(v) + change - (em.on_boundary(v) ? 4 : 6));
+          return std::abs(em.valence(v) + change - (em.boundary(v) ? 4 : 6));
         };
         const int delta = dev(a, -1) + dev(b, -1) + dev(c, 1) + dev(d, 1) - dev(a, 0) - dev(b, 0) -
           dev(c, 0) - dev(d, 0);

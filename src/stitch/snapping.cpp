@@ -28,7 +28,7 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
   std::vector<char> moved(mesh.points.size(), 0);
   // Pass 0 measures every input vertex; later passes only those that were farther than half
   // the threshold (snaps and the relaxation around them are local moves, so the others stay
-  // well inside it; on the 557k-vertex bunny this saves two full rounds of queries).
+  // well inside it, and the later passes skip most of the distance queries).
   std::vector<double> dist(n_in, 0.0);
   std::vector<int> face(n_in, -1);
   std::vector<int> active;

@@ -27,7 +27,7 @@ struct SnapOptions
   /// When no candidate can be moved onto a missed point farther than this (fraction of the
   /// diagonal), the nearest one moves part of the way (as far as the angle and turn bounds
   /// allow with a smallest angle of max(min_angle, 20), at least a quarter, and its triangles
-  /// within this distance of the input). Default 0.012 (1.2 %; issue 5 allows 1.5 %). 0
+  /// within this distance of the input). Default 0.012 (1.2 %; the acceptance target is 1.5 %). 0
   /// disables.
   double partial_threshold = 0.012;
   /// At most this many snaps in all (farthest points first); -1: no limit (default).
