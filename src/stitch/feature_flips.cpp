@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <unordered_set>
 
 namespace srmesh
@@ -90,42 +89,7 @@ int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureC
   const FlatApexOptions& options)
 {
   const double min_apex_angle = options.min_apex_angle;
-  // Face of every directed edge, to find the triangles on both sides of a line edge.
-  std::unordered_map<std::uint64_t, int> directed;
-  auto dkey = [](int a, int b) {
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
-  };
-  for (int f = 0; f < mesh.num_faces(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      directed[dkey(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3])] = f;
-    }
-  }
-  std::unordered_set<std::uint64_t> edges;
-  for (const Face& t : mesh.faces)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      edges.insert(edge_key(t[k], t[(k + 1) % 3]));
-    }
-  }
-  std::vector<int> valence(mesh.points.size(), 0);
-  for (std::uint64_t e : edges)
-  {
-    ++valence[e & 0xffffffffu];
-    ++valence[e >> 32];
-  }
-  auto third = [&](int f, int a, int b) {
-    for (int v : mesh.faces[f])
-    {
-      if (v != a && v != b)
-      {
-        return v;
-      }
-    }
-    return -1;
-  };
+  EdgeMesh em(mesh);
   const double cos_limit = std::cos(min_apex_angle * kStitchPi / 180.0);
   int absorbed = 0;
   for (std::size_t i = 0; i < fc.line_edges.size(); ++i)
@@ -134,16 +98,10 @@ int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureC
     for (int side = 0; side < 2; ++side)
     {
       const int a = side ? l2 : l1, b = side ? l1 : l2;
-      auto it = directed.find(dkey(a, b));
-      auto jt = directed.find(dkey(b, a));
-      if (it == directed.end() || jt == directed.end())
-      {
-        continue;
-      }
-      const int f = it->second, g = jt->second;
-      const int c = third(f, a, b), d = third(g, a, b);
-      if (c < 0 || d < 0 || fc.kind[c] != FeatureConstraints::Smooth || edges.count(edge_key(c, d)) ||
-        valence[a] <= 3 || valence[b] <= 3)
+      int c = -1, d = -1;
+      const int f = em.directed_face(a, b, &c), g = em.directed_face(b, a, &d);
+      if (f < 0 || g < 0 || fc.kind[c] != FeatureConstraints::Smooth || em.has_edge(c, d) ||
+        em.valence(a) <= 3 || em.valence(b) <= 3)
       {
         continue;
       }
@@ -160,21 +118,7 @@ int absorb_flat_apexes(TriMesh& mesh, const FeatureProjector& features, FeatureC
       {
         continue; // an edge between two corners: no chain to put c on
       }
-      mesh.faces[f] = { a, d, c };
-      mesh.faces[g] = { d, b, c };
-      for (int k = 0; k < 3; ++k)
-      {
-        directed[dkey(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3])] = f;
-        directed[dkey(mesh.faces[g][k], mesh.faces[g][(k + 1) % 3])] = g;
-      }
-      directed.erase(dkey(a, b));
-      directed.erase(dkey(b, a));
-      edges.erase(edge_key(a, b));
-      edges.insert(edge_key(c, d));
-      --valence[a];
-      --valence[b];
-      ++valence[c];
-      ++valence[d];
+      em.flip(f, g, a, b, c, d);
       mesh.points[c] = features.onto_chain(ch, mesh.points[c]);
       fc.kind[c] = FeatureConstraints::OnLine;
       fc.chain[c] = ch;
