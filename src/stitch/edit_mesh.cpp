@@ -1,5 +1,6 @@
 #include "stitch/edit_mesh.h"
 
+#include "quality/quality.h"
 #include "stitch/projection.h"
 
 #include <algorithm>
@@ -226,6 +227,26 @@ int EdgeMesh::split(int f, int g, int a, int b, int c, int d, const Vec3& p)
   add_face({ m, b, c });
   add_face({ m, a, d });
   return m;
+}
+
+bool flip_keeps_facing(const Vec3& pa, const Vec3& pb, const Vec3& pc, const Vec3& pd,
+  double min_cos)
+{
+  const Vec3 n_old = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
+  const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
+  if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 || n1.dot(n2) <= 0)
+  {
+    return false;
+  }
+  return !(min_cos > 0 && n1.dot(n2) <= min_cos * n1.norm() * n2.norm());
+}
+
+FlipAngles flip_angles(const Vec3& pa, const Vec3& pb, const Vec3& pc, const Vec3& pd)
+{
+  FlipAngles r;
+  r.before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
+  r.after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
+  return r;
 }
 
 void remove_faces(TriMesh& mesh, const std::vector<char>& drop, std::vector<int>* face_data)

@@ -73,6 +73,21 @@ private:
   std::vector<char> boundary_;
 };
 
+/// Whether flipping the edge (a, b) of the pair (a, b, c), (b, a, d) to (c, d) is free of
+/// folds: both new triangles face the way the pair did and the cosine of the angle between
+/// their normals exceeds `min_cos` (0: they only must not face apart).
+bool flip_keeps_facing(const Vec3& pa, const Vec3& pb, const Vec3& pc, const Vec3& pd,
+  double min_cos = 0.0);
+
+/// The smaller of the smallest angles (degrees) of the pair (a, b, c), (b, a, d) before the
+/// flip of (a, b), and of (a, d, c), (d, b, c) after it.
+struct FlipAngles
+{
+  double before = 0;
+  double after = 0;
+};
+FlipAngles flip_angles(const Vec3& pa, const Vec3& pb, const Vec3& pc, const Vec3& pd);
+
 /// Removes the faces f with drop[f] set (faces past the end of `drop` stay), keeping the order
 /// of the rest; `face_data` (one entry per face, optional) follows. Points are left as they are.
 void remove_faces(TriMesh& mesh, const std::vector<char>& drop, std::vector<int>* face_data);

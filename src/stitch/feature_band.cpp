@@ -5,6 +5,7 @@
 #include "quality/quality.h"
 #include "stitch/edit_mesh.h"
 #include "stitch/feature_constraints.h"
+#include "stitch/feature_flips.h"
 #include "stitch/feature_relax.h"
 #include "stitch/projection.h"
 
@@ -571,22 +572,17 @@ private:
       return false;
     }
     const Vec3 &pa = m.points[a], &pb = m.points[b], &pc = m.points[c], &pd = m.points[d];
-    const Vec3 n_old = raw_normal(pa, pb, pc) + raw_normal(pb, pa, pd);
-    const Vec3 n1 = raw_normal(pa, pd, pc), n2 = raw_normal(pd, pb, pc);
     const bool near_line = constrained(a) || constrained(b) || constrained(c) || constrained(d);
-    if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 ||
-      n1.dot(n2) <= (near_line ? 0.7 : 0.0) * n1.norm() * n2.norm())
+    if (!flip_keeps_facing(pa, pb, pc, pd, near_line ? kNearLineFlatness : 0.0))
     {
       return false;
     }
-    const double q_before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
-    const double q_after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
-    if (q_after < std::min(q_before, 15.0))
+    const FlipAngles q = flip_angles(pa, pb, pc, pd);
+    if (q.after < std::min(q.before, o_.flip_min_angle))
     {
       return false;
     }
-    em_.set_face(f, { a, d, c });
-    em_.set_face(g, { d, b, c });
+    em_.flip(f, g, a, b, c, d);
     return true;
   }
 

@@ -26,6 +26,8 @@ struct FeatureBandOptions
   int rings = 2;              ///< band width in rings of vertices around the lines. Default 2.
   int iterations = 6;         ///< split/collapse/flip/relax rounds. Default 6.
   int flip_passes = 3;        ///< valence flip passes per round. Default 3.
+  /// A valence flip may not leave the pair's smallest angle below min(this, before). Default 15.
+  double flip_min_angle = 15.0;
   double split_ratio = 4.0 / 3.0;  ///< edges longer than this times the local target are split
   double collapse_ratio = 0.8;     ///< edges shorter than this times the target are collapsed
   int relax_iterations = 4;   ///< relaxation iterations after every round. Default 4.

@@ -57,19 +57,15 @@ int flip_with_features(TriMesh& mesh, const FeatureConstraints& fc, const FlipOp
         continue;
       }
       const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
-      const double before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
-      const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
-      if (after < before + min_gain)
+      const FlipAngles angles = flip_angles(pa, pb, pc, pd);
+      if (angles.after < angles.before + min_gain)
       {
         continue;
       }
-      const Vec3 n_old = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
-      const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
       // Near a line stricter than a plain fold test: the new pair must be nearly flat, so an
       // edge is never flipped across a crease.
       const bool near_line = constrained(a) || constrained(b) || constrained(c) || constrained(d);
-      if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 || n1.dot(n2) <= 0 ||
-        (near_line && n1.dot(n2) <= 0.7 * n1.norm() * n2.norm()))
+      if (!flip_keeps_facing(pa, pb, pc, pd, near_line ? kNearLineFlatness : 0.0))
       {
         continue;
       }

@@ -11,6 +11,10 @@ namespace srmesh
 class FeatureProjector;
 struct FeatureConstraints;
 
+/// Next to a feature line a flip's two new triangles must be this flat (cosine between their
+/// normals), so no edge is flipped across a crease.
+constexpr double kNearLineFlatness = 0.7;
+
 /// Edge flips that improve triangles whose smallest angle is below `options.max_min_angle`
 /// degrees (by `options.min_gain`, up to `options.passes` passes); never flips a line edge,
 /// never lets an interior smooth vertex drop under valence 4 (boundary or constrained: 3), and

@@ -56,8 +56,7 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
         continue; // boundary or non-manifold edge, or a flip that breaks the mesh
       }
       const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
-      const double before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
-      const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
+      const FlipAngles angles = flip_angles(pa, pb, pc, pd);
       double needed = options.min_gain;
       if (options.valence_penalty > 0)
       {
@@ -68,7 +67,7 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
           dev(c, 0) - dev(d, 0);
         needed += options.valence_penalty * std::max(0, delta);
       }
-      if (after < before + needed)
+      if (angles.after < angles.before + needed)
       {
         continue;
       }
@@ -80,12 +79,9 @@ int flip_bad_edges(TriMesh& mesh, const FlipOptions& options)
           continue;
         }
       }
-      // No fold: the new triangles face the way the old pair did.
-      const Vec3 n_old = (pb - pa).cross(pc - pa) + (pa - pb).cross(pd - pb);
-      const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
-      if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 || n1.dot(n2) <= 0)
+      if (!flip_keeps_facing(pa, pb, pc, pd))
       {
-        continue;
+        continue; // a fold
       }
       em.flip(f, g, a, b, c, d);
       ++pass_flips;
