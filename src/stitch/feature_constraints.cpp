@@ -104,32 +104,25 @@ Vec3 FeatureProjector::onto_region(int r, const Vec3& p, Vec3* normal, int* face
   return hit.point;
 }
 
-FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& features,
-  const ChainOptions& options)
+namespace
 {
-  const FeatureLines& lines = features.lines();
-  const TriMesh& input = features.input();
-  const int nv = mesh.num_vertices();
-  FeatureConstraints fc;
-  fc.kind.assign(nv, FeatureConstraints::Smooth);
-  fc.chain.assign(nv, -1);
-  fc.region.assign(nv, -1);
-  fc.line_neighbors.assign(nv, { -1, -1 });
-  fc.corner_position.assign(nv, Vec3::Zero());
-  if (lines.chains.empty() || mesh.faces.empty())
-  {
-    return fc;
-  }
-  const Topology topo(mesh);
+
+// Mean length of the edges of `mesh`.
+double mean_edge_length(const TriMesh& mesh, const Topology& topo)
+{
   double h = 0;
   for (int e = 0; e < topo.num_edges(); ++e)
   {
     const auto& ev = topo.edge_vertices(e);
     h += (mesh.points[ev[0]] - mesh.points[ev[1]]).norm();
   }
-  h /= std::max(1, topo.num_edges());
+  return h / std::max(1, topo.num_edges());
+}
 
-  // Chains to reproduce, longest first.
+// The chains to reproduce, longest first; the others are counted as skipped.
+std::vector<int> chains_to_reproduce(const FeatureLines& lines, const TriMesh& input,
+  const ChainOptions& options, double h, FeatureConstraints& fc)
+{
   std::vector<int> order;
   std::vector<double> chain_len(lines.chains.size());
   for (std::size_t c = 0; c < lines.chains.size(); ++c)
@@ -146,10 +139,30 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     }
   }
   std::sort(order.begin(), order.end(), [&](int a, int b) { return chain_len[a] > chain_len[b]; });
+  return order;
+}
 
-  // Corners of those chains -> nearest output vertex (a vertex takes one corner only).
-  std::unordered_map<int, int> corner_out; // input corner -> output vertex (-1: none)
-  auto map_corner = [&](int ic) {
+// The steps that give a chain its output edge path, sharing the mesh, the constraints made so
+// far and the output edges already along a line (locked: no later path uses them).
+class ChainTracer
+{
+public:
+  ChainTracer(TriMesh& mesh, const Topology& topo, const FeatureProjector& features,
+    FeatureConstraints& fc, double h)
+    : mesh(mesh)
+    , topo(topo)
+    , features(features)
+    , input(features.input())
+    , fc(fc)
+    , h(h)
+    , nv(mesh.num_vertices())
+  {
+  }
+
+  // The output vertex of input corner `ic`: the nearest unconstrained one within 1.5 mean
+  // edge lengths, moved onto the corner (-1 when there is none; a vertex takes one corner).
+  int map_corner(int ic)
+  {
     auto it = corner_out.find(ic);
     if (it != corner_out.end())
     {
@@ -183,38 +196,12 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     }
     corner_out[ic] = best;
     return best;
-  };
-
-  std::unordered_set<std::uint64_t> locked; // output edges along feature lines
-  // Narrow corridors first, so every path hugs its own line and leaves the vertices near a
-  // close parallel line to that line's path; chains without a path are tried again wider.
-  std::vector<char> done(lines.chains.size(), 0);
-  const double widths[3] = { std::min(0.6, options.corridor), std::min(1.0, options.corridor),
-    options.corridor };
-  std::vector<std::pair<int, int>> tries; // (pass, chain), pass by pass
-  for (int pass = 0; pass < 3; ++pass)
-  {
-    for (int c : order)
-    {
-      tries.emplace_back(pass, c);
-    }
   }
-  for (const auto& [pass, c] : tries)
+
+  // The cheapest path of output edges from s to t whose vertices stay within `corridor` of
+  // chain c, through unconstrained vertices and unlocked edges (empty when there is none).
+  std::vector<int> shortest_path(int c, int s, int t, double corridor) const
   {
-    const bool last_pass = pass == 2;
-    const double corridor = widths[pass] * h;
-    if (done[c])
-    {
-      continue;
-    }
-    const std::vector<int>& chain = lines.chains[c];
-    const int s = map_corner(chain.front());
-    const int t = map_corner(chain.back());
-    if (s < 0 || t < 0 || s == t)
-    {
-      fc.chains_skipped += last_pass;
-      continue;
-    }
     // Dijkstra in the corridor; edge cost = length x (1 + 2 (d(u) + d(v)) / h).
     std::unordered_map<int, double> dist_line, cost;
     std::unordered_map<int, int> from;
@@ -275,8 +262,7 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     }
     if (!reached)
     {
-      fc.chains_skipped += last_pass;
-      continue;
+      return {};
     }
     std::vector<int> path{ t };
     while (path.back() != s)
@@ -284,6 +270,13 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
       path.push_back(from[path.back()]);
     }
     std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+  // The path without chords: from every vertex it jumps to the farthest path vertex joined to
+  // it.
+  std::vector<int> without_chords(const std::vector<int>& path) const
+  {
     // No chords: jump to the farthest path vertex joined to the current one.
     std::unordered_map<int, int> index;
     for (std::size_t i = 0; i < path.size(); ++i)
@@ -305,7 +298,14 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
       clean.push_back(path[j]);
       i = j;
     }
-    // Place the path's vertices along the chain by arc length.
+    return clean;
+  }
+
+  // Puts the inner vertices of `clean` onto chain c by arc length, makes them line vertices
+  // and locks the path's edges.
+  void place_on_chain(int c, const std::vector<int>& clean)
+  {
+    const std::vector<int>& chain = features.lines().chains[c];
     std::vector<double> acc(clean.size(), 0.0);
     for (std::size_t i = 1; i < clean.size(); ++i)
     {
@@ -319,9 +319,10 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     for (std::size_t i = 1; i + 1 < clean.size(); ++i)
     {
       const double target = acc.back() > 0 ? acc[i] / acc.back() * cacc.back() : 0.0;
-      const std::size_t k = std::min<std::size_t>(
-        std::max<std::ptrdiff_t>(1, std::lower_bound(cacc.begin(), cacc.end(), target) - cacc.begin()),
-        chain.size() - 1);
+      const std::ptrdiff_t above =
+        std::lower_bound(cacc.begin(), cacc.end(), target) - cacc.begin();
+      const std::size_t k =
+        std::min<std::size_t>(std::max<std::ptrdiff_t>(1, above), chain.size() - 1);
       const double seg = cacc[k] - cacc[k - 1];
       const double a = seg > 0 ? std::clamp((target - cacc[k - 1]) / seg, 0.0, 1.0) : 0.0;
       const int v = clean[i];
@@ -335,12 +336,30 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
       locked.insert(edge_key(clean[i - 1], clean[i]));
       fc.line_edges.push_back({ clean[i - 1], clean[i] });
     }
-    ++fc.chains_found;
-    done[c] = 1;
   }
 
-  // Smooth regions: output faces joined across unlocked edges; each component takes the
-  // input region most of its faces project onto.
+  const std::unordered_set<std::uint64_t>& locked_edges() const { return locked; }
+
+private:
+  TriMesh& mesh;
+  const Topology& topo;
+  const FeatureProjector& features;
+  const TriMesh& input;
+  FeatureConstraints& fc;
+  const double h;
+  const int nv;
+  std::unordered_map<int, int> corner_out; // input corner -> output vertex (-1: none)
+  std::unordered_set<std::uint64_t> locked; // output edges along feature lines
+};
+
+// Smooth regions: output faces joined across unlocked edges; each component takes the input
+// region most of its faces project onto, and a vertex of a component that spans several
+// regions the region of most of its own faces (or of its closest input point when far from it).
+void assign_regions(const TriMesh& mesh, const Topology& topo, const FeatureProjector& features,
+  const std::unordered_set<std::uint64_t>& locked, double h, FeatureConstraints& fc)
+{
+  const FeatureLines& lines = features.lines();
+  const int nv = mesh.num_vertices();
   const int nf = mesh.num_faces();
   std::vector<int> parent(nf);
   std::iota(parent.begin(), parent.end(), 0);
@@ -416,6 +435,60 @@ FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& 
     }
     fc.region[v] = r;
   }
+}
+
+} // namespace
+
+FeatureConstraints constrain_to_features(TriMesh& mesh, const FeatureProjector& features,
+  const ChainOptions& options)
+{
+  const FeatureLines& lines = features.lines();
+  const int nv = mesh.num_vertices();
+  FeatureConstraints fc;
+  fc.kind.assign(nv, FeatureConstraints::Smooth);
+  fc.chain.assign(nv, -1);
+  fc.region.assign(nv, -1);
+  fc.line_neighbors.assign(nv, { -1, -1 });
+  fc.corner_position.assign(nv, Vec3::Zero());
+  if (lines.chains.empty() || mesh.faces.empty())
+  {
+    return fc;
+  }
+  const Topology topo(mesh);
+  const double h = mean_edge_length(mesh, topo);
+  const std::vector<int> order = chains_to_reproduce(lines, features.input(), options, h, fc);
+  ChainTracer tracer(mesh, topo, features, fc, h);
+  // Narrow corridors first, so every path hugs its own line and leaves the vertices near a
+  // close parallel line to that line's path; chains without a path are tried again wider.
+  std::vector<char> done(lines.chains.size(), 0);
+  const double widths[3] = { std::min(0.6, options.corridor), std::min(1.0, options.corridor),
+    options.corridor };
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    const bool last_pass = pass == 2;
+    for (int c : order)
+    {
+      if (done[c])
+      {
+        continue;
+      }
+      const std::vector<int>& chain = lines.chains[c];
+      const int s = tracer.map_corner(chain.front());
+      const int t = tracer.map_corner(chain.back());
+      const std::vector<int> path = s < 0 || t < 0 || s == t
+        ? std::vector<int>()
+        : tracer.shortest_path(c, s, t, widths[pass] * h);
+      if (path.empty())
+      {
+        fc.chains_skipped += last_pass;
+        continue;
+      }
+      tracer.place_on_chain(c, tracer.without_chords(path));
+      ++fc.chains_found;
+      done[c] = 1;
+    }
+  }
+  assign_regions(mesh, topo, features, tracer.locked_edges(), h, fc);
   return fc;
 }
 
