@@ -205,6 +205,53 @@ void merge_mid_curve(Assembly& as, const PatchLayout& layout, const std::vector<
   }
 }
 
+// Closes the hole left at every corner of three or more strips by a fan over the loop of the
+// strips' end edges (corners of two patches and open fans at boundary corners have none).
+void close_corner_holes(Assembly& as,
+  const std::map<int, std::vector<std::pair<int, int>>>& corner_edges, MergeResult& r)
+{
+  for (const auto& kv : corner_edges)
+  {
+    // The hole uses every end edge backwards: chain v -> u.
+    std::map<int, int> next;
+    for (const auto& e : kv.second)
+    {
+      next[e.second] = e.first;
+    }
+    if (next.size() < 3)
+    {
+      continue; // two patches (median or boundary corner): no hole
+    }
+    std::vector<int> loop;
+    int v = next.begin()->first;
+    for (std::size_t guard = 0; guard <= next.size(); ++guard)
+    {
+      loop.push_back(v);
+      auto it = next.find(v);
+      if (it == next.end())
+      {
+        loop.clear();
+        break;
+      }
+      v = it->second;
+      if (v == loop.front())
+      {
+        break;
+      }
+    }
+    if (loop.size() != next.size())
+    {
+      continue; // an open fan at a boundary corner
+    }
+    for (std::size_t k = 1; k + 1 < loop.size(); ++k)
+    {
+      as.faces.push_back({ loop[0], loop[k], loop[k + 1] });
+      as.face_segment.push_back(-1);
+      ++r.corner_faces;
+    }
+  }
+}
+
 // The paper's strips: every submesh keeps its own vertices; Q/R strips and corner faces join them.
 void join_by_strips(Assembly& as, const PatchLayout& layout, const std::vector<Submesh>& submeshes,
   MergeResult& r)
@@ -220,7 +267,6 @@ void join_by_strips(Assembly& as, const PatchLayout& layout, const std::vector<S
     }
   }
   const int arc_n = max_param + 1;
-  // Paper strips: every submesh keeps its own vertices; strips and corner faces join them.
   std::vector<std::vector<int>> gid(submeshes.size());
   std::vector<int> sub_of_segment;
   for (std::size_t k = 0; k < submeshes.size(); ++k)
@@ -290,46 +336,7 @@ void join_by_strips(Assembly& as, const PatchLayout& layout, const std::vector<S
     corner_edges[arc.corner0].push_back(directed_edge(strip, a.front(), b.front()));
     corner_edges[arc.corner1].push_back(directed_edge(strip, a.back(), b.back()));
   }
-  for (auto& kv : corner_edges)
-  {
-    // The hole uses every end edge backwards: chain v -> u.
-    std::map<int, int> next;
-    for (const auto& e : kv.second)
-    {
-      next[e.second] = e.first;
-    }
-    if (next.size() < 3)
-    {
-      continue; // two patches (median or boundary corner): no hole
-    }
-    std::vector<int> loop;
-    int v = next.begin()->first;
-    for (std::size_t guard = 0; guard <= next.size(); ++guard)
-    {
-      loop.push_back(v);
-      auto it = next.find(v);
-      if (it == next.end())
-      {
-        loop.clear();
-        break;
-      }
-      v = it->second;
-      if (v == loop.front())
-      {
-        break;
-      }
-    }
-    if (loop.size() != next.size())
-    {
-      continue; // an open fan at a boundary corner
-    }
-    for (std::size_t k = 1; k + 1 < loop.size(); ++k)
-    {
-      as.faces.push_back({ loop[0], loop[k], loop[k + 1] });
-      as.face_segment.push_back(-1);
-      ++r.corner_faces;
-    }
-  }
+  close_corner_holes(as, corner_edges, r);
 }
 
 } // namespace

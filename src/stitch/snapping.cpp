@@ -11,6 +11,144 @@
 namespace srmesh
 {
 
+namespace
+{
+
+enum class SnapOutcome
+{
+  None,
+  Full,
+  Partial,
+};
+
+// Snaps a vertex onto the input point `target`, which the mesh misses by `miss` (its closest
+// point lies on face `hit_face`). Candidates are the vertices of that face and their
+// neighbours, nearest first, none snapped or on the boundary yet: the first whose move keeps
+// its triangles well shaped and unturned goes onto the point; failing that, when the miss
+// exceeds the partial threshold, the nearest one moves part of the way.
+SnapOutcome snap_one(TriMesh& mesh, const Topology& topo, const ClosestPointQuery& in_query,
+  std::vector<char>& moved, const Vec3& target, double miss, int hit_face,
+  const SnapOptions& options, double tau_partial)
+{
+  // Candidates: the vertices of the face the input point projects to and their
+  // neighbours, nearest first; the first whose move keeps its triangles well shaped wins.
+  std::vector<std::pair<double, int>> cands;
+  for (int v : mesh.faces[hit_face])
+  {
+    cands.emplace_back((mesh.points[v] - target).squaredNorm(), v);
+    for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+    {
+      cands.emplace_back((mesh.points[*w] - target).squaredNorm(), *w);
+    }
+  }
+  std::sort(cands.begin(), cands.end());
+  cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
+  int tried = 0;
+  SnapOutcome outcome = SnapOutcome::None;
+  // Phase 0: full snaps of the candidates; phase 1: a partial move of the nearest one.
+  for (int phase = 0; phase < 2 && outcome == SnapOutcome::None; ++phase)
+  {
+    if (phase == 1 && !(options.partial_threshold > 0 && miss > tau_partial))
+    {
+      break;
+    }
+    tried = 0;
+    for (const auto& cand : cands)
+    {
+      const int best = cand.second;
+      if (moved[best] || topo.is_boundary_vertex(best))
+      {
+        continue;
+      }
+      if (++tried > options.candidates)
+      {
+        break;
+      }
+      const Vec3 old = mesh.points[best];
+      std::vector<double> before;
+      std::vector<Vec3> before_n;
+      for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
+      {
+        const Face& t = mesh.faces[*f];
+        before.push_back(triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+        before_n.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
+      }
+      // Does `best` at x keep its triangles well shaped and unturned?
+      auto acceptable = [&](const Vec3& x, double min_angle) {
+        mesh.points[best] = x;
+        int k = 0;
+        for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f, ++k)
+        {
+          const Face& t = mesh.faces[*f];
+          const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+          const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+          // No triangle may turn over (tips and groove bottoms make steep but unfolded ones).
+          const double len = n.norm() * before_n[k].norm();
+          const double turn = len > 0 ? n.dot(before_n[k]) / len : -1.0;
+          if ((a < min_angle && a < before[k]) || turn < 0.1)
+          {
+            mesh.points[best] = old;
+            return false;
+          }
+        }
+        return true;
+      };
+      // A partial move leaves the vertex off the surface: its triangles may not run farther
+      // from the input than the point is missed by now (or the partial threshold).
+      const double ring_bound = std::max(tau_partial, 0.75 * miss);
+      auto ring_close = [&] {
+        for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
+        {
+          const Face& t = mesh.faces[*f];
+          for (const Vec3& x : { Vec3((mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3),
+                 Vec3(0.5 * (mesh.points[best] + mesh.points[t[0]])),
+                 Vec3(0.5 * (mesh.points[best] + mesh.points[t[1]])),
+                 Vec3(0.5 * (mesh.points[best] + mesh.points[t[2]])) })
+          {
+            if (in_query.closest(x).distance2 > ring_bound * ring_bound)
+            {
+              return false;
+            }
+          }
+        }
+        return true;
+      };
+      if (phase == 0 && acceptable(target, options.min_angle))
+      {
+        moved[best] = 1;
+        outcome = SnapOutcome::Full;
+        break;
+      }
+      if (phase == 1)
+      {
+        // The nearest candidate cannot reach the point: move it as far towards it as the
+        // shape bounds allow (bisection on the fraction of the way), when that is at
+        // least a quarter of the way.
+        double lo = 0.0, hi = 1.0;
+        for (int it = 0; it < 8; ++it)
+        {
+          const double mid = 0.5 * (lo + hi);
+          const bool ok = acceptable(old + mid * (target - old), options.min_angle) && ring_close();
+          (ok ? lo : hi) = mid;
+        }
+        mesh.points[best] = old;
+        if (lo >= 0.25 && acceptable(old + lo * (target - old), options.min_angle))
+        {
+          moved[best] = 1;
+          outcome = SnapOutcome::Partial;
+          break;
+        }
+        mesh.points[best] = old;
+        break; // only the nearest candidate
+      }
+      mesh.points[best] = old;
+    }
+  }
+  return outcome;
+}
+
+} // namespace
+
 SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options)
 {
   SnapResult result;
@@ -20,7 +158,6 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
   }
   const double tau = options.threshold * bounding_box_diagonal(input.points);
   const double tau_partial = options.partial_threshold * bounding_box_diagonal(input.points);
-  const double partial_angle = options.min_angle;
   const ClosestPointQuery in_query(input);
   const Topology topo(mesh);
   const Topology in_topo(input);
@@ -99,128 +236,15 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
       {
         break;
       }
-      const Vec3& target = input.points[p];
-      // Candidates: the vertices of the face the input point projects to and their
-      // neighbours, nearest first; the first whose move keeps its triangles well shaped wins.
-      std::vector<std::pair<double, int>> cands;
-      for (int v : mesh.faces[face[p]])
-      {
-        cands.emplace_back((mesh.points[v] - target).squaredNorm(), v);
-        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
-        {
-          cands.emplace_back((mesh.points[*w] - target).squaredNorm(), *w);
-        }
-      }
-      std::sort(cands.begin(), cands.end());
-      cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
-      int tried = 0;
-      bool done = false;
-      // Phase 0: full snaps of the candidates; phase 1: a partial move of the nearest one.
-      for (int phase = 0; phase < 2 && !done; ++phase)
-      {
-      if (phase == 1 && !(options.partial_threshold > 0 && dist[p] > tau_partial))
-      {
-        break;
-      }
-      tried = 0;
-      for (const auto& cand : cands)
-      {
-        const int best = cand.second;
-        if (moved[best] || topo.is_boundary_vertex(best))
-        {
-          continue;
-        }
-        if (++tried > options.candidates)
-        {
-          break;
-        }
-        const Vec3 old = mesh.points[best];
-        std::vector<double> before;
-        std::vector<Vec3> before_n;
-        for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
-        {
-          const Face& t = mesh.faces[*f];
-          before.push_back(triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
-          before_n.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
-        }
-        // Does `best` at x keep its triangles well shaped and unturned?
-        auto acceptable = [&](const Vec3& x, double min_angle) {
-          mesh.points[best] = x;
-          int k = 0;
-          for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f, ++k)
-          {
-            const Face& t = mesh.faces[*f];
-            const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
-            const double a = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
-            // No triangle may turn over (tips and groove bottoms make steep but unfolded ones).
-            const double len = n.norm() * before_n[k].norm();
-            const double turn = len > 0 ? n.dot(before_n[k]) / len : -1.0;
-            if ((a < min_angle && a < before[k]) || turn < 0.1)
-            {
-              mesh.points[best] = old;
-              return false;
-            }
-          }
-          return true;
-        };
-        // A partial move leaves the vertex off the surface: its triangles may not run farther
-        // from the input than the point is missed by now (or the partial threshold).
-        const double ring_bound = std::max(tau_partial, 0.75 * dist[p]);
-        auto ring_close = [&] {
-          for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
-          {
-            const Face& t = mesh.faces[*f];
-            for (const Vec3& x : { Vec3((mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3),
-                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[0]])),
-                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[1]])),
-                   Vec3(0.5 * (mesh.points[best] + mesh.points[t[2]])) })
-            {
-              if (in_query.closest(x).distance2 > ring_bound * ring_bound)
-              {
-                return false;
-              }
-            }
-          }
-          return true;
-        };
-        if (phase == 0 && acceptable(target, options.min_angle))
-        {
-          moved[best] = 1;
-          ++pass_snaps;
-          done = true;
-          break;
-        }
-        if (phase == 1)
-        {
-          // The nearest candidate cannot reach the point: move it as far towards it as the
-          // shape bounds allow (bisection on the fraction of the way), when that is at
-          // least a quarter of the way.
-          double lo = 0.0, hi = 1.0;
-          for (int it = 0; it < 8; ++it)
-          {
-            const double mid = 0.5 * (lo + hi);
-            const bool ok = acceptable(old + mid * (target - old), partial_angle) && ring_close();
-            (ok ? lo : hi) = mid;
-          }
-          mesh.points[best] = old;
-          if (lo >= 0.25 && acceptable(old + lo * (target - old), partial_angle))
-          {
-            moved[best] = 1;
-            ++pass_snaps;
-            ++result.partial;
-            done = true;
-            break;
-          }
-          mesh.points[best] = old;
-          break; // only the nearest candidate
-        }
-        mesh.points[best] = old;
-      }
-      }
-      if (!done)
+      const SnapOutcome outcome = snap_one(mesh, topo, in_query, moved, input.points[p], dist[p],
+        face[p], options, tau_partial);
+      if (outcome == SnapOutcome::None)
       {
         ++result.rejected;
+        continue;
       }
+      ++pass_snaps;
+      result.partial += outcome == SnapOutcome::Partial ? 1 : 0;
     }
     result.snapped += pass_snaps;
     result.moved = moved;

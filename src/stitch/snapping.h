@@ -25,10 +25,10 @@ struct SnapOptions
   /// Passes (distances are measured again after each). Default 3.
   int passes = 3;
   /// When no candidate can be moved onto a missed point farther than this (fraction of the
-  /// diagonal), the nearest one moves part of the way (as far as the angle and turn bounds
-  /// allow with a smallest angle of max(min_angle, 20), at least a quarter, and its triangles
-  /// within this distance of the input). Default 0.012 (1.2 %; the acceptance target is 1.5 %). 0
-  /// disables.
+  /// diagonal), the nearest one moves part of the way: as far as `min_angle` and the turn
+  /// bound allow, at least a quarter of the way, with its triangles no farther from the input
+  /// than max(this, 3/4 of the miss). Default 0.012 (1.2 %; the acceptance target is 1.5 %).
+  /// 0 disables.
   double partial_threshold = 0.012;
   /// At most this many snaps in all (farthest points first); -1: no limit (default).
   int max_snaps = -1;
