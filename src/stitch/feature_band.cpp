@@ -7,6 +7,7 @@
 #include "stitch/feature_constraints.h"
 #include "stitch/feature_flips.h"
 #include "stitch/feature_relax.h"
+#include "stitch/mesh_geometry.h"
 #include "stitch/projection.h"
 
 #include <algorithm>
@@ -21,16 +22,6 @@ namespace srmesh
 namespace
 {
 
-Vec3 raw_normal(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  return (b - a).cross(c - a);
-}
-
-double min_angle_of(const TriMesh& m, const Face& t)
-{
-  return triangle_min_angle(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
-}
-
 Face replaced(Face t, int from, int to)
 {
   for (int& v : t)
@@ -41,61 +32,6 @@ Face replaced(Face t, int from, int to)
     }
   }
   return t;
-}
-
-// Mean incident edge length, smoothed twice over the neighbours.
-std::vector<double> local_sizes(const TriMesh& mesh)
-{
-  const int nv = mesh.num_vertices();
-  std::vector<double> sum(nv, 0.0), size(nv, 0.0);
-  std::vector<int> n(nv, 0);
-  std::vector<std::pair<int, int>> edges;
-  for (const Face& t : mesh.faces)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = t[k], b = t[(k + 1) % 3];
-      if (a < b)
-      {
-        edges.emplace_back(a, b);
-      }
-      else
-      {
-        edges.emplace_back(b, a);
-      }
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  for (const auto& e : edges)
-  {
-    const double l = (mesh.points[e.first] - mesh.points[e.second]).norm();
-    sum[e.first] += l;
-    sum[e.second] += l;
-    ++n[e.first];
-    ++n[e.second];
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    size[v] = n[v] > 0 ? sum[v] / n[v] : 0.0;
-  }
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    std::fill(sum.begin(), sum.end(), 0.0);
-    for (const auto& e : edges)
-    {
-      sum[e.first] += size[e.second];
-      sum[e.second] += size[e.first];
-    }
-    for (int v = 0; v < nv; ++v)
-    {
-      if (n[v] > 0)
-      {
-        size[v] = 0.5 * size[v] + 0.5 * sum[v] / n[v];
-      }
-    }
-  }
-  return size;
 }
 
 class BandRemesher
@@ -370,12 +306,12 @@ private:
       p = fp_.onto_region(region, mid);
     }
     // The four new triangles must face the way the two old ones did.
-    const Vec3 nf = raw_normal(m.points[a], m.points[b], m.points[c]);
-    const Vec3 ng = raw_normal(m.points[b], m.points[a], m.points[d]);
-    if (raw_normal(m.points[a], p, m.points[c]).dot(nf) <= 0 ||
-      raw_normal(p, m.points[b], m.points[c]).dot(nf) <= 0 ||
-      raw_normal(m.points[b], p, m.points[d]).dot(ng) <= 0 ||
-      raw_normal(p, m.points[a], m.points[d]).dot(ng) <= 0)
+    const Vec3 nf = triangle_normal(m.points[a], m.points[b], m.points[c]);
+    const Vec3 ng = triangle_normal(m.points[b], m.points[a], m.points[d]);
+    if (triangle_normal(m.points[a], p, m.points[c]).dot(nf) <= 0 ||
+      triangle_normal(p, m.points[b], m.points[c]).dot(nf) <= 0 ||
+      triangle_normal(m.points[b], p, m.points[d]).dot(ng) <= 0 ||
+      triangle_normal(p, m.points[a], m.points[d]).dot(ng) <= 0)
     {
       return false;
     }
@@ -486,14 +422,14 @@ private:
         continue;
       }
       const Face u = replaced(t, x, y);
-      const Vec3 n0 = raw_normal(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
-      const Vec3 n1 = raw_normal(m.points[u[0]], m.points[u[1]], m.points[u[2]]);
+      const Vec3 n0 = triangle_normal(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
+      const Vec3 n1 = triangle_normal(m.points[u[0]], m.points[u[1]], m.points[u[2]]);
       if (n1.dot(n0) <= 0.5 * n0.norm() * n1.norm())
       {
         return false;
       }
-      const double after = min_angle_of(m, u);
-      if (after < 8.0 && after < min_angle_of(m, t))
+      const double after = face_min_angle(m, u);
+      if (after < o_.collapse_min_angle && after < face_min_angle(m, t))
       {
         return false;
       }
@@ -612,7 +548,7 @@ FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& sur
   {
     face_data = nullptr;
   }
-  std::vector<double> target = local_sizes(mesh);
+  std::vector<double> target = smoothed_edge_lengths(mesh);
   for (int it = 0; it < options.iterations; ++it)
   {
     int changes = 0;

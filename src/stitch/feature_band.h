@@ -30,6 +30,9 @@ struct FeatureBandOptions
   double flip_min_angle = 15.0;
   double split_ratio = 4.0 / 3.0;  ///< edges longer than this times the local target are split
   double collapse_ratio = 0.8;     ///< edges shorter than this times the target are collapsed
+  /// A collapse may not leave a triangle with a smallest angle below min(this, before)
+  /// (degrees). Default 8.
+  double collapse_min_angle = 8.0;
   int relax_iterations = 4;   ///< relaxation iterations after every round. Default 4.
   double relax_step = 0.5;    ///< relaxation step. Default 0.5.
 };

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mesh/tri_mesh.h"
+#include "quality/quality.h"
 
 #include <vector>
 
@@ -14,6 +15,18 @@ constexpr double kStitchPi = 3.14159265358979323846;
 inline Vec3 face_normal(const TriMesh& m, const Face& f)
 {
   return (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
+}
+
+/// Twice the area vector of the triangle (a, b, c).
+inline Vec3 triangle_normal(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return (b - a).cross(c - a);
+}
+
+/// Smallest angle (degrees) of face `t` of `m`.
+inline double face_min_angle(const TriMesh& m, const Face& t)
+{
+  return triangle_min_angle(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
 }
 
 /// Unit normal of face `f` (zero for a face of zero area).
@@ -34,5 +47,9 @@ inline double polyline_length(const TriMesh& m, const std::vector<int>& chain)
   }
   return len;
 }
+
+/// The mean length of every vertex's edges, smoothed twice over its neighbours (halfway to
+/// their mean); 0 for unused vertices.
+std::vector<double> smoothed_edge_lengths(const TriMesh& mesh);
 
 } // namespace srmesh
