@@ -12,22 +12,21 @@
 namespace srmesh
 {
 
-FeatureLines detect_features(const TriMesh& mesh, double angle_degrees, double corner_degrees)
+namespace
 {
-  if (!(angle_degrees > 0 && angle_degrees < 180))
-  {
-    throw InvalidParameter("feature angle must be in (0, 180) degrees");
-  }
-  FeatureLines lines;
-  const Topology topo(mesh);
+
+// The feature edges (interior edges whose faces' normals differ by more than the angle whose
+// cosine is `cos_limit`) as feature neighbours of every vertex, and the smooth regions (faces
+// joined across the other edges).
+std::vector<std::vector<int>> find_feature_edges(const TriMesh& mesh, const Topology& topo,
+  double cos_limit, FeatureLines& lines)
+{
   const int nv = mesh.num_vertices(), nf = mesh.num_faces();
   std::vector<Vec3> normals(nf);
   for (int f = 0; f < nf; ++f)
   {
     normals[f] = unit_normal(mesh, mesh.faces[f]);
   }
-  const double cos_limit = std::cos(angle_degrees * kStitchPi / 180.0);
-  std::vector<char> feature(topo.num_edges(), 0);
   std::vector<std::vector<int>> fadj(nv); // feature neighbours
   std::vector<int> parent(nf);
   std::iota(parent.begin(), parent.end(), 0);
@@ -40,7 +39,6 @@ FeatureLines detect_features(const TriMesh& mesh, double angle_degrees, double c
     }
     if (normals[ef[0]].dot(normals[ef[1]]) < cos_limit)
     {
-      feature[e] = 1;
       ++lines.num_feature_edges;
       const auto& ev = topo.edge_vertices(e);
       fadj[ev[0]].push_back(ev[1]);
@@ -63,7 +61,15 @@ FeatureLines detect_features(const TriMesh& mesh, double angle_degrees, double c
     }
     lines.face_region[f] = r;
   }
-  // Corners.
+  return fadj;
+}
+
+// Feature corners: feature valence != 2, on the boundary, or a turn sharper than
+// `corner_degrees`.
+void mark_corners(const TriMesh& mesh, const Topology& topo,
+  const std::vector<std::vector<int>>& fadj, double corner_degrees, FeatureLines& lines)
+{
+  const int nv = mesh.num_vertices();
   lines.corner.assign(nv, 0);
   const double cos_turn = std::cos(corner_degrees * kStitchPi / 180.0);
   for (int v = 0; v < nv; ++v)
@@ -84,6 +90,14 @@ FeatureLines detect_features(const TriMesh& mesh, double angle_degrees, double c
       lines.corner[v] = 1;
     }
   }
+}
+
+// Chains from corner to corner along the feature edges; closed loops without a corner are cut
+// into three chains at arc-length thirds (whose ends become corners).
+void trace_chains(const TriMesh& mesh, const std::vector<std::vector<int>>& fadj,
+  FeatureLines& lines)
+{
+  const int nv = mesh.num_vertices();
   // Chains: walk from every corner along every unvisited feature edge to the next corner.
   std::unordered_set<std::uint64_t> visited;
   auto walk = [&](int start, int next) {
@@ -164,6 +178,22 @@ FeatureLines detect_features(const TriMesh& mesh, double angle_degrees, double c
       }
     }
   }
+}
+
+} // namespace
+
+FeatureLines detect_features(const TriMesh& mesh, double angle_degrees, double corner_degrees)
+{
+  if (!(angle_degrees > 0 && angle_degrees < 180))
+  {
+    throw InvalidParameter("feature angle must be in (0, 180) degrees");
+  }
+  FeatureLines lines;
+  const Topology topo(mesh);
+  const double cos_limit = std::cos(angle_degrees * kStitchPi / 180.0);
+  const std::vector<std::vector<int>> fadj = find_feature_edges(mesh, topo, cos_limit, lines);
+  mark_corners(mesh, topo, fadj, corner_degrees, lines);
+  trace_chains(mesh, fadj, lines);
   return lines;
 }
 

@@ -199,14 +199,16 @@ int relax_with_features(TriMesh& mesh, const SurfaceProjector& surface,
   return rejected;
 }
 
-int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
-  const FeatureProjector& features, const FeatureConstraints& fc, const OptimizeOptions& options)
+namespace
 {
-  const double max_min_angle = options.max_min_angle;
-  const int passes = options.passes;
-  const Topology topo(mesh);
-  const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
-  const int nv = mesh.num_vertices();
+
+// Moves v to the best of a few positions (towards its constrained target, between its line
+// neighbours, towards the apex of an equilateral triangle over its worst triangle's opposite
+// edge) by the smallest angle of its triangles; returns whether it moved.
+bool optimize_vertex(TriMesh& mesh, const Topology& topo,
+  const std::vector<std::array<int, 2>>& bnb, const SurfaceProjector& surface,
+  const FeatureProjector& features, const FeatureConstraints& fc, int v)
+{
   auto tri_min = [&](int f) {
     const Face& t = mesh.faces[f];
     return triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
@@ -226,6 +228,129 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
       q = std::min(q, tri_min(*f));
     }
     return q;
+  };
+  const Vec3 old = mesh.points[v];
+  // Reference normals: the surface's for a smooth interior vertex, else each face's own.
+  Vec3 n_here = Vec3::Zero();
+  const bool smooth = fc.kind[v] == FeatureConstraints::Smooth && !topo.is_boundary_vertex(v);
+  if (smooth)
+  {
+    features.onto_region(fc.region[v], old, &n_here);
+  }
+  for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+  {
+    ref_n.push_back(smooth ? n_here : unit_normal(mesh, mesh.faces[*f]));
+  }
+  double best_q = ring_quality(v);
+  // When a triangle of the ring faces away from its reference (best_q = -1), any position
+  // that turns it back would win: it still may not make a sliver the ring does not have.
+  double floor_q = -1.0;
+  if (best_q < 0)
+  {
+    double plain = 180.0;
+    for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+    {
+      plain = std::min(plain, tri_min(*f));
+    }
+    floor_q = std::min(plain, 10.0);
+  }
+  auto better = [&](double q) { return q > best_q + 1e-6 && q >= floor_q; };
+  Vec3 best = old;
+  for (double t : { 0.25, 0.5, 0.75, 1.0, 1.25 })
+  {
+    Vec3 x, n;
+    if (!constrained_move(mesh, topo, bnb, surface, features, fc, v, t, x, n))
+    {
+      break;
+    }
+    mesh.points[v] = x;
+    const double q = ring_quality(v);
+    mesh.points[v] = old;
+    if (better(q))
+    {
+      best_q = q;
+      best = x;
+    }
+  }
+  // A line vertex also tries a few places between its two line neighbours.
+  if (fc.kind[v] == FeatureConstraints::OnLine)
+  {
+    const auto& ln = fc.line_neighbors[v];
+    for (double s : { 0.3, 0.4, 0.5, 0.6, 0.7 })
+    {
+      const Vec3 x = features.onto_chain(fc.chain[v],
+        (1 - s) * mesh.points[ln[0]] + s * mesh.points[ln[1]]);
+      mesh.points[v] = x;
+      const double q = ring_quality(v);
+      mesh.points[v] = old;
+      if (better(q))
+      {
+        best_q = q;
+        best = x;
+      }
+    }
+  }
+  // Also towards the apex of the equilateral triangle over the opposite edge of v's worst
+  // triangle (a sliver whose apex lies on, or near, a feature line is lifted off it).
+  if (fc.kind[v] == FeatureConstraints::Smooth && !topo.is_boundary_vertex(v))
+  {
+    int worst = -1;
+    double worst_q = 180.0;
+    for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
+    {
+      const double q = tri_min(*f);
+      if (q < worst_q)
+      {
+        worst_q = q;
+        worst = *f;
+      }
+    }
+    const Face& t = mesh.faces[worst];
+    const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    const Vec3& a = mesh.points[t[(k + 1) % 3]];
+    const Vec3& b = mesh.points[t[(k + 2) % 3]];
+    const Vec3 mid = 0.5 * (a + b);
+    Vec3 n_here;
+    features.onto_region(fc.region[v], old, &n_here);
+    Vec3 up = n_here.cross(b - a); // in the tangent plane, perpendicular to ab
+    if (up.dot(old - mid) < 0)
+    {
+      up = -up;
+    }
+    if (up.norm() > 0)
+    {
+      const Vec3 apex = mid + (std::sqrt(3.0) / 2.0) * (b - a).norm() * up.normalized();
+      for (double s : { 0.25, 0.5, 0.75, 1.0 })
+      {
+        const Vec3 x = features.onto_region(fc.region[v], old + s * (apex - old));
+        mesh.points[v] = x;
+        const double q = ring_quality(v);
+        mesh.points[v] = old;
+        if (better(q))
+        {
+          best_q = q;
+          best = x;
+        }
+      }
+    }
+  }
+  mesh.points[v] = best;
+  return best != old;
+}
+
+} // namespace
+
+int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
+  const FeatureProjector& features, const FeatureConstraints& fc, const OptimizeOptions& options)
+{
+  const double max_min_angle = options.max_min_angle;
+  const int passes = options.passes;
+  const Topology topo(mesh);
+  const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
+  const int nv = mesh.num_vertices();
+  auto tri_min = [&](int f) {
+    const Face& t = mesh.faces[f];
+    return triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
   };
   int moved_total = 0;
   for (int pass = 0; pass < passes; ++pass)
@@ -248,117 +373,7 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
       {
         continue;
       }
-      const Vec3 old = mesh.points[v];
-      // Reference normals: the surface's for a smooth interior vertex, else each face's own.
-      ref_n.clear();
-      Vec3 n_here = Vec3::Zero();
-      const bool smooth = fc.kind[v] == FeatureConstraints::Smooth && !topo.is_boundary_vertex(v);
-      if (smooth)
-      {
-        features.onto_region(fc.region[v], old, &n_here);
-      }
-      for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
-      {
-        ref_n.push_back(smooth ? n_here : unit_normal(mesh, mesh.faces[*f]));
-      }
-      double best_q = ring_quality(v);
-      // When a triangle of the ring faces away from its reference (best_q = -1), any position
-      // that turns it back would win: it still may not make a sliver the ring does not have.
-      double floor_q = -1.0;
-      if (best_q < 0)
-      {
-        double plain = 180.0;
-        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
-        {
-          plain = std::min(plain, tri_min(*f));
-        }
-        floor_q = std::min(plain, 10.0);
-      }
-      auto better = [&](double q) { return q > best_q + 1e-6 && q >= floor_q; };
-      Vec3 best = old;
-      for (double t : { 0.25, 0.5, 0.75, 1.0, 1.25 })
-      {
-        Vec3 x, n;
-        if (!constrained_move(mesh, topo, bnb, surface, features, fc, v, t, x, n))
-        {
-          break;
-        }
-        mesh.points[v] = x;
-        const double q = ring_quality(v);
-        mesh.points[v] = old;
-        if (better(q))
-        {
-          best_q = q;
-          best = x;
-        }
-      }
-      // A line vertex also tries a few places between its two line neighbours.
-      if (fc.kind[v] == FeatureConstraints::OnLine)
-      {
-        const auto& ln = fc.line_neighbors[v];
-        for (double s : { 0.3, 0.4, 0.5, 0.6, 0.7 })
-        {
-          const Vec3 x = features.onto_chain(fc.chain[v],
-            (1 - s) * mesh.points[ln[0]] + s * mesh.points[ln[1]]);
-          mesh.points[v] = x;
-          const double q = ring_quality(v);
-          mesh.points[v] = old;
-          if (better(q))
-          {
-            best_q = q;
-            best = x;
-          }
-        }
-      }
-      // Also towards the apex of the equilateral triangle over the opposite edge of v's worst
-      // triangle (a sliver whose apex lies on, or near, a feature line is lifted off it).
-      if (fc.kind[v] == FeatureConstraints::Smooth && !topo.is_boundary_vertex(v))
-      {
-        int worst = -1;
-        double worst_q = 180.0;
-        for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
-        {
-          const double q = tri_min(*f);
-          if (q < worst_q)
-          {
-            worst_q = q;
-            worst = *f;
-          }
-        }
-        const Face& t = mesh.faces[worst];
-        const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-        const Vec3& a = mesh.points[t[(k + 1) % 3]];
-        const Vec3& b = mesh.points[t[(k + 2) % 3]];
-        const Vec3 mid = 0.5 * (a + b);
-        Vec3 n_here;
-        features.onto_region(fc.region[v], old, &n_here);
-        Vec3 up = n_here.cross(b - a); // in the tangent plane, perpendicular to ab
-        if (up.dot(old - mid) < 0)
-        {
-          up = -up;
-        }
-        if (up.norm() > 0)
-        {
-          const Vec3 apex = mid + (std::sqrt(3.0) / 2.0) * (b - a).norm() * up.normalized();
-          for (double s : { 0.25, 0.5, 0.75, 1.0 })
-          {
-            const Vec3 x = features.onto_region(fc.region[v], old + s * (apex - old));
-            mesh.points[v] = x;
-            const double q = ring_quality(v);
-            mesh.points[v] = old;
-            if (better(q))
-            {
-              best_q = q;
-              best = x;
-            }
-          }
-        }
-      }
-      mesh.points[v] = best;
-      if (best != old)
-      {
-        ++moved;
-      }
+      moved += optimize_vertex(mesh, topo, bnb, surface, features, fc, v) ? 1 : 0;
     }
     moved_total += moved;
     if (moved == 0)
