@@ -97,6 +97,95 @@ int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
 }
 
 
+namespace
+{
+
+// The input's boundary loops, for the search of the rim vertex a chord cuts across.
+class InputRim
+{
+public:
+  explicit InputRim(const SurfaceProjector& surface)
+    : surface_(surface)
+    , input_(surface.surface())
+    , loops_(Topology(input_).boundary_loops())
+    , where_(input_.points.size(), { -1, -1 })
+  {
+    for (std::size_t l = 0; l < loops_.size(); ++l)
+    {
+      for (std::size_t i = 0; i < loops_[l].size(); ++i)
+      {
+        where_[loops_[l][i]] = { static_cast<int>(l), static_cast<int>(i) };
+      }
+    }
+  }
+
+  // The input rim between the loop vertices nearest a and b (on one loop, the shorter way
+  // round): its vertex farthest from the segment [a, b], when farther than `tau` (else -1).
+  int farthest_vertex(const Vec3& pa, const Vec3& pb, double tau) const
+  {
+    const int ia = nearest_loop_vertex(pa), ib = nearest_loop_vertex(pb);
+    if (ia < 0 || ib < 0 || ia == ib || where_[ia].first != where_[ib].first)
+    {
+      return -1;
+    }
+    const std::vector<int>& loop = loops_[where_[ia].first];
+    const int n = static_cast<int>(loop.size());
+    const int forward = (where_[ib].second - where_[ia].second + n) % n;
+    const int step = forward <= n - forward ? 1 : n - 1;
+    const int count = std::min(forward, n - forward);
+    int far = -1;
+    double far_d = tau;
+    for (int i = 1, j = (where_[ia].second + step) % n; i < count; ++i, j = (j + step) % n)
+    {
+      const double d = segment_distance(input_.points[loop[j]], pa, pb);
+      if (d > far_d)
+      {
+        far_d = d;
+        far = loop[j];
+      }
+    }
+    return far;
+  }
+
+private:
+  // The loop vertex nearest the input boundary point closest to p; the first in loop order on
+  // a tie (coincident copies of a split vertex lie on different loops). A linear scan: it runs
+  // only for the few boundary edges far from the input boundary.
+  int nearest_loop_vertex(const Vec3& p) const
+  {
+    const Vec3 q = surface_.onto_boundary(p);
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (const auto& loop : loops_)
+    {
+      for (int v : loop)
+      {
+        const double d = (input_.points[v] - q).squaredNorm();
+        if (d < best_d)
+        {
+          best_d = d;
+          best = v;
+        }
+      }
+    }
+    return best;
+  }
+
+  static double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b)
+  {
+    const Vec3 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    return (a + t * ab - p).norm();
+  }
+
+  const SurfaceProjector& surface_;
+  const TriMesh& input_;
+  std::vector<std::vector<int>> loops_;
+  std::vector<std::pair<int, int>> where_; ///< per input vertex: its loop and place in it
+};
+
+} // namespace
+
 int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
   const HoleChordOptions& options, std::vector<int>* face_data)
 {
@@ -112,44 +201,7 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
   }
   const TriMesh& input = surface.surface();
   const double tau = threshold * bounding_box_diagonal(input.points);
-  // The input's boundary loops, and for each loop vertex its loop and position in it.
-  const std::vector<std::vector<int>> loops = Topology(input).boundary_loops();
-  std::vector<std::pair<int, int>> where(input.points.size(), { -1, -1 });
-  for (std::size_t l = 0; l < loops.size(); ++l)
-  {
-    for (std::size_t i = 0; i < loops[l].size(); ++i)
-    {
-      where[loops[l][i]] = { static_cast<int>(l), static_cast<int>(i) };
-    }
-  }
-  // The loop vertex nearest the input boundary point closest to p; the first in loop order on
-  // a tie (coincident copies of a split vertex lie on different loops). A linear scan: it runs
-  // only for the few boundary edges farther than tau from the input boundary.
-  const auto nearest_loop_vertex = [&](const Vec3& p)
-  {
-    const Vec3 q = surface.onto_boundary(p);
-    int best = -1;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (const auto& loop : loops)
-    {
-      for (int v : loop)
-      {
-        const double d = (input.points[v] - q).squaredNorm();
-        if (d < best_d)
-        {
-          best_d = d;
-          best = v;
-        }
-      }
-    }
-    return best;
-  };
-  const auto segment_distance = [](const Vec3& p, const Vec3& a, const Vec3& b)
-  {
-    const Vec3 ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    return (a + t * ab - p).norm();
-  };
+  const InputRim rim(surface);
   int splits = 0;
   for (int pass = 0; pass < passes; ++pass)
   {
@@ -174,29 +226,7 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
         {
           continue;
         }
-        // The input boundary between the ends' nearest loop vertices, the shorter way round:
-        // its vertex farthest from the edge is where the edge cuts across the hole.
-        const int ia = nearest_loop_vertex(pa), ib = nearest_loop_vertex(pb);
-        if (ia < 0 || ib < 0 || ia == ib || where[ia].first != where[ib].first)
-        {
-          continue;
-        }
-        const std::vector<int>& loop = loops[where[ia].first];
-        const int n = static_cast<int>(loop.size());
-        const int forward = (where[ib].second - where[ia].second + n) % n;
-        const int step = forward <= n - forward ? 1 : n - 1;
-        const int count = std::min(forward, n - forward);
-        int far = -1;
-        double far_d = tau;
-        for (int i = 1, j = (where[ia].second + step) % n; i < count; ++i, j = (j + step) % n)
-        {
-          const double d = segment_distance(input.points[loop[j]], pa, pb);
-          if (d > far_d)
-          {
-            far_d = d;
-            far = loop[j];
-          }
-        }
+        const int far = rim.farthest_vertex(pa, pb, tau);
         if (far < 0)
         {
           continue;
