@@ -10,6 +10,54 @@
 namespace srmesh
 {
 
+namespace
+{
+
+// A new triangle (p, q, r) must face the surface's way.
+bool faces_surface(const SurfaceProjector& surface, const Vec3& p, const Vec3& q, const Vec3& r)
+{
+  const Vec3 n = (q - p).cross(r - p);
+  const double len = n.norm();
+  return len > 0 && n.dot(surface.onto_surface((p + q + r) / 3).normal) > 0.2 * len;
+}
+
+// The flip of (a, b) in the pair (a, b, c), (b, a, d): both new triangles keep the smallest
+// angle, face the way the pair did and face the surface.
+bool flip_faces_surface(const SurfaceProjector& surface, const FarEdgeOptions& options,
+  const Vec3& pa, const Vec3& pb, const Vec3& pc, const Vec3& pd)
+{
+  const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
+  const Vec3 n_f = (pb - pa).cross(pc - pa), n_g = (pa - pb).cross(pd - pb);
+  const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
+  return after >= options.min_angle && n1.dot(n_f + n_g) > 0 && n2.dot(n_f + n_g) > 0 &&
+    faces_surface(surface, pa, pd, pc) && faces_surface(surface, pd, pb, pc);
+}
+
+// The split of (a, b) at pm: (a, b, c) -> (a, m, c), (m, b, c); (b, a, d) -> (b, m, d),
+// (m, a, d). The four triangles keep the smallest angle, the halves run `split_gain` times
+// closer to the surface than the edge (`error`), and no half turns over against the triangle it
+// is cut from (the middle moves onto the surface, so the halves tilt, e.g. into a groove).
+bool split_ok(const SurfaceProjector& surface, const FarEdgeOptions& options, const Vec3& pa,
+  const Vec3& pb, const Vec3& pc, const Vec3& pd, const Vec3& pm, double error)
+{
+  const Vec3 n_f = (pb - pa).cross(pc - pa), n_g = (pa - pb).cross(pd - pb);
+  auto keeps = [&](const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& n_old) {
+    const Vec3 n = (q - p).cross(r - p);
+    return n.dot(n_old) > 0.1 * n.norm() * n_old.norm();
+  };
+  const double split_min = std::min({ triangle_min_angle(pa, pm, pc),
+    triangle_min_angle(pm, pb, pc), triangle_min_angle(pb, pm, pd),
+    triangle_min_angle(pm, pa, pd) });
+  return !(split_min < options.min_angle ||
+    std::max(edge_distance(surface, pa, pm), edge_distance(surface, pm, pb)) *
+        options.split_gain >
+      error ||
+    !keeps(pa, pm, pc, n_f) || !keeps(pm, pb, pc, n_f) || !keeps(pb, pm, pd, n_g) ||
+    !keeps(pm, pa, pd, n_g));
+}
+
+} // namespace
+
 FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
   const FarEdgeOptions& options, std::vector<int>* face_data)
 {
@@ -80,46 +128,20 @@ FarEdgeResult flip_far_edges(TriMesh& mesh, const SurfaceProjector& surface,
       {
         continue;
       }
-      // A new triangle (p, q, r) must face the surface's way.
-      auto faces_surface = [&](const Vec3& p, const Vec3& q, const Vec3& r) {
-        const Vec3 n = (q - p).cross(r - p);
-        const double len = n.norm();
-        return len > 0 && n.dot(surface.onto_surface((p + q + r) / 3).normal) > 0.2 * len;
-      };
       const Vec3 pa = mesh.points[a], pb = mesh.points[b], pc = mesh.points[c], pd = mesh.points[d];
-      bool flip_ok = !em.has_edge(c, d) && em.valence(a) > (em.boundary(a) ? 3 : 4) &&
+      const bool flip_ok = !em.has_edge(c, d) && em.valence(a) > (em.boundary(a) ? 3 : 4) &&
         em.valence(b) > (em.boundary(b) ? 3 : 4) &&
-        edge_error(c, d) <= options.max_ratio * cand.first;
-      if (flip_ok)
-      {
-        const double after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
-        const Vec3 n_f = (pb - pa).cross(pc - pa), n_g = (pa - pb).cross(pd - pb);
-        const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
-        flip_ok = after >= options.min_angle && n1.dot(n_f + n_g) > 0 &&
-          n2.dot(n_f + n_g) > 0 && faces_surface(pa, pd, pc) && faces_surface(pd, pb, pc);
-      }
+        edge_error(c, d) <= options.max_ratio * cand.first &&
+        flip_faces_surface(surface, options, pa, pb, pc, pd);
       if (!flip_ok)
       {
         if (!options.split)
         {
           continue;
         }
-        // Split at the surface point nearest the middle: (a, b, c) -> (a, m, c), (m, b, c);
-        // (b, a, d) -> (b, m, d), (m, a, d).
+        // Split at the surface point nearest the middle.
         const Vec3 pm = surface.onto_surface(0.5 * (pa + pb)).point;
-        // No half may turn over against the triangle it is cut from (the middle moves onto
-        // the surface, so the halves tilt, e.g. into a groove).
-        const Vec3 n_f = (pb - pa).cross(pc - pa), n_g = (pa - pb).cross(pd - pb);
-        auto keeps = [&](const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& n_old) {
-          const Vec3 n = (q - p).cross(r - p);
-          return n.dot(n_old) > 0.1 * n.norm() * n_old.norm();
-        };
-        const double split_min = std::min({ triangle_min_angle(pa, pm, pc), triangle_min_angle(pm, pb, pc),
-          triangle_min_angle(pb, pm, pd), triangle_min_angle(pm, pa, pd) });
-        if (split_min < options.min_angle ||
-          std::max(edge_distance(surface, pa, pm), edge_distance(surface, pm, pb)) * options.split_gain > cand.first ||
-          !keeps(pa, pm, pc, n_f) || !keeps(pm, pb, pc, n_f) || !keeps(pb, pm, pd, n_g) ||
-          !keeps(pm, pa, pd, n_g))
+        if (!split_ok(surface, options, pa, pb, pc, pd, pm, cand.first))
         {
           continue;
         }
