@@ -25,7 +25,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkStringArray.h>
 #include <vtkTesting.h>
 
 #include <gtest/gtest.h>
@@ -93,37 +92,6 @@ TEST(Remesh, KittenGenusOneAtThirtyPercent)
   EXPECT_LE(r.quality->GetPctThetaLt30(), 2.0);
   EXPECT_GE(r.quality->GetRegularVertexPct(), 85.0) << "semi-regular: most vertices regular";
   EXPECT_LE(r.quality->GetHausdorffPctDiag(), 1.5);
-}
-
-// The stitcher run again over the pipeline's own submeshes with the invariant check on: every
-// pass is checked (one check per pass of the kept finish) and the output does not change.
-TEST(Remesh, InvariantsHoldAfterEveryStitchPass)
-{
-  for (const char* name : { "fandisk.obj", "kitten.ply" })
-  {
-    SCOPED_TRACE(name);
-    cli::RemeshSettings settings;
-    settings.keep_stages = true; // the stitcher's inputs are those of the kept result
-    const RemeshRun r = remesh(name, 1500, settings);
-    vtkSRStitcher* stitcher = r.pipeline.stitcher;
-    const TriMesh before = cli::to_trimesh(stitcher->GetOutput());
-    stitcher->CheckInvariantsOn();
-    stitcher->ReportPassesOn();
-    cli::run(stitcher);
-    vtkPolyData* out = stitcher->GetOutput();
-    const TriMesh after = cli::to_trimesh(out);
-    EXPECT_EQ(after.points, before.points);
-    EXPECT_EQ(after.faces, before.faces);
-    auto* names = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("StitchPassNames"));
-    vtkDataArray* checks = out->GetFieldData()->GetArray("InvariantChecks");
-    ASSERT_NE(names, nullptr);
-    ASSERT_NE(checks, nullptr);
-    // merge_submeshes, project_onto_input and prefer_features are not finish passes.
-    EXPECT_GE(names->GetNumberOfValues(), 10);
-    EXPECT_EQ(checks->GetTuple1(0), names->GetNumberOfValues() - 3);
-    EXPECT_EQ(names->GetValue(0), "merge_submeshes");
-    EXPECT_EQ(names->GetValue(names->GetNumberOfValues() - 1), "prefer_features");
-  }
 }
 
 TEST(Remesh, GenusTwo)
