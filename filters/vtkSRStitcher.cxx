@@ -16,6 +16,36 @@
 
 vtkStandardNewMacro(vtkSRStitcher);
 
+namespace
+{
+// The optional field arrays: InvariantChecks (with `checks`), StitchPassNames and
+// StitchPassCounts (with `passes`).
+void add_pass_fields(vtkFieldData* fd, const srmesh::StitchResult& r, bool checks, bool passes)
+{
+  if (checks)
+  {
+    auto a = vtkSmartPointer<vtkIntArray>::New();
+    a->SetName("InvariantChecks");
+    a->InsertNextValue(r.invariant_checks);
+    fd->AddArray(a);
+  }
+  if (passes)
+  {
+    auto names = vtkSmartPointer<vtkStringArray>::New();
+    names->SetName("StitchPassNames");
+    auto counts = vtkSmartPointer<vtkIntArray>::New();
+    counts->SetName("StitchPassCounts");
+    for (const srmesh::PassReport& pass : r.passes)
+    {
+      names->InsertNextValue(pass.name);
+      counts->InsertNextValue(pass.count);
+    }
+    fd->AddArray(names);
+    fd->AddArray(counts);
+  }
+}
+} // namespace
+
 vtkSRStitcher::vtkSRStitcher()
 {
   this->SetNumberOfInputPorts(3);
@@ -92,6 +122,7 @@ int vtkSRStitcher::RequestData(
     options.progress = srmesh::bridge::progress_for(this);
     const srmesh::StitchResult r = srmesh::stitch_submeshes(input, layout, submeshes, options);
     output->ShallowCopy(srmesh::bridge::to_polydata(r.mesh));
+    add_pass_fields(output->GetFieldData(), r, this->CheckInvariants != 0, this->ReportPasses != 0);
     output->GetCellData()->AddArray(srmesh::bridge::make_int_array("SegmentId", r.face_segment));
     add_count(output->GetFieldData(), "MergedVertices", r.merged_vertices);
     add_count(output->GetFieldData(), "StripFaces", r.strip_faces);
@@ -104,24 +135,6 @@ int vtkSRStitcher::RequestData(
     add_count(output->GetFieldData(), "RepairFlips", r.repair.flips);
     add_count(output->GetFieldData(), "FeatureChains", r.feature_chains);
     add_count(output->GetFieldData(), "FeatureVertices", r.features_used ? r.feature_vertices : 0);
-    if (this->CheckInvariants)
-    {
-      add_count(output->GetFieldData(), "InvariantChecks", r.invariant_checks);
-    }
-    if (this->ReportPasses)
-    {
-      auto names = vtkSmartPointer<vtkStringArray>::New();
-      names->SetName("StitchPassNames");
-      auto counts = vtkSmartPointer<vtkIntArray>::New();
-      counts->SetName("StitchPassCounts");
-      for (const srmesh::PassReport& pass : r.passes)
-      {
-        names->InsertNextValue(pass.name);
-        counts->InsertNextValue(pass.count);
-      }
-      output->GetFieldData()->AddArray(names);
-      output->GetFieldData()->AddArray(counts);
-    }
   }
   catch (const srmesh::Error& e)
   {
