@@ -5,6 +5,7 @@
 #include "quality/quality.h"
 #include "stitch/feature_relax.h"
 #include "stitch/invariants.h"
+#include "stitch/mesh_geometry.h"
 #include "stitch/projection.h"
 
 #include <algorithm>
@@ -160,8 +161,7 @@ std::vector<char> undo_snaps_at_features(TriMesh& mesh, const std::vector<Vec3>&
     bool undo = false;
     for (const int* f = topo.vertex_faces_begin(v); !undo && f != topo.vertex_faces_end(v); ++f)
     {
-      const Face& t = mesh.faces[*f];
-      undo = triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]) < undo_angle;
+      undo = face_min_angle(mesh, mesh.faces[*f]) < undo_angle;
     }
     if (undo)
     {
@@ -171,6 +171,22 @@ std::vector<char> undo_snaps_at_features(TriMesh& mesh, const std::vector<Vec3>&
     }
   }
   return fixed;
+}
+
+// The local repair with the feature and snapped vertices held and no flips (a flip could cut
+// a feature chain), and no last-resort rounds (they would free the held vertices).
+RepairOptions feature_repair(RepairOptions repair, const TriMesh& mesh,
+  const FeatureConstraints& fc, const std::vector<char>& snapped)
+{
+  const int nv = mesh.num_vertices();
+  repair.fixed.assign(nv, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    repair.fixed[v] = fc.kind[v] != FeatureConstraints::Smooth || (!snapped.empty() && snapped[v]);
+  }
+  repair.flips = false;
+  repair.floor_angle = 0.0;
+  return repair;
 }
 
 } // namespace
@@ -309,18 +325,8 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
     r.flips += pass("flip_worst_with_features", flip_with_features(mesh, fc, last));
     pass("absorb_flat_apexes", absorb_flat_apexes(mesh, fp, fc, fo.flat_apexes));
     pass("optimize_with_features", optimize_with_features(mesh, projector, fp, fc, fo.optimize));
-    // The local repair with the feature and snapped vertices held and no flips (a flip could
-    // cut a feature chain), and no last-resort rounds (they would free the held vertices).
-    RepairOptions repair = o.repair;
-    repair.fixed.assign(mesh.points.size(), 0);
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-    {
-      repair.fixed[v] = fc.kind[v] != FeatureConstraints::Smooth ||
-        (!around.fixed.empty() && around.fixed[v]);
-    }
-    repair.flips = false;
-    repair.floor_angle = 0.0;
-    r.repair = repair_bad_triangles(mesh, projector, repair);
+    r.repair =
+      repair_bad_triangles(mesh, projector, feature_repair(o.repair, mesh, fc, around.fixed));
     pass("repair_bad_triangles", r.repair.moves + r.repair.flips);
   }
   finish_boundary(r, projector, o, pass);
