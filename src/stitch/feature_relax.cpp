@@ -348,24 +348,10 @@ int optimize_with_features(TriMesh& mesh, const SurfaceProjector& surface,
   const Topology topo(mesh);
   const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
   const int nv = mesh.num_vertices();
-  auto tri_min = [&](int f) {
-    const Face& t = mesh.faces[f];
-    return triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
-  };
   int moved_total = 0;
   for (int pass = 0; pass < passes; ++pass)
   {
-    std::vector<char> bad(nv, 0);
-    for (int f = 0; f < mesh.num_faces(); ++f)
-    {
-      if (tri_min(f) < max_min_angle)
-      {
-        for (int v : mesh.faces[f])
-        {
-          bad[v] = 1;
-        }
-      }
-    }
+    const std::vector<char> bad = vertices_of_bad_triangles(mesh, max_min_angle);
     int moved = 0;
     for (int v = 0; v < nv; ++v)
     {

@@ -60,4 +60,20 @@ std::vector<double> smoothed_edge_lengths(const TriMesh& mesh)
   return size;
 }
 
+std::vector<char> vertices_of_bad_triangles(const TriMesh& mesh, double max_min_angle)
+{
+  std::vector<char> bad(mesh.points.size(), 0);
+  for (const Face& t : mesh.faces)
+  {
+    if (face_min_angle(mesh, t) < max_min_angle)
+    {
+      for (int v : t)
+      {
+        bad[v] = 1;
+      }
+    }
+  }
+  return bad;
+}
+
 } // namespace srmesh

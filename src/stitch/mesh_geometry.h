@@ -48,6 +48,10 @@ inline double polyline_length(const TriMesh& m, const std::vector<int>& chain)
   return len;
 }
 
+/// Per vertex: whether it belongs to a triangle whose smallest angle is below `max_min_angle`
+/// degrees.
+std::vector<char> vertices_of_bad_triangles(const TriMesh& mesh, double max_min_angle);
+
 /// The mean length of every vertex's edges, smoothed twice over its neighbours (halfway to
 /// their mean); 0 for unused vertices.
 std::vector<double> smoothed_edge_lengths(const TriMesh& mesh);

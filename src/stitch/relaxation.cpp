@@ -158,17 +158,7 @@ int optimize_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
   };
   for (int pass = 0; pass < passes; ++pass)
   {
-    std::vector<char> bad(nv, 0);
-    for (int f = 0; f < mesh.num_faces(); ++f)
-    {
-      if (tri_min(f) < max_min_angle)
-      {
-        for (int v : mesh.faces[f])
-        {
-          bad[v] = 1;
-        }
-      }
-    }
+    const std::vector<char> bad = vertices_of_bad_triangles(mesh, max_min_angle);
     int moved = 0;
     for (int v = 0; v < nv; ++v)
     {

@@ -236,17 +236,7 @@ RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
   {
     const Topology topo(mesh);
     const std::vector<std::array<int, 2>> bnb = boundary_neighbors(topo);
-    std::vector<char> bad(nv, 0);
-    for (const Face& t : mesh.faces)
-    {
-      if (tri_min(t) < T)
-      {
-        for (int v : t)
-        {
-          bad[v] = 1;
-        }
-      }
-    }
+    const std::vector<char> bad = vertices_of_bad_triangles(mesh, T);
     int round_moves = 0;
     for (int v = 0; v < nv; ++v)
     {
