@@ -13,8 +13,39 @@
 #include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 vtkStandardNewMacro(vtkSRStitcher);
+
+namespace
+{
+// The optional field arrays: InvariantChecks (with `checks`), StitchPassNames and
+// StitchPassCounts (with `passes`).
+void add_pass_fields(vtkFieldData* fd, const srmesh::StitchResult& r, bool checks, bool passes)
+{
+  if (checks)
+  {
+    auto a = vtkSmartPointer<vtkIntArray>::New();
+    a->SetName("InvariantChecks");
+    a->InsertNextValue(r.invariant_checks);
+    fd->AddArray(a);
+  }
+  if (passes)
+  {
+    auto names = vtkSmartPointer<vtkStringArray>::New();
+    names->SetName("StitchPassNames");
+    auto counts = vtkSmartPointer<vtkIntArray>::New();
+    counts->SetName("StitchPassCounts");
+    for (const srmesh::PassReport& pass : r.passes)
+    {
+      names->InsertNextValue(pass.name);
+      counts->InsertNextValue(pass.count);
+    }
+    fd->AddArray(names);
+    fd->AddArray(counts);
+  }
+}
+} // namespace
 
 vtkSRStitcher::vtkSRStitcher()
 {
@@ -44,6 +75,8 @@ void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RepairBadTriangles: " << (this->RepairBadTriangles ? "On" : "Off") << "\n";
   os << indent << "PreserveFeatures: " << (this->PreserveFeatures ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "CheckInvariants: " << (this->CheckInvariants ? "On" : "Off") << "\n";
+  os << indent << "ReportPasses: " << (this->ReportPasses ? "On" : "Off") << "\n";
 }
 
 
@@ -76,9 +109,11 @@ int vtkSRStitcher::RequestData(
     options.flip = this->RepairBadTriangles != 0;
     options.features.enabled = this->PreserveFeatures != 0;
     options.features.angle = this->FeatureAngle;
+    options.check_invariants = this->CheckInvariants != 0;
     options.progress = srmesh::bridge::progress_for(this);
     const srmesh::StitchResult r = srmesh::stitch_submeshes(input, layout, submeshes, options);
     output->ShallowCopy(srmesh::bridge::to_polydata(r.mesh));
+    add_pass_fields(output->GetFieldData(), r, this->CheckInvariants != 0, this->ReportPasses != 0);
     output->GetCellData()->AddArray(srmesh::bridge::make_int_array("SegmentId", r.face_segment));
     srmesh::bridge::add_stitch_counts(output->GetFieldData(), r);
   }

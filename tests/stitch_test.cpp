@@ -1,6 +1,7 @@
 #include "mesh/topology.h"
 #include "quality/quality.h"
-#include "stitch/relax.h"
+#include "stitch/invariants.h"
+#include "stitch/projection.h"
 #include "remesh/remesh.h"
 #include "stitch/stitch.h"
 #include "test_meshes.h"
@@ -507,7 +508,7 @@ TEST(OptimizeBadTriangles, NeverMakesASliverItDoesNotHave)
       folded += (b - a).cross(c - a).dot((a + b + c) / 3.0) <= 0;
     }
     folded_cases += folded > 0;
-    optimize_bad_triangles(m, projector, 30.0, 4);
+    optimize_bad_triangles(m, projector, OptimizeOptions{ 30.0, 4 });
     double after = 180;
     for (const Face& f : m.faces)
     {
@@ -559,7 +560,7 @@ TEST(SplitFarBoundaryEdges, ChordsAcrossARoundHoleAreSplitOnTheInputRim)
   std::vector<int> data(m.faces.size(), 7);
   const Topology before(m);
   // The coarse copy's diagonals make 11-degree halves at the hole: the angle floor is 5 here.
-  const int splits = split_far_boundary_edges(m, projector, 0.004, 5.0, 2, &data);
+  const int splits = split_far_boundary_edges(m, projector, HoleChordOptions{ 0.004, 5.0, 2 }, &data);
   EXPECT_GE(splits, 10);
   const Topology after(m);
   EXPECT_TRUE(after.is_manifold());
@@ -593,7 +594,7 @@ TEST(SplitFarBoundaryEdges, ChordsAcrossARoundHoleAreSplitOnTheInputRim)
   ASSERT_TRUE(cb.is_manifold());
   ASSERT_FALSE(cb.is_boundary_vertex(1));
   const SurfaceProjector fine(fan); // holds a reference to the mesh
-  EXPECT_EQ(split_far_boundary_edges(cut, fine, 1e-5, 12.0, 2, nullptr), 1);
+  EXPECT_EQ(split_far_boundary_edges(cut, fine, HoleChordOptions{ 1e-5, 12.0, 2 }, nullptr), 1);
   const Topology ca(cut);
   EXPECT_TRUE(ca.is_boundary_vertex(1));
   EXPECT_EQ(ca.euler_characteristic(), cb.euler_characteristic());
@@ -621,7 +622,7 @@ TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
   }
   const Topology before(m);
   ASSERT_TRUE(before.is_manifold());
-  EXPECT_EQ(absorb_boundary_apexes(m, projector, 150.0, &data), 2);
+  EXPECT_EQ(absorb_boundary_apexes(m, projector, BoundaryApexOptions{ 150.0 }, &data), 2);
   const Topology after(m);
   EXPECT_TRUE(after.is_manifold());
   EXPECT_TRUE(after.is_consistently_oriented(m));
@@ -646,4 +647,59 @@ TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
   EXPECT_EQ(absorb_boundary_apexes(clean, projector), 0);
   TriMesh sphere = test::icosphere(2);
   EXPECT_EQ(absorb_boundary_apexes(sphere, SurfaceProjector(test::icosphere(3))), 0);
+}
+
+// The invariant check names the pass and the first invariant broken.
+TEST(StitchInvariants, BrokenMeshesFailWithTheExactMessage)
+{
+  const TriMesh sphere = test::icosphere(2);
+  const MeshInvariants closed = measure_invariants(sphere);
+  EXPECT_EQ(closed.euler_characteristic, 2);
+  EXPECT_EQ(closed.boundary_loops, 0);
+  EXPECT_EQ(invariant_violation(sphere, closed), "");
+  EXPECT_NO_THROW(check_invariants(sphere, closed, "flip_bad_edges"));
+  auto message = [](const TriMesh& m, const MeshInvariants& expected) {
+    try
+    {
+      check_invariants(m, expected, "flip_bad_edges");
+    }
+    catch (const ProcessingError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  TriMesh holed = sphere; // one face fewer: a hole
+  holed.faces.pop_back();
+  EXPECT_EQ(message(holed, closed),
+    "invariants broken after flip_bad_edges: Euler characteristic 1, expected 2");
+  EXPECT_EQ(message(holed, MeshInvariants{ 1, 0 }),
+    "invariants broken after flip_bad_edges: 1 boundary loops, expected 0");
+  TriMesh turned = sphere; // one face turned over
+  std::swap(turned.faces[0][1], turned.faces[0][2]);
+  EXPECT_EQ(message(turned, closed),
+    "invariants broken after flip_bad_edges: not consistently oriented");
+  TriMesh fin = sphere; // a third face on an edge (whose two ends become non-manifold too)
+  const Face& f = sphere.faces[0];
+  fin.points.push_back(Vec3(2, 2, 2));
+  fin.faces.push_back({ f[0], f[1], static_cast<int>(fin.points.size()) - 1 });
+  EXPECT_EQ(message(fin, closed),
+    "invariants broken after flip_bad_edges: not manifold (1 non-manifold edges, 2 non-manifold "
+    "vertices)");
+}
+
+// Every pass of the finish is recorded, and with check_invariants on checked.
+TEST(StitchInvariants, FinishRecordsAndChecksEveryPass)
+{
+  const TriMesh sphere = test::icosphere(4);
+  FinishResult r;
+  r.mesh = test::icosphere(2);
+  r.face_segment.assign(r.mesh.faces.size(), 0);
+  FinishOptions options;
+  options.check_invariants = true;
+  finish_plain(r, sphere, SurfaceProjector(sphere), options);
+  ASSERT_FALSE(r.passes.empty());
+  EXPECT_EQ(r.passes.front().name, "relax_on_surface");
+  EXPECT_EQ(r.passes.back().name, "fix_degenerate_triangles");
+  EXPECT_EQ(r.invariant_checks, static_cast<int>(r.passes.size()));
 }

@@ -1,8 +1,14 @@
-// Local isotropic remeshing of the band around the feature lines (stitch/features.h,
-// remesh_feature_band; docs/features.md, "Feature band").
+// Local isotropic remeshing of the band around the feature lines (docs/features.md, "Feature
+// band").
+#include "stitch/feature_band.h"
+
 #include "quality/quality.h"
-#include "stitch/features.h"
-#include "stitch/relax.h"
+#include "stitch/edit_mesh.h"
+#include "stitch/feature_constraints.h"
+#include "stitch/feature_flips.h"
+#include "stitch/feature_relax.h"
+#include "stitch/mesh_geometry.h"
+#include "stitch/projection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,164 +22,6 @@ namespace srmesh
 namespace
 {
 
-Vec3 raw_normal(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  return (b - a).cross(c - a);
-}
-
-double min_angle_of(const TriMesh& m, const Face& t)
-{
-  return triangle_min_angle(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
-}
-
-// The mesh under local edits: faces may die (collapses) and be added (splits); every vertex
-// knows its live faces.
-class EditableMesh
-{
-public:
-  explicit EditableMesh(TriMesh& mesh)
-    : m_(mesh)
-  {
-    vf_.assign(m_.points.size(), {});
-    alive_.assign(m_.faces.size(), 1);
-    std::unordered_map<std::uint64_t, int> count;
-    for (int f = 0; f < m_.num_faces(); ++f)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        vf_[m_.faces[f][k]].push_back(f);
-        ++count[edge_key(m_.faces[f][k], m_.faces[f][(k + 1) % 3])];
-      }
-    }
-    boundary_.assign(m_.points.size(), 0);
-    for (const auto& kv : count)
-    {
-      if (kv.second != 2)
-      {
-        boundary_[kv.first & 0xffffffffu] = 1;
-        boundary_[kv.first >> 32] = 1;
-      }
-    }
-  }
-
-  TriMesh& mesh() { return m_; }
-  bool boundary(int v) const { return boundary_[v] != 0; }
-  const std::vector<int>& faces_of(int v) const { return vf_[v]; }
-  bool used(int v) const { return !vf_[v].empty(); }
-
-  /// The face with the directed edge a -> b (-1 when none), and its third vertex.
-  int directed_face(int a, int b, int* third) const
-  {
-    for (int f : vf_[a])
-    {
-      const Face& t = m_.faces[f];
-      for (int k = 0; k < 3; ++k)
-      {
-        if (t[k] == a && t[(k + 1) % 3] == b)
-        {
-          if (third)
-          {
-            *third = t[(k + 2) % 3];
-          }
-          return f;
-        }
-      }
-    }
-    return -1;
-  }
-
-  bool has_edge(int a, int b) const
-  {
-    for (int f : vf_[a])
-    {
-      const Face& t = m_.faces[f];
-      if (t[0] == b || t[1] == b || t[2] == b)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-
-  void neighbors(int v, std::vector<int>& out) const
-  {
-    out.clear();
-    for (int f : vf_[v])
-    {
-      for (int x : m_.faces[f])
-      {
-        if (x != v && std::find(out.begin(), out.end(), x) == out.end())
-        {
-          out.push_back(x);
-        }
-      }
-    }
-  }
-
-  int valence(int v) const
-  {
-    std::vector<int> n;
-    neighbors(v, n);
-    return static_cast<int>(n.size());
-  }
-
-  int add_vertex(const Vec3& p)
-  {
-    m_.points.push_back(p);
-    vf_.emplace_back();
-    boundary_.push_back(0);
-    return m_.num_vertices() - 1;
-  }
-
-  int add_face(const Face& t)
-  {
-    m_.faces.push_back(t);
-    alive_.push_back(1);
-    const int f = m_.num_faces() - 1;
-    for (int v : t)
-    {
-      vf_[v].push_back(f);
-    }
-    return f;
-  }
-
-  void set_face(int f, const Face& t)
-  {
-    for (int v : m_.faces[f])
-    {
-      erase(v, f);
-    }
-    m_.faces[f] = t;
-    for (int v : t)
-    {
-      vf_[v].push_back(f);
-    }
-  }
-
-  void kill_face(int f)
-  {
-    for (int v : m_.faces[f])
-    {
-      erase(v, f);
-    }
-    alive_[f] = 0;
-  }
-
-  bool alive(int f) const { return alive_[f] != 0; }
-
-private:
-  void erase(int v, int f)
-  {
-    auto& l = vf_[v];
-    l.erase(std::remove(l.begin(), l.end(), f), l.end());
-  }
-
-  TriMesh& m_;
-  std::vector<std::vector<int>> vf_;
-  std::vector<char> alive_;
-  std::vector<char> boundary_;
-};
-
 Face replaced(Face t, int from, int to)
 {
   for (int& v : t)
@@ -184,61 +32,6 @@ Face replaced(Face t, int from, int to)
     }
   }
   return t;
-}
-
-// Mean incident edge length, smoothed twice over the neighbours.
-std::vector<double> local_sizes(const TriMesh& mesh)
-{
-  const int nv = mesh.num_vertices();
-  std::vector<double> sum(nv, 0.0), size(nv, 0.0);
-  std::vector<int> n(nv, 0);
-  std::vector<std::pair<int, int>> edges;
-  for (const Face& t : mesh.faces)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = t[k], b = t[(k + 1) % 3];
-      if (a < b)
-      {
-        edges.emplace_back(a, b);
-      }
-      else
-      {
-        edges.emplace_back(b, a);
-      }
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  for (const auto& e : edges)
-  {
-    const double l = (mesh.points[e.first] - mesh.points[e.second]).norm();
-    sum[e.first] += l;
-    sum[e.second] += l;
-    ++n[e.first];
-    ++n[e.second];
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    size[v] = n[v] > 0 ? sum[v] / n[v] : 0.0;
-  }
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    std::fill(sum.begin(), sum.end(), 0.0);
-    for (const auto& e : edges)
-    {
-      sum[e.first] += size[e.second];
-      sum[e.second] += size[e.first];
-    }
-    for (int v = 0; v < nv; ++v)
-    {
-      if (n[v] > 0)
-      {
-        size[v] = 0.5 * size[v] + 0.5 * sum[v] / n[v];
-      }
-    }
-  }
-  return size;
 }
 
 class BandRemesher
@@ -513,12 +306,12 @@ private:
       p = fp_.onto_region(region, mid);
     }
     // The four new triangles must face the way the two old ones did.
-    const Vec3 nf = raw_normal(m.points[a], m.points[b], m.points[c]);
-    const Vec3 ng = raw_normal(m.points[b], m.points[a], m.points[d]);
-    if (raw_normal(m.points[a], p, m.points[c]).dot(nf) <= 0 ||
-      raw_normal(p, m.points[b], m.points[c]).dot(nf) <= 0 ||
-      raw_normal(m.points[b], p, m.points[d]).dot(ng) <= 0 ||
-      raw_normal(p, m.points[a], m.points[d]).dot(ng) <= 0)
+    const Vec3 nf = triangle_normal(m.points[a], m.points[b], m.points[c]);
+    const Vec3 ng = triangle_normal(m.points[b], m.points[a], m.points[d]);
+    if (triangle_normal(m.points[a], p, m.points[c]).dot(nf) <= 0 ||
+      triangle_normal(p, m.points[b], m.points[c]).dot(nf) <= 0 ||
+      triangle_normal(m.points[b], p, m.points[d]).dot(ng) <= 0 ||
+      triangle_normal(p, m.points[a], m.points[d]).dot(ng) <= 0)
     {
       return false;
     }
@@ -629,14 +422,14 @@ private:
         continue;
       }
       const Face u = replaced(t, x, y);
-      const Vec3 n0 = raw_normal(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
-      const Vec3 n1 = raw_normal(m.points[u[0]], m.points[u[1]], m.points[u[2]]);
+      const Vec3 n0 = triangle_normal(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
+      const Vec3 n1 = triangle_normal(m.points[u[0]], m.points[u[1]], m.points[u[2]]);
       if (n1.dot(n0) <= 0.5 * n0.norm() * n1.norm())
       {
         return false;
       }
-      const double after = min_angle_of(m, u);
-      if (after < 8.0 && after < min_angle_of(m, t))
+      const double after = face_min_angle(m, u);
+      if (after < o_.collapse_min_angle && after < face_min_angle(m, t))
       {
         return false;
       }
@@ -715,26 +508,21 @@ private:
       return false;
     }
     const Vec3 &pa = m.points[a], &pb = m.points[b], &pc = m.points[c], &pd = m.points[d];
-    const Vec3 n_old = raw_normal(pa, pb, pc) + raw_normal(pb, pa, pd);
-    const Vec3 n1 = raw_normal(pa, pd, pc), n2 = raw_normal(pd, pb, pc);
     const bool near_line = constrained(a) || constrained(b) || constrained(c) || constrained(d);
-    if (n1.dot(n_old) <= 0 || n2.dot(n_old) <= 0 ||
-      n1.dot(n2) <= (near_line ? 0.7 : 0.0) * n1.norm() * n2.norm())
+    if (!flip_keeps_facing(pa, pb, pc, pd, near_line ? kNearLineFlatness : 0.0))
     {
       return false;
     }
-    const double q_before = std::min(triangle_min_angle(pa, pb, pc), triangle_min_angle(pb, pa, pd));
-    const double q_after = std::min(triangle_min_angle(pa, pd, pc), triangle_min_angle(pd, pb, pc));
-    if (q_after < std::min(q_before, 15.0))
+    const FlipAngles q = flip_angles(pa, pb, pc, pd);
+    if (q.after < std::min(q.before, o_.flip_min_angle))
     {
       return false;
     }
-    em_.set_face(f, { a, d, c });
-    em_.set_face(g, { d, b, c });
+    em_.flip(f, g, a, b, c, d);
     return true;
   }
 
-  EditableMesh em_;
+  EdgeMesh em_;
   const FeatureProjector& fp_;
   FeatureConstraints& fc_;
   const FeatureBandOptions& o_;
@@ -760,7 +548,7 @@ FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& sur
   {
     face_data = nullptr;
   }
-  std::vector<double> target = local_sizes(mesh);
+  std::vector<double> target = smoothed_edge_lengths(mesh);
   for (int it = 0; it < options.iterations; ++it)
   {
     int changes = 0;
@@ -790,7 +578,10 @@ FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& sur
     }
     if (options.relax_iterations > 0)
     {
-      relax_with_features(mesh, surface, features, fc, options.relax_iterations, options.relax_step);
+      RelaxOptions relax;
+      relax.iterations = options.relax_iterations;
+      relax.step = options.relax_step;
+      relax_with_features(mesh, surface, features, fc, relax);
     }
     if (changes == 0)
     {
