@@ -84,7 +84,8 @@ void print_help()
        "  --stats FILE.json    write the statistics of `srmesh stats OUT --ref IN --json`\n"
        "  --render FILE.png    write a picture of the result (needs X: run under xvfb-run -a)\n"
        "  --keep-stages DIR    write clean.vtp, curvature.vtp, segments.vtp, patches.vtp,\n"
-       "                       submeshes.vtp and remeshed.vtp (of the kept pass) into DIR\n"
+       "                       submeshes.vtp, remeshed.vtp and stitch-passes/NN-PASS.vtp (the\n"
+       "                       mesh after each stitching pass) of the kept pass into DIR\n"
        "  --quiet              no progress bars (they are off anyway when stderr is no terminal)\n";
 }
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 
@@ -64,7 +65,7 @@ RemeshRun run_remesh(vtkPolyData* input, RemeshOptions options, bool bars, bool 
 const std::vector<std::string>& stage_file_names()
 {
   static const std::vector<std::string> names = { "clean.vtp", "curvature.vtp", "segments.vtp",
-    "patches.vtp", "submeshes.vtp", "remeshed.vtp" };
+    "patches.vtp", "submeshes.vtp", "remeshed.vtp", "stitch-passes" };
   return names;
 }
 
@@ -93,6 +94,26 @@ void prepare_stage_directory(const std::string& dir)
   }
 }
 
+namespace
+{
+// DIR/stitch-passes/NN-<pass>.vtp: the mesh after each stitching pass of the kept pass.
+void write_stitch_passes(const StitchResult& stitch, const std::string& dir)
+{
+  const std::string sub = dir + "/stitch-passes";
+  if (::mkdir(sub.c_str(), 0777) != 0)
+  {
+    throw processing_error("cannot create '" + sub + "': " + std::strerror(errno));
+  }
+  for (std::size_t i = 0; i < stitch.pass_meshes.size() && i < stitch.passes.size(); ++i)
+  {
+    char number[16];
+    std::snprintf(number, sizeof number, "%02zu", i + 1);
+    write_mesh(bridge::to_polydata(stitch.pass_meshes[i]),
+      sub + "/" + number + "-" + stitch.passes[i].name + ".vtp");
+  }
+}
+} // namespace
+
 void write_stages(const RemeshRun& run, const std::string& dir)
 {
   for (const bridge::StageOutput& s : bridge::stages_to_polydata(run.core, run.input))
@@ -100,6 +121,7 @@ void write_stages(const RemeshRun& run, const std::string& dir)
     write_mesh(s.data, dir + "/" + s.name + ".vtp");
   }
   write_mesh(run.result(), dir + "/remeshed.vtp");
+  write_stitch_passes(run.core.stitch, dir);
 }
 
 } // namespace cli

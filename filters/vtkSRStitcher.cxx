@@ -47,9 +47,21 @@ void add_pass_fields(vtkFieldData* fd, const srmesh::StitchResult& r, bool check
 }
 } // namespace
 
+// The defaults are the core's (StitchOptions).
 vtkSRStitcher::vtkSRStitcher()
 {
   this->SetNumberOfInputPorts(3);
+  const srmesh::StitchOptions d;
+  this->StitchMode = d.mode == srmesh::StitchMode::PaperStrips ? PAPER_STRIPS : MERGE_MID_CURVE;
+  this->ProjectOntoSurface = d.project;
+  this->RelaxationIterations = d.relax.iterations;
+  this->RelaxationStep = d.relax.step;
+  this->SnapThreshold = d.snap.threshold;
+  this->SnapMinAngle = d.snap.min_angle;
+  this->RepairBadTriangles = d.flip;
+  this->PreserveFeatures = d.features.enabled;
+  this->FeatureAngle = d.features.angle;
+  this->CheckInvariants = d.check_invariants;
 }
 
 int vtkSRStitcher::FillInputPortInformation(int port, vtkInformation* info)

@@ -130,16 +130,16 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int StitchMode = MERGE_MID_CURVE;
-  vtkTypeBool ProjectOntoSurface = 1;
-  int RelaxationIterations = 10;
-  double RelaxationStep = 0.5;
-  double SnapThreshold = 0.008;
-  double SnapMinAngle = 15.0;
-  vtkTypeBool RepairBadTriangles = 1;
-  vtkTypeBool PreserveFeatures = 1;
-  double FeatureAngle = 45.0;
-  vtkTypeBool CheckInvariants = 0;
+  int StitchMode;
+  vtkTypeBool ProjectOntoSurface;
+  int RelaxationIterations;
+  double RelaxationStep;
+  double SnapThreshold;
+  double SnapMinAngle;
+  vtkTypeBool RepairBadTriangles;
+  vtkTypeBool PreserveFeatures;
+  double FeatureAngle;
+  vtkTypeBool CheckInvariants;
   vtkTypeBool ReportPasses = 0;
 
 private:

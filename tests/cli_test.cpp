@@ -20,6 +20,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <dirent.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -301,6 +302,19 @@ TEST(Cli, KeepStagesWritesTheKeptPass)
   EXPECT_EQ(sites, out->GetFieldData()->GetArray("RemeshSegments")->GetTuple1(0));
   EXPECT_EQ(out->GetNumberOfPoints(), srmesh::cli::read_mesh(stages + "/remeshed.vtp")->GetNumberOfPoints());
   EXPECT_GE(out->GetFieldData()->GetArray("RemeshFullRuns")->GetTuple1(0), 2);
+  // The mesh after each stitching pass, in order: the first is the merge, the last the result.
+  vtkSmartPointer<vtkPolyData> first = srmesh::cli::read_mesh(stages + "/stitch-passes/01-merge_submeshes.vtp");
+  EXPECT_GT(first->GetNumberOfPolys(), 0);
+  int passes = 0;
+  if (DIR* d = ::opendir((stages + "/stitch-passes").c_str()))
+  {
+    while (const dirent* e = ::readdir(d))
+    {
+      passes += std::string(e->d_name).size() > 7 && std::string(e->d_name).find(".vtp") != std::string::npos;
+    }
+    ::closedir(d);
+  }
+  EXPECT_GE(passes, 10);
 }
 
 TEST(Cli, TheInputIsNeverAnOutput)

@@ -77,6 +77,7 @@ TEST(FilterDefaults, StitcherIsStitchOptions)
   EXPECT_EQ(f->GetRepairBadTriangles() != 0, d.flip);
   EXPECT_EQ(f->GetPreserveFeatures() != 0, d.features.enabled);
   EXPECT_EQ(f->GetFeatureAngle(), d.features.angle);
+  EXPECT_EQ(f->GetCheckInvariants() != 0, d.check_invariants);
 }
 
 TEST(FilterDefaults, RemesherIsRemeshOptions)

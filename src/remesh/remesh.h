@@ -58,7 +58,8 @@ struct RemeshOptions
   double pin_worthwhile = 0.012;
   /// Refuses (InvalidParameter) runs whose output would have more triangles than this.
   double max_output_triangles = 1e7;
-  /// Keep the stage results of the kept pass in RemeshResult::stages (for inspection / files).
+  /// Keep the stage results of the kept pass in RemeshResult::stages, and the mesh after every
+  /// stitching pass in RemeshResult::stitch.pass_meshes (for inspection / files).
   bool keep_stages = false;
 
   /// The stages' own options. The driver sets segmentation.sites, segmentation.pinned_sites,

@@ -31,6 +31,7 @@ public:
   PassLog(FinishResult& r, const FinishOptions& options)
     : r_(r)
     , check_(options.check_invariants || kDebugBuild)
+    , keep_(options.keep_pass_meshes)
   {
     if (check_)
     {
@@ -41,6 +42,10 @@ public:
   int operator()(const char* name, int count)
   {
     r_.passes.push_back({ name, count });
+    if (keep_)
+    {
+      r_.pass_meshes.push_back(r_.mesh);
+    }
     if (check_)
     {
       check_invariants(r_.mesh, expected_, name);
@@ -52,6 +57,7 @@ public:
 private:
   FinishResult& r_;
   bool check_;
+  bool keep_;
   MeshInvariants expected_;
 };
 

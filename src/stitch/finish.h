@@ -119,6 +119,9 @@ struct FinishOptions
   /// every pass and throw ProcessingError naming the pass that broke one. Always on in Debug
   /// builds. Default off.
   bool check_invariants = false;
+  /// Keep a copy of the mesh after every pass in FinishResult::pass_meshes (`srmesh remesh
+  /// --keep-stages`). Default off.
+  bool keep_pass_meshes = false;
   ProgressCallback progress;
 };
 
@@ -153,6 +156,8 @@ struct FinishResult
   int boundary_apexes = 0;        ///< slivers over boundary edges dropped (absorb_boundary_apexes)
   int boundary_splits = 0;        ///< chords across holes split or dropped (split_far_boundary_edges)
   std::vector<PassReport> passes; ///< every pass run, in order
+  /// With FinishOptions::keep_pass_meshes: the mesh after each of `passes`, in order.
+  std::vector<TriMesh> pass_meshes;
   int invariant_checks = 0;       ///< passes after which the invariants were checked
 };
 

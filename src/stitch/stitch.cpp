@@ -4,6 +4,7 @@
 #include "stitch/projection.h"
 
 #include <exception>
+#include <iterator>
 #include <thread>
 
 namespace srmesh
@@ -111,11 +112,20 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   result.corner_faces = merged.corner_faces;
   std::vector<PassReport> steps{ { "merge_submeshes",
     merged.merged_vertices + merged.strip_faces + merged.corner_faces } };
+  std::vector<TriMesh> step_meshes;
+  if (options.keep_pass_meshes)
+  {
+    step_meshes.push_back(result.mesh);
+  }
 
   const SurfaceProjector projector(input);
   if (options.project)
   {
     steps.push_back({ "project_onto_input", project_onto_input(result.mesh, projector) });
+    if (options.keep_pass_meshes)
+    {
+      step_meshes.push_back(result.mesh);
+    }
   }
   report_progress(options.progress, 0.3);
 
@@ -147,6 +157,13 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   steps.insert(steps.end(), result.passes.begin(), result.passes.end());
   steps.push_back({ "prefer_features", use_features ? 1 : 0 });
   result.passes = std::move(steps);
+  if (options.keep_pass_meshes)
+  {
+    step_meshes.insert(step_meshes.end(), std::make_move_iterator(result.pass_meshes.begin()),
+      std::make_move_iterator(result.pass_meshes.end()));
+    step_meshes.push_back(result.mesh);
+    result.pass_meshes = std::move(step_meshes);
+  }
   report_progress(options.progress, 1.0);
   return result;
 }
