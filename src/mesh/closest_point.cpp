@@ -275,17 +275,25 @@ static double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
 
 void ClosestPointQuery::search(int node, const Vec3& p, Hit& best) const
 {
-  // Iterative depth-first search, nearer child first.
-  int stack[128];
+  // Iterative depth-first search, nearer child first. Each entry keeps its box distance: a
+  // node is skipped when that is no less than the best distance when it is popped (the best
+  // only shrinks, so a child already too far when pushed is not pushed at all).
+  struct Entry
+  {
+    int node;
+    double box2;
+  };
+  Entry stack[128];
   int top = 0;
-  stack[top++] = node;
+  stack[top++] = { node, box_distance2(p, nodes_[node].lo, nodes_[node].hi) };
   while (top > 0)
   {
-    const Node& n = nodes_[stack[--top]];
-    if (box_distance2(p, n.lo, n.hi) >= best.distance2)
+    const Entry e = stack[--top];
+    if (e.box2 >= best.distance2)
     {
       continue;
     }
+    const Node& n = nodes_[e.node];
     if (n.left < 0)
     {
       for (int i = n.begin; i < n.end; ++i)
@@ -313,15 +321,15 @@ void ClosestPointQuery::search(int node, const Vec3& p, Hit& best) const
     {
       continue; // cannot happen for balanced trees of < 2^60 faces
     }
-    if (dl < dr)
+    const Entry near = dl < dr ? Entry{ n.left, dl } : Entry{ n.right, dr };
+    const Entry far = dl < dr ? Entry{ n.right, dr } : Entry{ n.left, dl };
+    if (far.box2 < best.distance2)
     {
-      stack[top++] = n.right;
-      stack[top++] = n.left;
+      stack[top++] = far;
     }
-    else
+    if (near.box2 < best.distance2)
     {
-      stack[top++] = n.left;
-      stack[top++] = n.right;
+      stack[top++] = near;
     }
   }
 }
