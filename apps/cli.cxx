@@ -911,7 +911,7 @@ void claim_output(const std::string& path, const std::vector<std::string>& exten
   output_paths().push_back(path);
 }
 
-void discard_outputs(int, char**)
+std::string discard_outputs()
 {
   // Only what this run put in place, and only while it is still the file this run wrote: a
   // file that was there before, or that another run wrote since, stays.
@@ -924,6 +924,20 @@ void discard_outputs(int, char**)
       std::remove(w.path.c_str());
     }
   }
+  std::string kept;
+  std::vector<std::string> seen;
+  for (const std::string& path : output_paths())
+  {
+    struct stat st;
+    if (path.empty() || std::find(seen.begin(), seen.end(), path) != seen.end() ||
+      ::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+    {
+      continue;
+    }
+    seen.push_back(path);
+    kept += (kept.empty() ? "" : ", ") + ("'" + path + "'");
+  }
+  return kept.empty() ? kept : " (the existing " + kept + " kept as it was)";
 }
 
 std::string one_line(const std::string& message)

@@ -97,7 +97,8 @@ void note_written(const std::string& path);
 /// files it wrote, so a failed run leaves no output of its own that could be mistaken for its
 /// result; a file that was at a path before the run, or that another process wrote there since,
 /// is never removed (writes are atomic, so a failed write leaves the old file as it was).
-void discard_outputs(int argc, char** argv);
+/// Returns the note for the error line naming the files kept at output paths ("" for none).
+std::string discard_outputs();
 
 /// Turns a message into one printable line (control and non-ASCII bytes become '?'), for the
 /// single "srmesh: error:" line.

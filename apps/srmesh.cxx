@@ -52,8 +52,8 @@ int main(int argc, char** argv)
   {
     if (name == c.name)
     {
-      // Every failure: remove what the run would have written (partial or stale), then one
-      // "srmesh: error:" line.
+      // Every failure: remove what the run itself put in place, then one "srmesh: error:" line
+      // (naming the files at output paths that were kept).
       using srmesh::cli::one_line;
       try
       {
@@ -61,26 +61,26 @@ int main(int argc, char** argv)
       }
       catch (const srmesh::cli::Failure& f)
       {
-        srmesh::cli::discard_outputs(argc, argv);
-        std::cerr << "srmesh: error: " << one_line(f.what()) << std::endl;
+        const std::string kept = srmesh::cli::discard_outputs();
+        std::cerr << "srmesh: error: " << one_line(f.what() + kept) << std::endl;
         return f.code;
       }
       catch (const std::bad_alloc&)
       {
-        srmesh::cli::discard_outputs(argc, argv);
-        std::cerr << "srmesh: error: out of memory" << std::endl;
+        const std::string kept = srmesh::cli::discard_outputs();
+        std::cerr << "srmesh: error: out of memory" << one_line(kept) << std::endl;
         return srmesh::cli::kProcessing;
       }
       catch (const std::exception& e)
       {
-        srmesh::cli::discard_outputs(argc, argv);
-        std::cerr << "srmesh: error: " << one_line(e.what()) << std::endl;
+        const std::string kept = srmesh::cli::discard_outputs();
+        std::cerr << "srmesh: error: " << one_line(e.what() + kept) << std::endl;
         return srmesh::cli::kProcessing;
       }
       catch (...)
       {
-        srmesh::cli::discard_outputs(argc, argv);
-        std::cerr << "srmesh: error: unknown failure" << std::endl;
+        const std::string kept = srmesh::cli::discard_outputs();
+        std::cerr << "srmesh: error: unknown failure" << one_line(kept) << std::endl;
         return srmesh::cli::kProcessing;
       }
     }

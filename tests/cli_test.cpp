@@ -241,7 +241,10 @@ TEST(Cli, RenderWritesNonBlankPng)
 
   const CliRun missing = run_srmesh("render " + q(vtp) + " -o " + q(png) + " --array Nope");
   EXPECT_EQ(missing.code, 3);
-  EXPECT_EQ(missing.err, "srmesh: error: the mesh has no numeric point or cell array 'Nope'\n");
+  // The picture of the run before stays, and the error line says so.
+  EXPECT_EQ(missing.err, "srmesh: error: the mesh has no numeric point or cell array 'Nope' (the "
+                         "existing '" + png + "' kept as it was)\n");
+  EXPECT_TRUE(reader->CanReadFile(png.c_str()));
 }
 
 TEST(Cli, RenderWithoutDisplayFailsClearly)
@@ -342,6 +345,7 @@ TEST(Cli, AFailedRunKeepsTheFileThatWasThere)
     " --target-vertices 100000000 -o " + q(out));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(slurp(out), "an earlier result\n");
+  EXPECT_NE(r.err.find("(the existing '" + out + "' kept as it was)"), std::string::npos) << r.err;
 }
 
 TEST(Cli, KeepStagesIsCheckedBeforeTheWorkAndOverwritesNothing)
