@@ -270,8 +270,20 @@ void Remesher::fit_and_stitch(Pass& pass)
   r_.seconds.stitch += since(t);
   ++r_.full_runs;
 
-  pass.mesh = pass.stitch.mesh;
-  pass.face_segment = pass.stitch.face_segment;
+  if (o_.keep_stages)
+  {
+    pass.mesh = pass.stitch.mesh;
+    pass.face_segment = pass.stitch.face_segment;
+  }
+  else
+  {
+    // Only the result and the counts are needed from here on.
+    pass.mesh = std::move(pass.stitch.mesh);
+    pass.face_segment = std::move(pass.stitch.face_segment);
+    pass.stitch.mesh = TriMesh();
+    pass.stitch.face_segment.clear();
+    pass.submeshes = std::vector<Submesh>();
+  }
   pass.zero_area = repair_zero_area(pass.mesh, &pass.face_segment);
   check_output_mesh(pass.mesh, "the remeshed surface");
 }
@@ -477,11 +489,6 @@ RemeshResult Remesher::run()
     r_.stages.segmentation = std::move(kept_.segmentation);
     r_.stages.layout = std::move(kept_.layout);
     r_.stages.submeshes = std::move(kept_.submeshes);
-  }
-  else
-  {
-    kept_.stitch.mesh = TriMesh();
-    kept_.stitch.face_segment.clear();
   }
   r_.stitch = std::move(kept_.stitch);
   if (o_.progress && !o_.progress("done", 1.0))
