@@ -48,4 +48,22 @@ double bounding_box_diagonal(const std::vector<Vec3>& points)
   return (hi - lo).norm();
 }
 
+double used_bounding_box_diagonal(const TriMesh& mesh)
+{
+  if (mesh.faces.empty())
+  {
+    return 0.0;
+  }
+  Vec3 lo = mesh.points[mesh.faces[0][0]], hi = lo;
+  for (const Face& f : mesh.faces)
+  {
+    for (const int v : f)
+    {
+      lo = lo.cwiseMin(mesh.points[v]);
+      hi = hi.cwiseMax(mesh.points[v]);
+    }
+  }
+  return (hi - lo).norm();
+}
+
 } // namespace srmesh

@@ -82,5 +82,7 @@ void validate_mesh(const TriMesh& mesh);
 
 /// Axis-aligned bounding box diagonal length (0 for an empty mesh).
 double bounding_box_diagonal(const std::vector<Vec3>& points);
+/// The same over the points the faces use (0 without faces); indices must be valid.
+double used_bounding_box_diagonal(const TriMesh& mesh);
 
 } // namespace srmesh

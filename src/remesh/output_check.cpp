@@ -22,9 +22,6 @@ void check_output_mesh(const TriMesh& m, const std::string& what)
   {
     throw ProcessingError(what + " has no triangles");
   }
-  std::vector<Vec3> used;
-  used.reserve(m.points.size());
-  std::vector<char> is_used(m.points.size(), 0);
   long repeated = 0;
   for (const Face& f : m.faces)
   {
@@ -34,11 +31,6 @@ void check_output_mesh(const TriMesh& m, const std::string& what)
       {
         throw ProcessingError(what + " has a triangle with an invalid point index");
       }
-      if (!is_used[f[k]])
-      {
-        is_used[f[k]] = 1;
-        used.push_back(m.points[f[k]]);
-      }
     }
     repeated += (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) ? 1 : 0;
   }
@@ -47,7 +39,7 @@ void check_output_mesh(const TriMesh& m, const std::string& what)
     throw ProcessingError(what + " has " + std::to_string(repeated) +
       " triangles with a repeated corner (a bug: please report it with the input)");
   }
-  const double diag = bounding_box_diagonal(used);
+  const double diag = used_bounding_box_diagonal(m);
   long degenerate = 0;
   for (const Face& f : m.faces)
   {

@@ -10,21 +10,6 @@ namespace srmesh
 
 namespace
 {
-// Bounding-box diagonal of the points used by faces.
-double used_diagonal(const TriMesh& mesh)
-{
-  std::vector<Vec3> used;
-  used.reserve(3 * mesh.faces.size());
-  for (const Face& t : mesh.faces)
-  {
-    for (const int v : t)
-    {
-      used.push_back(mesh.points[v]);
-    }
-  }
-  return bounding_box_diagonal(used);
-}
-
 // Drops the dead faces and the removed tips (points renumbered, order kept).
 void compact(TriMesh& mesh, const std::vector<char>& alive, const std::set<int>& dropped,
   std::vector<int>* face_data)
@@ -77,7 +62,7 @@ ZeroAreaRepair repair_zero_area(TriMesh& mesh, std::vector<int>* face_data)
   ZeroAreaRepair r;
   std::vector<Face>& faces = mesh.faces;
   const auto P = [&](int i) -> const Vec3& { return mesh.points[i]; };
-  const double diag = used_diagonal(mesh);
+  const double diag = used_bounding_box_diagonal(mesh);
   const auto zero = [&](int a, int b, int c) { return degenerate_triangle(P(a), P(b), P(c), diag); };
   bool any = false;
   for (const Face& t : faces)
