@@ -76,6 +76,11 @@ void print_help()
        "                       when it misses less; default "
     << num(d.pin_threshold)
     << "; 0 = one pass)\n"
+       "  --sampling R         resample the input before the segmentation: split its edges\n"
+       "                       longer than R x the output's edge length (surface kept;\n"
+       "                       default "
+    << num(d.sampling_edge_ratio)
+    << "; 0 = segment the input's own triangulation)\n"
        "  --no-repair          no edge flips / vertex moves for the last bad triangles\n"
        "  --no-features        do not keep sharp creases (feature lines) on the output\n"
        "  --feature-angle A    dihedral angle (degrees) of a feature edge (default "
@@ -126,6 +131,7 @@ int remesh_main(int argc, char** argv)
     static_cast<int>(args.get_int("relax-iterations", o.stitch.relax.iterations, 0, 1000));
   o.stitch.snap.threshold = args.get_double("snap-threshold", o.stitch.snap.threshold, 0.0, 1.0);
   o.pin_threshold = args.get_double("pin-threshold", o.pin_threshold, 0.0, 1.0);
+  o.sampling_edge_ratio = args.get_double("sampling", o.sampling_edge_ratio, 0.0, 10.0);
   o.stitch.flip = !args.flag("no-repair");
   o.stitch.features.enabled = !args.flag("no-features");
   o.stitch.features.angle =
@@ -169,7 +175,8 @@ int remesh_main(int argc, char** argv)
             << " fit/stitch runs) in " << pipeline.core.seconds.total << " s\n";
   const srmesh::RemeshSeconds& t = pipeline.core.seconds;
   std::cerr << "remesh: seconds: clean " << t.clean << ", curvature " << t.curvature
-            << ", segmentation " << t.segmentation << " (" << pipeline.core.segmentations
+            << ", sampling " << t.sampling << " (" << pipeline.core.sampled_points
+            << " points), segmentation " << t.segmentation << " (" << pipeline.core.segmentations
             << " runs), patches " << t.patches << ", fit " << t.fit << ", stitch " << t.stitch
             << "\n";
   if (!stages.empty())

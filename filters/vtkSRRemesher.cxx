@@ -40,6 +40,7 @@ vtkSRRemesher::vtkSRRemesher()
   this->PreserveFeatures = d.stitch.features.enabled;
   this->FeatureAngle = d.stitch.features.angle;
   this->PinThreshold = d.pin_threshold;
+  this->SamplingEdgeRatio = d.sampling_edge_ratio;
 }
 
 vtkSRRemesher::~vtkSRRemesher() = default;
@@ -63,6 +64,7 @@ void vtkSRRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PreserveFeatures: " << (this->PreserveFeatures ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "PinThreshold: " << this->PinThreshold << "\n";
+  os << indent << "SamplingEdgeRatio: " << this->SamplingEdgeRatio << "\n";
   os << indent << "KeepStages: " << (this->KeepStages ? "On" : "Off") << "\n";
 }
 
@@ -98,6 +100,7 @@ int vtkSRRemesher::RequestData(
     o.stitch.features.enabled = this->PreserveFeatures != 0;
     o.stitch.features.angle = this->FeatureAngle;
     o.pin_threshold = this->PinThreshold;
+    o.sampling_edge_ratio = this->SamplingEdgeRatio;
     o.keep_stages = this->KeepStages != 0;
     o.progress = [this](const std::string& stage, double fraction) {
       this->SetProgressText(stage.c_str());

@@ -135,6 +135,14 @@ public:
   ///@}
 
   ///@{
+  /// Resampling before the segmentation: input edges longer than this times the output's
+  /// edge length are split (and flat regions flipped to Delaunay) without moving the surface,
+  /// so a coarse or sliver input does not shape the segments. Default 2; 0 = off.
+  vtkSetClampMacro(SamplingEdgeRatio, double, 0.0, 10.0);
+  vtkGetMacro(SamplingEdgeRatio, double);
+  ///@}
+
+  ///@{
   /// Keep the kept pass's stage results for GetStageOutput. Default off.
   vtkSetMacro(KeepStages, vtkTypeBool);
   vtkGetMacro(KeepStages, vtkTypeBool);
@@ -179,6 +187,7 @@ protected:
   vtkTypeBool PreserveFeatures;
   double FeatureAngle;
   double PinThreshold;
+  double SamplingEdgeRatio;
   vtkTypeBool KeepStages = 0;
 
   int NumberOfSitesUsed = 0;

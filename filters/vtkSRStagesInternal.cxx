@@ -133,9 +133,20 @@ std::vector<StageOutput> stages_to_polydata(const RemeshResult& r, vtkPolyData* 
   auto curvature = vtkSmartPointer<vtkPolyData>::New();
   curvature->ShallowCopy(clean);
   add_curvature_arrays(curvature, r.stages.curvature);
-  auto segments = vtkSmartPointer<vtkPolyData>::New();
-  segments->ShallowCopy(curvature);
-  add_segmentation_arrays(segments, r.stages.segmentation, false);
+  // The segmentation ran on the resampled input when the resampling split edges: its arrays
+  // go on that surface, with the curvature density interpolated to it.
+  vtkSmartPointer<vtkPolyData> segments;
+  if (r.stages.sampled.num_vertices() > r.clean.mesh.num_vertices())
+  {
+    segments = to_polydata(r.stages.sampled);
+    add_segmentation_arrays(segments, r.stages.segmentation, true);
+  }
+  else
+  {
+    segments = vtkSmartPointer<vtkPolyData>::New();
+    segments->ShallowCopy(curvature);
+    add_segmentation_arrays(segments, r.stages.segmentation, false);
+  }
   out.push_back({ "clean", clean });
   out.push_back({ "curvature", curvature });
   out.push_back({ "segments", segments });

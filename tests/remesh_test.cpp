@@ -194,11 +194,15 @@ TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
 {
   // The dinosaur at 30%: the first layout cuts fingers and the tail tip (4.5% of the diagonal).
   // Creases off in both runs (they change the first layout; this test is about pinning).
+  // Resampling off too: the dinosaur's few long edges are split at this target, which gives
+  // a first layout that misses less (3.5%) and that pinning does not improve.
   RemeshOptions one_pass;
   one_pass.pin_threshold = 0.0;
   one_pass.stitch.features.enabled = false;
+  one_pass.sampling_edge_ratio = 0.0;
   RemeshOptions two_pass;
   two_pass.stitch.features.enabled = false;
+  two_pass.sampling_edge_ratio = 0.0;
   const RemeshRun a = remesh("dino.ply", 1175, one_pass);
   const RemeshRun b = remesh("dino.ply", 1175, two_pass);
   EXPECT_EQ(a.pipeline.core.pinned, 0);

@@ -1,5 +1,7 @@
 #include "remesh/remesh.h"
 
+#include "mesh/refine.h"
+#include "mesh/topology.h"
 #include "quality/quality.h"
 #include "remesh/output_check.h"
 
@@ -56,10 +58,12 @@ private:
   void clean_input();
   void check_settings();
   void compute_curvature_density();
+  void sample_surface();
   void first_pass();
   void pin_missed_tips();
 
   void segment_to_target(Pass& pass, int sites, long target);
+  void warn_unreachable(long target, long predicted, int segments);
   void segment(Pass& pass, int sites);
   void fit_and_stitch(Pass& pass);
   Pass run_pass(int sites, long target);
@@ -72,9 +76,13 @@ private:
   const TriMesh& input_;
   const RemeshOptions& o_;
   RemeshResult r_;
-  std::vector<double> density_;
+  std::vector<double> density_; ///< curvature density per point of the sampled surface
+  /// The surface stages 3-5 run on: the cleaned input or its refinement (refined_).
+  const TriMesh* surface_ = nullptr;
+  TriMesh refined_;
   std::vector<int> pins_;
   int seed_ = 1;
+  bool reach_warned_ = false;
   long target_ = 0; ///< 0 with exact sites
   double diag_ = 0;
   Pass kept_;
@@ -176,6 +184,45 @@ void Remesher::compute_curvature_density()
   r_.seconds.curvature += since(t);
 }
 
+// The longest edge stages 3-5 may see: sampling_edge_ratio times the edge of equilateral
+// triangles covering the input's area with the target's vertex count (two triangles a vertex).
+// Skipped with exact sites and paper strips (the paper's method as it is).
+void Remesher::sample_surface()
+{
+  surface_ = &r_.clean.mesh;
+  r_.sampled_points = surface_->num_vertices();
+  if (target_ <= 0 || o_.sampling_edge_ratio <= 0 || o_.stitch.mode == StitchMode::PaperStrips)
+  {
+    return;
+  }
+  const auto t = Clock::now();
+  double area = 0.0;
+  const TriMesh& m = r_.clean.mesh;
+  for (const Face& f : m.faces)
+  {
+    area += 0.5 * (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]).norm();
+  }
+  RefineOptions ro;
+  ro.max_edge = o_.sampling_edge_ratio * std::sqrt(2.0 * area / (std::sqrt(3.0) * target_));
+  // About 7 samples per output vertex are wanted at the default ratio; the budget bounds
+  // sliver inputs, whose curved slivers cannot be flipped away.
+  ro.max_points = m.num_vertices() + 40L * target_;
+  if (!(ro.max_edge > 0.0))
+  {
+    return;
+  }
+  RefinedMesh refined = refine_without_moving(r_.clean.mesh, ro);
+  if (refined.splits == 0)
+  {
+    return;
+  }
+  density_ = interpolate_to_refined(refined, density_);
+  refined_ = std::move(refined.mesh);
+  surface_ = &refined_;
+  r_.sampled_points = refined_.num_vertices();
+  r_.seconds.sampling += since(t);
+}
+
 void Remesher::segment(Pass& pass, int sites)
 {
   SegmentationOptions so = o_.segmentation;
@@ -186,14 +233,14 @@ void Remesher::segment(Pass& pass, int sites)
   so.crease_angle = o_.stitch.features.enabled ? o_.stitch.features.angle : 0.0;
   so.progress = pass_progress("segmentation", 0.0, 0.4);
   auto t = Clock::now();
-  pass.segmentation = segment_mesh(r_.clean.mesh, so);
+  pass.segmentation = segment_mesh(*surface_, so);
   r_.seconds.segmentation += since(t);
   ++r_.segmentations;
 
   PatchOptions po = o_.patches;
   po.progress = pass_progress("patches", 0.4, 0.5);
   t = Clock::now();
-  pass.layout = build_patches(r_.clean.mesh, pass.segmentation, po);
+  pass.layout = build_patches(*surface_, pass.segmentation, po);
   r_.seconds.patches += since(t);
   pass.sites = sites;
 }
@@ -204,12 +251,13 @@ void Remesher::segment(Pass& pass, int sites)
 // (disk invariant), so the count is not proportional: the closest round is kept.
 void Remesher::segment_to_target(Pass& pass, int sites, long target)
 {
-  const long used = r_.clean.mesh.num_vertices();
+  const long used = surface_->num_vertices();
   const int levels = o_.fit.levels;
   const bool strips = o_.stitch.mode == StitchMode::PaperStrips;
   Pass best;
   bool have_best = false;
   double best_err = 0.0;
+  long best_predicted = 0;
   for (int round = 0; round < (target > 0 ? o_.calibration_rounds : 1); ++round)
   {
     sites = static_cast<int>(std::max(1L, std::min<long>(sites, used)));
@@ -244,6 +292,7 @@ void Remesher::segment_to_target(Pass& pass, int sites, long target)
       best = std::move(current);
       have_best = true;
       best_err = err;
+      best_predicted = predicted;
     }
     if (std::abs(ratio - 1.0) <= o_.calibration_tolerance || next == sites || next < 1)
     {
@@ -251,7 +300,28 @@ void Remesher::segment_to_target(Pass& pass, int sites, long target)
     }
     sites = next;
   }
+  if (!reach_warned_ && best_predicted > 1.15 * double(target))
+  {
+    warn_unreachable(target, best_predicted, static_cast<int>(best.segmentation.sites.size()));
+  }
   pass = std::move(best);
+}
+
+// Said as soon as the calibration knows it, before the fit: every segment must be a disk
+// meeting two neighbours, so components, handles, holes and thin parts set a floor on the
+// segment count and so on the vertex count.
+void Remesher::warn_unreachable(long target, long predicted, int segments)
+{
+  reach_warned_ = true;
+  const Topology topo(r_.clean.mesh);
+  std::vector<int> component;
+  const int components = topo.face_components(component);
+  note("warning: the vertex target " + std::to_string(target) + " cannot be reached on this "
+    "surface (" + std::to_string(components) + " component(s), Euler characteristic " +
+    std::to_string(topo.euler_characteristic()) + ", " +
+    std::to_string(topo.boundary_loops().size()) + " boundary loop(s)): making every segment "
+    "a disk meeting two neighbours takes " + std::to_string(segments) + " segments, about " +
+    std::to_string(predicted) + " vertices, the smallest count reachable with these levels");
 }
 
 void Remesher::fit_and_stitch(Pass& pass)
@@ -259,7 +329,7 @@ void Remesher::fit_and_stitch(Pass& pass)
   FitOptions fo = o_.fit;
   fo.progress = pass_progress("fitting", 0.5, 0.8);
   auto t = Clock::now();
-  pass.submeshes = fit_submeshes(r_.clean.mesh, pass.segmentation, pass.layout, fo);
+  pass.submeshes = fit_submeshes(*surface_, pass.segmentation, pass.layout, fo);
   r_.seconds.fit += since(t);
 
   StitchOptions so = o_.stitch;
@@ -461,6 +531,7 @@ RemeshResult Remesher::run()
   clean_input();
   check_settings();
   compute_curvature_density();
+  sample_surface();
   first_pass();
   if (o_.pin_threshold > 0 && o_.stitch.mode != StitchMode::PaperStrips)
   {
@@ -474,7 +545,7 @@ RemeshResult Remesher::run()
   r_.mesh = std::move(kept_.mesh);
   r_.face_segment = std::move(kept_.face_segment);
   const long made = r_.mesh.num_vertices();
-  if (target_ > 0 && std::abs(double(made - target_)) > 0.15 * double(target_))
+  if (target_ > 0 && !reach_warned_ && std::abs(double(made - target_)) > 0.15 * double(target_))
   {
     // Every segment must be a disk meeting two neighbours: components, handles, holes and thin
     // parts set a floor on the segment count, and so on the vertex count.
@@ -486,6 +557,7 @@ RemeshResult Remesher::run()
   }
   if (o_.keep_stages)
   {
+    r_.stages.sampled = *surface_;
     r_.stages.segmentation = std::move(kept_.segmentation);
     r_.stages.layout = std::move(kept_.layout);
     r_.stages.submeshes = std::move(kept_.submeshes);

@@ -56,6 +56,13 @@ struct RemeshOptions
   /// A pinned pass is tried only when the first result's two-sided Hausdorff distance is above
   /// this fraction of the diagonal.
   double pin_worthwhile = 0.012;
+  /// Resampling before the segmentation: input edges longer than this fraction of the output's
+  /// edge length (of equilateral triangles with the target's vertex count over the input's
+  /// area) are split, and planar regions flipped to Delaunay, without moving the surface
+  /// (mesh/refine.h). The segmentation, patches, fit and stitch then work on that sampling, so
+  /// a coarse or sliver input triangulation does not shape the segments. 0 = off; not used
+  /// with exact sites or paper strips.
+  double sampling_edge_ratio = 2.0;
   /// Refuses (InvalidParameter) runs whose output would have more triangles than this.
   double max_output_triangles = 1e7;
   /// Keep the stage results of the kept pass in RemeshResult::stages, and the mesh after every
@@ -84,7 +91,7 @@ struct RemeshOptions
 /// Wall-clock seconds per stage, summed over every pass that ran.
 struct RemeshSeconds
 {
-  double clean = 0, curvature = 0, segmentation = 0, patches = 0, fit = 0, stitch = 0;
+  double clean = 0, curvature = 0, sampling = 0, segmentation = 0, patches = 0, fit = 0, stitch = 0;
   double total = 0;
 };
 
@@ -92,6 +99,7 @@ struct RemeshSeconds
 struct RemeshStages
 {
   CurvatureResult curvature;
+  TriMesh sampled;                     ///< the surface stages 3-5 ran on (see sampling_edge_ratio)
   Segmentation segmentation;
   PatchLayout layout;
   std::vector<Submesh> submeshes;
@@ -101,7 +109,8 @@ struct RemeshResult
 {
   TriMesh mesh;                  ///< the remeshed surface (valid: check_output_mesh passed)
   std::vector<int> face_segment; ///< segment of each face (-1 for strip and corner faces)
-  CleanResult clean;             ///< the cleaned input every stage worked on
+  CleanResult clean;             ///< the cleaned input (stages 3-5 ran on its resampling)
+  int sampled_points = 0;        ///< points of the resampled input (= cleaned when no split)
   int sites = 0;                 ///< sites of the kept segmentation request
   int segments = 0;              ///< segments made (sites plus those the disk rule added)
   long target = 0;               ///< vertex target (0 with exact sites)

@@ -147,6 +147,19 @@ SnapOutcome snap_one(TriMesh& mesh, const Topology& topo, const ClosestPointQuer
   return outcome;
 }
 
+double mean_edge_length(const TriMesh& mesh)
+{
+  double sum = 0.0;
+  for (const Face& f : mesh.faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      sum += (mesh.points[f[k]] - mesh.points[f[(k + 1) % 3]]).norm();
+    }
+  }
+  return mesh.faces.empty() ? 0.0 : sum / (3.0 * mesh.faces.size());
+}
+
 } // namespace
 
 SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options)
@@ -156,8 +169,10 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
   {
     return result;
   }
-  const double tau = options.threshold * bounding_box_diagonal(input.points);
-  const double tau_partial = options.partial_threshold * bounding_box_diagonal(input.points);
+  const double diagonal = bounding_box_diagonal(input.points);
+  const double resolution = options.edge_ratio * mean_edge_length(mesh);
+  const double tau = std::max(options.threshold * diagonal, resolution);
+  const double tau_partial = std::max(options.partial_threshold * diagonal, resolution);
   const ClosestPointQuery in_query(input);
   const Topology topo(mesh);
   const Topology in_topo(input);

@@ -16,6 +16,10 @@ struct SnapOptions
   /// Input vertices farther than this from the output (fraction of the input's bounding-box
   /// diagonal) are candidates. Default 0.008 (0.8 %). 0 disables snapping.
   double threshold = 0.008;
+  /// ... and farther than this times the mesh's mean edge length: a surface sampled that
+  /// coarsely deviates about that much from a curved input anyway, and snapping its vertices
+  /// onto every such point turns its triangles into slivers. 0: the diagonal threshold alone.
+  double edge_ratio = 0.5;
   /// A snap must leave every incident triangle with a smallest angle of at least this
   /// (degrees) or no worse than before. Default 15.
   double min_angle = 15.0;
