@@ -1,10 +1,12 @@
 // Quality statistics and two-sided distances against hand-computed values on tiny meshes.
 #include "quality/quality.h"
+#include "mesh/closest_point.h"
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 using namespace srmesh;
 
@@ -243,4 +245,75 @@ TEST(Distance, ThreadCountDoesNotChangeTheResult)
   DistanceOptions bad;
   bad.samples = -1;
   EXPECT_THROW(compute_distance(m, r, bad), InvalidParameter);
+}
+
+namespace
+{
+// `m` with faces 0, stride, 2 * stride, ... (k of them) reversed.
+TriMesh with_reversed_faces(TriMesh m, int k, int stride)
+{
+  for (int i = 0; i < k; ++i)
+  {
+    std::swap(m.faces[i * stride][1], m.faces[i * stride][2]);
+  }
+  return m;
+}
+} // namespace
+
+TEST(Folded, ReversedTrianglesOfAFlatGridAreExactlyTheFolded)
+{
+  const TriMesh ref = test::grid(10, 10, 1.0, 1.0);
+  const ClosestPointQuery query(ref);
+  for (int k : { 0, 1, 7, 50 })
+  {
+    const TriMesh m = with_reversed_faces(ref, k, 3);
+    const std::vector<char> folded = folded_triangles(m, query);
+    EXPECT_EQ(count_folded(folded), k);
+    for (int f = 0; f < m.num_faces(); ++f)
+    {
+      EXPECT_EQ(folded[f], f % 3 == 0 && f / 3 < k) << f;
+    }
+    const DistanceResult d = compute_distance(m, ref);
+    EXPECT_EQ(d.folded_triangles, k);
+    EXPECT_NEAR(d.folded_triangles_pct, 100.0 * k / m.num_faces(), 1e-12);
+    EXPECT_EQ(d.folded, folded);
+  }
+}
+
+TEST(Folded, DoesNotDependOnTheReferenceTriangulation)
+{
+  // The same square split along the other diagonals: nothing folded; the whole grid turned
+  // over: everything folded.
+  const TriMesh ref = test::grid(6, 6, 1.0, 1.0, true);
+  const TriMesh m = test::grid(9, 5, 1.0, 1.0);
+  EXPECT_EQ(compute_distance(m, ref).folded_triangles, 0);
+  const TriMesh flipped = with_reversed_faces(m, m.num_faces(), 1);
+  const DistanceResult d = compute_distance(flipped, ref);
+  EXPECT_EQ(d.folded_triangles, m.num_faces());
+  EXPECT_DOUBLE_EQ(d.folded_triangles_pct, 100.0);
+}
+
+TEST(Folded, ClosedSphereAgainstItselfAndTurnedInsideOut)
+{
+  const TriMesh s = test::icosphere(3, 1.0);
+  EXPECT_EQ(compute_distance(s, s).folded_triangles, 0);
+  // A coarser sphere against a finer one: still nothing folded.
+  EXPECT_EQ(compute_distance(test::icosphere(1, 1.0), s).folded_triangles, 0);
+  const TriMesh inside_out = with_reversed_faces(s, s.num_faces(), 1);
+  EXPECT_EQ(compute_distance(inside_out, s).folded_triangles, s.num_faces());
+}
+
+TEST(Folded, ZeroAreaFacesAndThreadsDoNotFold)
+{
+  TriMesh m = test::grid(4, 4, 1.0, 1.0);
+  const ClosestPointQuery query(m);
+  m.faces.push_back({ 0, 1, 1 }); // zero area
+  const std::vector<char> one = folded_triangles(m, query, 1);
+  EXPECT_EQ(count_folded(one), 0);
+  const TriMesh torus = test::torus(80, 40, 2.0, 0.5);
+  const TriMesh big = with_reversed_faces(torus, 300, 7);
+  const ClosestPointQuery torus_query(torus);
+  const std::vector<char> serial = folded_triangles(big, torus_query, 1);
+  EXPECT_EQ(count_folded(serial), 300);
+  EXPECT_EQ(folded_triangles(big, torus_query, 2), serial);
 }

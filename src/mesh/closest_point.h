@@ -36,6 +36,8 @@ public:
   Hit closest_within(const Vec3& p, double max_distance2) const;
 
   bool empty() const { return faces_.empty(); }
+  /// The mesh whose faces the query answers with.
+  const TriMesh& mesh() const { return *mesh_; }
 
 private:
   struct Node

@@ -80,6 +80,31 @@ OneSided measure(const std::vector<Vec3>& points, const ClosestPointQuery& query
   out.rms = n > 0 ? std::sqrt(sum2 / n) : 0.0;
   return out;
 }
+
+// Unnormalised normal of face f (twice its area long).
+Vec3 face_normal(const TriMesh& mesh, int f)
+{
+  const Face& t = mesh.faces[f];
+  return (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+}
+
+// Runs work(begin, end) over [0, n) split into `threads` contiguous ranges.
+template <class Work>
+void parallel_ranges(int n, int threads, const Work& work)
+{
+  const int nt = std::max(1, std::min(threads, n / 1024 + 1));
+  const int chunk = (n + nt - 1) / nt;
+  std::vector<std::thread> workers;
+  for (int t = 1; t < nt; ++t)
+  {
+    workers.emplace_back([&, t]() { work(std::min(n, t * chunk), std::min(n, (t + 1) * chunk)); });
+  }
+  work(0, std::min(n, chunk));
+  for (auto& w : workers)
+  {
+    w.join();
+  }
+}
 } // namespace
 
 double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c)
@@ -160,6 +185,37 @@ QualityResult compute_quality(const TriMesh& mesh, const QualityOptions& options
   r.euler = topo.euler_characteristic();
   report_progress(options.progress, 1.0);
   return r;
+}
+
+std::vector<char> folded_triangles(const TriMesh& mesh, const ClosestPointQuery& reference,
+  int threads)
+{
+  if (threads <= 0)
+  {
+    threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+  const int nf = mesh.num_faces();
+  std::vector<char> folded(nf, 0);
+  if (reference.empty())
+  {
+    return folded;
+  }
+  const TriMesh& ref = reference.mesh();
+  parallel_ranges(nf, threads, [&](int begin, int end) {
+    for (int f = begin; f < end; ++f)
+    {
+      const Face& t = mesh.faces[f];
+      const Vec3 centroid = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
+      const int nearest = reference.closest(centroid).face;
+      folded[f] = face_normal(mesh, f).dot(face_normal(ref, nearest)) < 0.0;
+    }
+  });
+  return folded;
+}
+
+int count_folded(const std::vector<char>& folded)
+{
+  return static_cast<int>(std::count(folded.begin(), folded.end(), 1));
 }
 
 std::vector<Vec3> sample_surface(const TriMesh& mesh, int count)
@@ -287,6 +343,10 @@ DistanceResult compute_distance(const TriMesh& mesh, const TriMesh& reference,
   r.rms_ref_to_mesh = b.rms;
   r.hausdorff = std::max(a.max, b.max);
   r.rms = std::max(a.rms, b.rms);
+  r.folded = folded_triangles(mesh, to_ref, threads);
+  r.folded_triangles = count_folded(r.folded);
+  r.folded_triangles_pct =
+    mesh.num_faces() > 0 ? 100.0 * r.folded_triangles / mesh.num_faces() : 0.0;
   if (r.reference_diagonal > 0.0)
   {
     r.hausdorff_pct_diag = 100.0 * r.hausdorff / r.reference_diagonal;

@@ -1,5 +1,6 @@
-// Mesh quality statistics (the paper's Table 2, after Frey & Borouchaki [4]) and two-sided
-// surface distances (Hausdorff / RMS, Cignoni et al. "Metro" style sampling, the paper's [40]).
+// Mesh quality statistics (the paper's Table 2, after Frey & Borouchaki [4]), two-sided
+// surface distances (Hausdorff / RMS, Cignoni et al. "Metro" style sampling, the paper's [40])
+// and the triangles folded against a reference surface.
 #pragma once
 
 #include "mesh/tri_mesh.h"
@@ -8,6 +9,8 @@
 
 namespace srmesh
 {
+
+class ClosestPointQuery;
 
 /// Shape quality of one triangle: Q = (6 / sqrt(3)) * inradius / longest edge, 1 for an
 /// equilateral triangle, 0 for a degenerate one (zero area or zero longest edge).
@@ -84,13 +87,29 @@ struct DistanceResult
   double hausdorff_pct_diag = 0; ///< 100 * hausdorff / reference_diagonal
   double rms_pct_diag = 0;       ///< 100 * rms / reference_diagonal
   int samples_mesh = 0, samples_ref = 0; ///< points measured from each side
+  std::vector<char> folded;      ///< 1 for each face of the mesh folded against the reference
+  int folded_triangles = 0;      ///< faces folded against the reference (folded_triangles())
+  double folded_triangles_pct = 0; ///< 100 * folded_triangles / faces of the mesh
 };
 
 /// Two-sided distance between `mesh` and `reference`: points sampled over each surface (its
-/// vertices plus `samples` area-weighted points) are projected onto the other surface.
+/// vertices plus `samples` area-weighted points) are projected onto the other surface. Also
+/// counts the faces of `mesh` folded against `reference` (folded_triangles()).
 /// Throws InvalidInput on an invalid mesh, InvalidParameter on negative counts.
 DistanceResult compute_distance(const TriMesh& mesh, const TriMesh& reference,
   const DistanceOptions& options = {});
+
+/// Faces of `mesh` folded against a reference surface: 1 where the face's normal is more than
+/// 90 degrees from the normal of the reference triangle nearest to the face's centroid (their
+/// dot product is negative), else 0. A face of zero area, or whose nearest reference triangle
+/// has zero area, is not folded. `reference` answers closest-point queries on the reference;
+/// `threads` workers share the faces (0 = all hardware threads). Independent of the input's
+/// triangulation: a flat reference split any way folds the same faces.
+std::vector<char> folded_triangles(const TriMesh& mesh, const ClosestPointQuery& reference,
+  int threads = 1);
+
+/// The number of 1 entries of folded_triangles().
+int count_folded(const std::vector<char>& folded);
 
 /// The sample points compute_distance() measures from: the vertices used by faces, then
 /// `count` points distributed over the faces in proportion to their area (error diffusion
