@@ -73,10 +73,12 @@ void print_help()
        "The peers are given srmesh's actual output vertex count as their target.\n\n"
        "Columns: vertices, Qmin, Qavg, theta_min, theta_min_avg, pct_theta_lt_30 (% of\n"
        "triangles with smallest angle < 30 deg), regular_vertex_pct, hausdorff_pct_diag and\n"
-       "rms_pct_diag (two-sided, % of IN's bounding-box diagonal), seconds (the method's own\n"
-       "run time: srmesh's whole pipeline including cleaning; for qem and cgal_isotropic the\n"
-       "run that produced the mesh, not the calibration runs; for cvt_clustering the\n"
-       "segmentation runs and the dual). Statistics are not included in seconds.\n\n"
+       "rms_pct_diag (two-sided, % of IN's bounding-box diagonal), folded_triangles_pct (% of\n"
+       "triangles whose normal is more than 90 deg from that of IN's triangle nearest to their\n"
+       "centroid; `folded%` in the table), seconds (the method's own run time: srmesh's whole\n"
+       "pipeline including cleaning; for qem and cgal_isotropic the run that produced the mesh,\n"
+       "not the calibration runs; for cvt_clustering the segmentation runs and the dual).\n"
+       "Statistics are not included in seconds.\n\n"
        "options:\n"
        "  --target-vertices N  vertices wanted (default: 30% of the cleaned input's)\n"
        "  --levels L           srmesh's Loop levels per patch, 0..5 (default 1)\n"
@@ -86,7 +88,8 @@ void print_help()
        "  --json               print a JSON list, one object per method that ran, with exactly\n"
        "                       the keys method, vertices, Qmin, Qavg, theta_min, theta_min_avg,\n"
        "                       pct_theta_lt_30, regular_vertex_pct, hausdorff_pct_diag,\n"
-       "                       rms_pct_diag, seconds; absent or failed methods are omitted\n"
+       "                       rms_pct_diag, folded_triangles_pct, seconds; absent or failed\n"
+       "                       methods are omitted\n"
        "                       (their reason goes to stderr)\n"
        "  --histogram PNG      Figure-10-style chart of every method's triangle-quality\n"
        "                       distribution (needs X: run under xvfb-run -a)\n"
@@ -429,6 +432,7 @@ int compare_main(int argc, char** argv)
         s += "    \"regular_vertex_pct\": " + json_number(q->GetRegularVertexPct()) + ",\n";
         s += "    \"hausdorff_pct_diag\": " + json_number(q->GetHausdorffPctDiag()) + ",\n";
         s += "    \"rms_pct_diag\": " + json_number(q->GetRmsPctDiag()) + ",\n";
+        s += "    \"folded_triangles_pct\": " + json_number(q->GetFoldedTrianglesPct()) + ",\n";
       }
       else
       {
@@ -448,9 +452,9 @@ int compare_main(int argc, char** argv)
   else
   {
     char line[256];
-    std::snprintf(line, sizeof(line), "%-15s %9s %6s %6s %9s %13s %9s %9s %11s %7s %8s\n",
+    std::snprintf(line, sizeof(line), "%-15s %9s %6s %6s %9s %13s %9s %9s %11s %7s %8s %8s\n",
       "method", "vertices", "Qmin", "Qavg", "theta_min", "theta_min_avg", "%<30deg", "regular%",
-      "Hausdorff%", "RMS%", "seconds");
+      "Hausdorff%", "RMS%", "folded%", "seconds");
     std::cout << line;
     for (const Row& r : rows)
     {
@@ -461,18 +465,19 @@ int compare_main(int argc, char** argv)
       }
       else if (!r.quality)
       {
-        std::snprintf(line, sizeof(line), "%-15s %9lld %6s %6s %9s %13s %9s %9s %11s %7s %8.2f\n",
-          r.method.c_str(), static_cast<long long>(r.mesh->GetNumberOfPoints()), "-", "-", "-",
-          "-", "-", "-", "-", "-", r.seconds);
+        std::snprintf(line, sizeof(line),
+          "%-15s %9lld %6s %6s %9s %13s %9s %9s %11s %7s %8s %8.2f\n", r.method.c_str(),
+          static_cast<long long>(r.mesh->GetNumberOfPoints()), "-", "-", "-", "-", "-", "-", "-",
+          "-", "-", r.seconds);
       }
       else
       {
         vtkSRMeshQuality* q = r.quality;
         std::snprintf(line, sizeof(line),
-          "%-15s %9d %6.3f %6.3f %9.2f %13.2f %9.2f %9.2f %11.3f %7.3f %8.2f\n", r.method.c_str(),
-          q->GetNumberOfUsedVertices(), q->GetQmin(), q->GetQavg(), q->GetThetaMin(),
-          q->GetThetaMinAvg(), q->GetPctThetaLt30(), q->GetRegularVertexPct(),
-          q->GetHausdorffPctDiag(), q->GetRmsPctDiag(), r.seconds);
+          "%-15s %9d %6.3f %6.3f %9.2f %13.2f %9.2f %9.2f %11.3f %7.3f %8.3f %8.2f\n",
+          r.method.c_str(), q->GetNumberOfUsedVertices(), q->GetQmin(), q->GetQavg(),
+          q->GetThetaMin(), q->GetThetaMinAvg(), q->GetPctThetaLt30(), q->GetRegularVertexPct(),
+          q->GetHausdorffPctDiag(), q->GetRmsPctDiag(), q->GetFoldedTrianglesPct(), r.seconds);
       }
       std::cout << line;
     }

@@ -39,13 +39,18 @@ int stats_main(int argc, char** argv)
          "surfaces (vertices + N area-weighted points each), in percent of REF's bounding-box\n"
          "diagonal:\n"
          "  hausdorff_pct_diag    max of the two one-sided Hausdorff distances\n"
-         "  rms_pct_diag          max of the two one-sided RMS distances\n\n"
+         "  rms_pct_diag          max of the two one-sided RMS distances\n"
+         "and the triangles of MESH folded against REF (normal more than 90 degrees from that of\n"
+         "the REF triangle nearest to the triangle's centroid):\n"
+         "  folded_triangles      their number\n"
+         "  folded_triangles_pct  percent of MESH's triangles\n\n"
          "options:\n"
-         "  --ref REF      reference surface for the distances\n"
+         "  --ref REF      reference surface for the distances and folded triangles\n"
          "  --json         print one JSON object with exactly the keys above\n"
          "  --samples N    sample points per surface besides the vertices (default 0 = automatic:\n"
          "                 4 x triangles of the larger mesh, clamped to [50000, 1000000])\n"
-         "  -o OUT         also write MESH with the cell arrays Quality and MinAngle (.vtp)\n";
+         "  -o OUT         also write MESH with the cell arrays Quality, MinAngle and (with --ref)\n"
+         "                 Folded (.vtp)\n";
     return 0;
   }
   args.expect_positionals(1, "one input mesh");

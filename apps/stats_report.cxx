@@ -37,6 +37,8 @@ StatRows stats_rows(vtkSRMeshQuality* filter)
   {
     rows.emplace_back("hausdorff_pct_diag", json_number(filter->GetHausdorffPctDiag()));
     rows.emplace_back("rms_pct_diag", json_number(filter->GetRmsPctDiag()));
+    rows.emplace_back("folded_triangles", std::to_string(filter->GetFoldedTriangles()));
+    rows.emplace_back("folded_triangles_pct", json_number(filter->GetFoldedTrianglesPct()));
   }
   return rows;
 }

@@ -15,7 +15,8 @@ namespace cli
 
 using StatRows = std::vector<std::pair<std::string, std::string>>;
 
-/// The rows, keyed exactly as `srmesh stats --json` (distances only when a reference was set).
+/// The rows, keyed exactly as `srmesh stats --json` (distances and folded triangles only when a
+/// reference was set).
 StatRows stats_rows(vtkSRMeshQuality* quality);
 /// One JSON object, one key per line.
 std::string stats_json(const StatRows& rows, const std::string& indent = "");

@@ -113,6 +113,8 @@ void vtkSRMeshQuality::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HausdorffPctDiag: " << this->HausdorffPctDiag << "\n";
   os << indent << "RmsPctDiag: " << this->RmsPctDiag << "\n";
   os << indent << "ReferenceDiagonal: " << this->ReferenceDiagonal << "\n";
+  os << indent << "FoldedTriangles: " << this->FoldedTriangles << "\n";
+  os << indent << "FoldedTrianglesPct: " << this->FoldedTrianglesPct << "\n";
 }
 
 int vtkSRMeshQuality::RequestData(
@@ -198,10 +200,16 @@ int vtkSRMeshQuality::RequestData(
       this->HausdorffPctDiag = d.hausdorff_pct_diag;
       this->RmsPctDiag = d.rms_pct_diag;
       this->ReferenceDiagonal = d.reference_diagonal;
+      this->FoldedTriangles = d.folded_triangles;
+      this->FoldedTrianglesPct = d.folded_triangles_pct;
+      cd->AddArray(srmesh::bridge::make_int_array(
+        "Folded", std::vector<int>(d.folded.begin(), d.folded.end())));
       add_field(fd, "hausdorff_pct_diag", d.hausdorff_pct_diag);
       add_field(fd, "rms_pct_diag", d.rms_pct_diag);
       add_field(fd, "hausdorff", d.hausdorff);
       add_field(fd, "rms", d.rms);
+      add_field(fd, "folded_triangles", d.folded_triangles);
+      add_field(fd, "folded_triangles_pct", d.folded_triangles_pct);
     }
   }
   catch (const srmesh::Error& e)

@@ -16,11 +16,16 @@
  * With a reference surface on input port 1 (SetReferenceData / SetReferenceConnection) it also
  * measures the two-sided Hausdorff and RMS distances between the input and the reference from
  * points sampled over both surfaces (vertices plus NumberOfSamples area-weighted points per
- * side), in model units and in percent of the reference's bounding-box diagonal.
+ * side), in model units and in percent of the reference's bounding-box diagonal, and counts
+ * the folded triangles: those whose normal is more than 90 degrees from the normal of the
+ * reference triangle nearest to their centroid (folded_triangles, and folded_triangles_pct in
+ * percent of the triangles). The output then has the cell array `Folded` (int, 1 for a folded
+ * triangle, else 0).
  *
  * The statistics are readable after Update() through the getters (GetQmin(), ...) and as
  * one-tuple field-data arrays of the output named exactly like the keys of `srmesh stats
- * --json` (`Qmin`, `Qavg`, ..., `hausdorff_pct_diag`, `rms_pct_diag`).
+ * --json` (`Qmin`, `Qavg`, ..., `hausdorff_pct_diag`, `rms_pct_diag`, `folded_triangles`,
+ * `folded_triangles_pct`).
  *
  * Polygons are triangulated (the output then holds the triangles); lines and vertices are
  * dropped. Empty input or non-finite coordinates: an error is reported and the filter returns 0.
@@ -106,6 +111,16 @@ public:
   vtkGetMacro(ReferenceDiagonal, double);
   ///@}
 
+  ///@{
+  /**
+   * Folded triangles of the last Update(), valid when HasDistance is true: triangles whose
+   * normal is more than 90 degrees from that of the reference triangle nearest to their
+   * centroid, as a count and in percent of the triangles.
+   */
+  vtkGetMacro(FoldedTriangles, int);
+  vtkGetMacro(FoldedTrianglesPct, double);
+  ///@}
+
 protected:
   vtkSRMeshQuality();
   ~vtkSRMeshQuality() override = default;
@@ -136,6 +151,8 @@ protected:
   double HausdorffPctDiag = 0;
   double RmsPctDiag = 0;
   double ReferenceDiagonal = 0;
+  int FoldedTriangles = 0;
+  double FoldedTrianglesPct = 0;
 
 private:
   vtkSRMeshQuality(const vtkSRMeshQuality&) = delete;

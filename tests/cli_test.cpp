@@ -205,6 +205,22 @@ TEST(Cli, StatsJsonHasExactlyTheKeys)
   EXPECT_NE(ref.out.find("\"degenerate_triangles\": 0,\n  \"hausdorff_pct_diag\": "),
     std::string::npos) << ref.out;
   EXPECT_NE(ref.out.find("\"rms_pct_diag\": "), std::string::npos);
+  std::vector<std::string> ref_keys;
+  for (auto it = std::sregex_iterator(ref.out.begin(), ref.out.end(), key);
+       it != std::sregex_iterator(); ++it)
+  {
+    ref_keys.push_back((*it)[1]);
+  }
+  std::vector<std::string> expected_ref = expected;
+  for (const char* k :
+    { "hausdorff_pct_diag", "rms_pct_diag", "folded_triangles", "folded_triangles_pct" })
+  {
+    expected_ref.push_back(k);
+  }
+  EXPECT_EQ(ref_keys, expected_ref);
+  // A closed mesh against itself folds nothing.
+  EXPECT_NE(ref.out.find("\"folded_triangles\": 0,\n  \"folded_triangles_pct\": 0\n}"),
+    std::string::npos) << ref.out;
 }
 
 TEST(Cli, RenderWritesNonBlankPng)

@@ -82,6 +82,7 @@ TEST(MeshQualityFilter, ArraysAndStatisticsOnASphere)
   EXPECT_EQ(field(out, "irregular_vertices"), f->GetIrregularVertices());
   EXPECT_EQ(field(out, "euler"), 2);
   EXPECT_EQ(out->GetFieldData()->GetArray("hausdorff_pct_diag"), nullptr);
+  EXPECT_EQ(out->GetCellData()->GetArray("Folded"), nullptr);
 }
 
 TEST(MeshQualityFilter, ReferencePortGivesTheTranslation)
@@ -105,11 +106,41 @@ TEST(MeshQualityFilter, ReferencePortGivesTheTranslation)
   EXPECT_LT(f->GetRms(), 0.02);
   EXPECT_DOUBLE_EQ(field(f->GetOutput(), "hausdorff_pct_diag"), f->GetHausdorffPctDiag());
   EXPECT_DOUBLE_EQ(field(f->GetOutput(), "rms_pct_diag"), f->GetRmsPctDiag());
+  // A translate by a small fraction of the radius folds nothing; Folded is one 0/1 per cell.
+  EXPECT_EQ(f->GetFoldedTriangles(), 0);
+  EXPECT_EQ(f->GetFoldedTrianglesPct(), 0.0);
+  EXPECT_EQ(field(f->GetOutput(), "folded_triangles"), 0);
+  vtkDataArray* folded = f->GetOutput()->GetCellData()->GetArray("Folded");
+  ASSERT_NE(folded, nullptr);
+  EXPECT_EQ(folded->GetNumberOfTuples(), f->GetOutput()->GetNumberOfCells());
+  EXPECT_EQ(folded->GetRange()[1], 0.0);
 
   // Against itself: zero.
   f->SetInputConnection(s->GetOutputPort());
   f->Update();
   EXPECT_LT(f->GetHausdorff(), 1e-12);
+}
+
+TEST(MeshQualityFilter, TurnedOverPlaneIsFolded)
+{
+  // A 4 x 4 plane (32 triangles) against its mirror image through z = 0 with the normals not
+  // flipped back: the reflection turns every triangle over.
+  auto plane = vtkSmartPointer<vtkPlaneSource>::New();
+  plane->SetResolution(4, 4);
+  auto mirror = vtkSmartPointer<vtkTransform>::New();
+  mirror->Scale(-1.0, 1.0, 1.0);
+  auto mirrored = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
+  mirrored->SetTransform(mirror);
+  mirrored->SetInputConnection(plane->GetOutputPort());
+  auto f = vtkSmartPointer<vtkSRMeshQuality>::New();
+  f->SetInputConnection(mirrored->GetOutputPort());
+  f->SetReferenceConnection(plane->GetOutputPort());
+  f->Update();
+  EXPECT_EQ(f->GetNumberOfTriangles(), 32);
+  EXPECT_EQ(f->GetFoldedTriangles(), 32);
+  EXPECT_DOUBLE_EQ(f->GetFoldedTrianglesPct(), 100.0);
+  EXPECT_DOUBLE_EQ(field(f->GetOutput(), "folded_triangles_pct"), 100.0);
+  EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("Folded")->GetRange()[0], 1.0);
 }
 
 TEST(MeshQualityFilter, QuadsAreTriangulated)

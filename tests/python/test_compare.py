@@ -15,7 +15,8 @@ from vtk.util.numpy_support import vtk_to_numpy
 DATA = os.environ["SRMESH_TESTING_DATA"]
 BINARY = os.environ["SRMESH_BINARY"]
 KEYS = {"method", "vertices", "Qmin", "Qavg", "theta_min", "theta_min_avg", "pct_theta_lt_30",
-        "regular_vertex_pct", "hausdorff_pct_diag", "rms_pct_diag", "seconds"}
+        "regular_vertex_pct", "hausdorff_pct_diag", "rms_pct_diag", "folded_triangles_pct",
+        "seconds"}
 TARGET = 500
 
 
