@@ -85,7 +85,9 @@ void print_help()
        "  --render FILE.png    write a picture of the result (needs X: run under xvfb-run -a)\n"
        "  --keep-stages DIR    write clean.vtp, curvature.vtp, segments.vtp, patches.vtp,\n"
        "                       submeshes.vtp, remeshed.vtp and stitch-passes/NN-PASS.vtp (the\n"
-       "                       mesh after each stitching pass) of the kept pass into DIR\n"
+       "                       mesh after each stitching pass) of the kept pass into DIR, with\n"
+       "                       stitch-passes/passes.tsv (each pass's name, count and triangles\n"
+       "                       folded against the cleaned input)\n"
        "  --quiet              no progress bars (they are off anyway when stderr is no terminal)\n";
 }
 

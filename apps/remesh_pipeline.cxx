@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 
 namespace srmesh
@@ -96,13 +97,25 @@ void prepare_stage_directory(const std::string& dir)
 
 namespace
 {
-// DIR/stitch-passes/NN-<pass>.vtp: the mesh after each stitching pass of the kept pass.
+// DIR/stitch-passes/NN-<pass>.vtp: the mesh after each stitching pass of the kept pass, and
+// DIR/stitch-passes/passes.tsv: one line per pass, its number, name, count and folded triangles.
 void write_stitch_passes(const StitchResult& stitch, const std::string& dir)
 {
   const std::string sub = dir + "/stitch-passes";
   if (::mkdir(sub.c_str(), 0777) != 0)
   {
     throw processing_error("cannot create '" + sub + "': " + std::strerror(errno));
+  }
+  std::ofstream table(sub + "/passes.tsv");
+  table << "pass\tname\tcount\tfolded\n";
+  for (std::size_t i = 0; i < stitch.passes.size(); ++i)
+  {
+    table << i + 1 << "\t" << stitch.passes[i].name << "\t" << stitch.passes[i].count << "\t"
+          << stitch.passes[i].folded << "\n";
+  }
+  if (!table)
+  {
+    throw processing_error("cannot write '" + sub + "/passes.tsv'");
   }
   for (std::size_t i = 0; i < stitch.pass_meshes.size() && i < stitch.passes.size(); ++i)
   {

@@ -39,8 +39,9 @@ const std::vector<std::string>& stage_file_names();
 /// must exist), and throws a usage error when it cannot be made or written, or already holds
 /// one of the stage files (nothing is overwritten).
 void prepare_stage_directory(const std::string& directory);
-/// Writes clean.vtp, curvature.vtp, segments.vtp, patches.vtp, submeshes.vtp, remeshed.vtp and
-/// stitch-passes/NN-<pass>.vtp (the mesh after each stitching pass) of a run made with
+/// Writes clean.vtp, curvature.vtp, segments.vtp, patches.vtp, submeshes.vtp, remeshed.vtp,
+/// stitch-passes/NN-<pass>.vtp (the mesh after each stitching pass) and stitch-passes/passes.tsv
+/// (pass, name, count, folded triangles against the cleaned input) of a run made with
 /// options.keep_stages into `directory` (see prepare_stage_directory).
 void write_stages(const RemeshRun& run, const std::string& directory);
 

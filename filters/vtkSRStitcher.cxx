@@ -19,8 +19,8 @@ vtkStandardNewMacro(vtkSRStitcher);
 
 namespace
 {
-// The optional field arrays: InvariantChecks (with `checks`), StitchPassNames and
-// StitchPassCounts (with `passes`).
+// The optional field arrays: InvariantChecks (with `checks`), StitchPassNames,
+// StitchPassCounts and StitchPassFolded (with `passes`).
 void add_pass_fields(vtkFieldData* fd, const srmesh::StitchResult& r, bool checks, bool passes)
 {
   if (checks)
@@ -36,13 +36,17 @@ void add_pass_fields(vtkFieldData* fd, const srmesh::StitchResult& r, bool check
     names->SetName("StitchPassNames");
     auto counts = vtkSmartPointer<vtkIntArray>::New();
     counts->SetName("StitchPassCounts");
+    auto folded = vtkSmartPointer<vtkIntArray>::New();
+    folded->SetName("StitchPassFolded");
     for (const srmesh::PassReport& pass : r.passes)
     {
       names->InsertNextValue(pass.name);
       counts->InsertNextValue(pass.count);
+      folded->InsertNextValue(pass.folded);
     }
     fd->AddArray(names);
     fd->AddArray(counts);
+    fd->AddArray(folded);
   }
 }
 } // namespace
@@ -122,6 +126,7 @@ int vtkSRStitcher::RequestData(
     options.features.enabled = this->PreserveFeatures != 0;
     options.features.angle = this->FeatureAngle;
     options.check_invariants = this->CheckInvariants != 0;
+    options.count_folded = this->ReportPasses != 0;
     options.progress = srmesh::bridge::progress_for(this);
     const srmesh::StitchResult r = srmesh::stitch_submeshes(input, layout, submeshes, options);
     output->ShallowCopy(srmesh::bridge::to_polydata(r.mesh));

@@ -112,8 +112,10 @@ public:
   ///@}
 
   ///@{
-  /// Add the passes run, in order, to the output's field data: `StitchPassNames` (strings) and
-  /// `StitchPassCounts` (what each changed). Default off.
+  /// Add the passes run, in order, to the output's field data: `StitchPassNames` (strings),
+  /// `StitchPassCounts` (what each changed) and `StitchPassFolded` (triangles folded against the
+  /// input surface after each: normal more than 90 degrees from that of the input triangle
+  /// nearest to their centroid; measuring them does not change the output). Default off.
   vtkSetMacro(ReportPasses, vtkTypeBool);
   vtkGetMacro(ReportPasses, vtkTypeBool);
   vtkBooleanMacro(ReportPasses, vtkTypeBool);

@@ -334,6 +334,19 @@ TEST(Cli, KeepStagesWritesTheKeptPass)
     ::closedir(d);
   }
   EXPECT_GE(passes, 10);
+  // passes.tsv: a header, then one line per pass file, each with a measured folded count.
+  std::istringstream table(slurp(stages + "/stitch-passes/passes.tsv"));
+  std::string line;
+  std::getline(table, line);
+  EXPECT_EQ(line, "pass\tname\tcount\tfolded");
+  int rows = 0;
+  while (std::getline(table, line))
+  {
+    ++rows;
+    const std::string folded = line.substr(line.rfind('\t') + 1);
+    EXPECT_FALSE(folded.empty() || folded[0] == '-') << line;
+  }
+  EXPECT_EQ(rows, passes);
 }
 
 TEST(Cli, TheInputIsNeverAnOutput)

@@ -99,6 +99,14 @@ TEST(StitchInvariants, HoldAfterEveryPassOnRealMeshes)
     ASSERT_NE(counts, nullptr);
     ASSERT_NE(checks, nullptr);
     EXPECT_EQ(counts->GetNumberOfTuples(), names->GetNumberOfValues());
+    vtkDataArray* folded = out->GetFieldData()->GetArray("StitchPassFolded");
+    ASSERT_NE(folded, nullptr);
+    ASSERT_EQ(folded->GetNumberOfTuples(), names->GetNumberOfValues());
+    for (vtkIdType i = 0; i < folded->GetNumberOfTuples(); ++i)
+    {
+      EXPECT_GE(folded->GetTuple1(i), 0.0) << names->GetValue(i); // measured after every pass
+      EXPECT_LE(folded->GetTuple1(i), out->GetNumberOfCells());
+    }
     EXPECT_GE(names->GetNumberOfValues(), 10);
     // merge_submeshes, project_onto_input and prefer_features are not finish passes.
     EXPECT_EQ(checks->GetTuple1(0), names->GetNumberOfValues() - 3);

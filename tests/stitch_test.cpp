@@ -702,4 +702,40 @@ TEST(StitchInvariants, FinishRecordsAndChecksEveryPass)
   EXPECT_EQ(r.passes.front().name, "relax_on_surface");
   EXPECT_EQ(r.passes.back().name, "fix_degenerate_triangles");
   EXPECT_EQ(r.invariant_checks, static_cast<int>(r.passes.size()));
+  for (const PassReport& pass : r.passes)
+  {
+    EXPECT_EQ(pass.folded, 0) << pass.name; // a sphere finished on a sphere folds nothing
+  }
+}
+
+// Counting folded triangles after each pass is measurement only: the same mesh without it, and
+// -1 in every report.
+TEST(StitchInvariants, FoldedCountsDoNotChangeTheFinish)
+{
+  const TriMesh sphere = test::icosphere(4);
+  const SurfaceProjector projector(sphere);
+  TriMesh turned = test::icosphere(2);
+  for (int f = 0; f < 5; ++f)
+  {
+    std::swap(turned.faces[f][1], turned.faces[f][2]);
+  }
+  EXPECT_EQ(count_folded_against(turned, projector), 5);
+  EXPECT_EQ(count_folded_against(test::icosphere(2), projector), 0);
+
+  FinishResult counted, plain;
+  counted.mesh = plain.mesh = test::icosphere(2);
+  counted.face_segment.assign(counted.mesh.faces.size(), 0);
+  plain.face_segment = counted.face_segment;
+  FinishOptions with, without;
+  with.count_folded = true;
+  finish_plain(counted, sphere, projector, with);
+  finish_plain(plain, sphere, projector, without);
+  EXPECT_EQ(counted.mesh.points, plain.mesh.points);
+  EXPECT_EQ(counted.mesh.faces, plain.mesh.faces);
+  ASSERT_EQ(counted.passes.size(), plain.passes.size());
+  for (std::size_t i = 0; i < plain.passes.size(); ++i)
+  {
+    EXPECT_EQ(counted.passes[i].folded, 0) << counted.passes[i].name;
+    EXPECT_EQ(plain.passes[i].folded, -1) << plain.passes[i].name;
+  }
 }

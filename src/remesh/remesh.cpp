@@ -264,6 +264,7 @@ void Remesher::fit_and_stitch(Pass& pass)
 
   StitchOptions so = o_.stitch;
   so.keep_pass_meshes = so.keep_pass_meshes || o_.keep_stages;
+  so.count_folded = so.count_folded || o_.keep_stages;
   so.progress = pass_progress("stitching", 0.8, 1.0);
   t = Clock::now();
   pass.stitch = stitch_submeshes(r_.clean.mesh, pass.layout, pass.submeshes, so);

@@ -24,13 +24,16 @@ constexpr bool kDebugBuild = true;
 #endif
 
 // Records every pass of a finish in `r.passes` and, when asked (or in a Debug build), checks
-// the invariants of `r.mesh` after it against those it had when the log was made.
+// the invariants of `r.mesh` after it against those it had when the log was made; when asked,
+// counts the triangles folded against the input.
 class PassLog
 {
 public:
-  PassLog(FinishResult& r, const FinishOptions& options)
+  PassLog(FinishResult& r, const FinishOptions& options, const SurfaceProjector& projector)
     : r_(r)
+    , projector_(projector)
     , check_(options.check_invariants || kDebugBuild)
+    , fold_(options.count_folded || options.check_invariants)
     , keep_(options.keep_pass_meshes)
   {
     if (check_)
@@ -41,7 +44,7 @@ public:
   // Pass `name` changed `count` elements; returns `count`.
   int operator()(const char* name, int count)
   {
-    r_.passes.push_back({ name, count });
+    r_.passes.push_back({ name, count, fold_ ? count_folded_against(r_.mesh, projector_) : -1 });
     if (keep_)
     {
       r_.pass_meshes.push_back(r_.mesh);
@@ -56,7 +59,9 @@ public:
 
 private:
   FinishResult& r_;
+  const SurfaceProjector& projector_;
   bool check_;
+  bool fold_;
   bool keep_;
   MeshInvariants expected_;
 };
@@ -201,7 +206,7 @@ void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector&
   const FinishOptions& o)
 {
   TriMesh& mesh = r.mesh;
-  PassLog pass(r, o);
+  PassLog pass(r, o, projector);
   RelaxOptions relax = o.relax;
   if (o.progress)
   {
@@ -279,7 +284,7 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
   }
   r.mesh = std::move(work);
   TriMesh& mesh = r.mesh;
-  PassLog pass(r, o);
+  PassLog pass(r, o, projector);
   pass("constrain_to_features", fc.chains_found);
   r.feature_vertices = count_constrained(fc);
   RelaxOptions relax;

@@ -119,6 +119,9 @@ struct FinishOptions
   /// every pass and throw ProcessingError naming the pass that broke one. Always on in Debug
   /// builds. Default off.
   bool check_invariants = false;
+  /// Count after every pass the triangles folded against the input (count_folded_against,
+  /// PassReport::folded); never changes the mesh. Also on with check_invariants. Default off.
+  bool count_folded = false;
   /// Keep a copy of the mesh after every pass in FinishResult::pass_meshes (`srmesh remesh
   /// --keep-stages`). Default off.
   bool keep_pass_meshes = false;
@@ -126,11 +129,15 @@ struct FinishOptions
 };
 
 /// What one pass did: its name and the number of elements it changed (moves, flips, splits,
-/// snaps, triangles dropped; for a relaxation, the moves it rejected).
+/// snaps, triangles dropped; for a relaxation, the moves it rejected), and the triangles of the
+/// mesh folded against the input after it.
 struct PassReport
 {
   std::string name;
   int count = 0;
+  /// Triangles folded against the input after the pass (count_folded_against); -1 when not
+  /// measured (FinishOptions::count_folded and check_invariants off).
+  int folded = -1;
 };
 
 /// A mesh being finished, the segment of each of its faces (which follows face edits) and what

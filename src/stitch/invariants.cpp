@@ -1,6 +1,8 @@
 #include "stitch/invariants.h"
 
 #include "mesh/topology.h"
+#include "quality/quality.h"
+#include "stitch/projection.h"
 
 namespace srmesh
 {
@@ -49,6 +51,11 @@ void check_invariants(const TriMesh& mesh, const MeshInvariants& expected, const
   {
     throw ProcessingError("invariants broken after " + pass + ": " + violation);
   }
+}
+
+int count_folded_against(const TriMesh& mesh, const SurfaceProjector& projector)
+{
+  return count_folded(folded_triangles(mesh, projector.surface_query(), 1));
 }
 
 } // namespace srmesh

@@ -1,5 +1,6 @@
 // The topological invariants every stitching pass keeps: a manifold, consistently oriented mesh
-// with the Euler characteristic and the number of boundary loops it started with.
+// with the Euler characteristic and the number of boundary loops it started with; and the
+// folded triangles each pass is measured for (reported, not an invariant).
 #pragma once
 
 #include "mesh/tri_mesh.h"
@@ -8,6 +9,8 @@
 
 namespace srmesh
 {
+
+class SurfaceProjector;
 
 struct MeshInvariants
 {
@@ -27,5 +30,10 @@ std::string invariant_violation(const TriMesh& mesh, const MeshInvariants& expec
 /// invariant (see invariant_violation).
 void check_invariants(const TriMesh& mesh, const MeshInvariants& expected,
   const std::string& pass);
+
+/// Faces of `mesh` folded against the surface `projector` holds (folded_triangles() of
+/// quality/quality.h, on the projector's closest-point tree, one thread): a face whose normal is
+/// more than 90 degrees from that of the input triangle nearest to its centroid.
+int count_folded_against(const TriMesh& mesh, const SurfaceProjector& projector);
 
 } // namespace srmesh

@@ -41,6 +41,8 @@ public:
   Vec3 onto_boundary(const Vec3& p, bool* ok = nullptr) const;
   bool has_boundary() const { return boundary_query_ != nullptr; }
   const TriMesh& surface() const { return *surface_; }
+  /// The closest-point tree over the surface's triangles.
+  const ClosestPointQuery& surface_query() const { return surface_query_; }
 
 private:
   const TriMesh* surface_;

@@ -1,6 +1,7 @@
 #include "stitch/stitch.h"
 
 #include "mesh/topology.h"
+#include "stitch/invariants.h"
 #include "stitch/projection.h"
 
 #include <exception>
@@ -110,18 +111,23 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   result.merged_vertices = merged.merged_vertices;
   result.strip_faces = merged.strip_faces;
   result.corner_faces = merged.corner_faces;
+  const SurfaceProjector projector(input);
+  const bool count_folded = options.count_folded || options.check_invariants;
+  const auto folded = [&]() {
+    return count_folded ? count_folded_against(result.mesh, projector) : -1;
+  };
   std::vector<PassReport> steps{ { "merge_submeshes",
-    merged.merged_vertices + merged.strip_faces + merged.corner_faces } };
+    merged.merged_vertices + merged.strip_faces + merged.corner_faces, folded() } };
   std::vector<TriMesh> step_meshes;
   if (options.keep_pass_meshes)
   {
     step_meshes.push_back(result.mesh);
   }
 
-  const SurfaceProjector projector(input);
   if (options.project)
   {
-    steps.push_back({ "project_onto_input", project_onto_input(result.mesh, projector) });
+    const int moved = project_onto_input(result.mesh, projector);
+    steps.push_back({ "project_onto_input", moved, folded() });
     if (options.keep_pass_meshes)
     {
       step_meshes.push_back(result.mesh);
@@ -155,7 +161,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     result.feature_chains_skipped = featured.feature_chains_skipped;
   }
   steps.insert(steps.end(), result.passes.begin(), result.passes.end());
-  steps.push_back({ "prefer_features", use_features ? 1 : 0 });
+  steps.push_back({ "prefer_features", use_features ? 1 : 0, folded() });
   result.passes = std::move(steps);
   if (options.keep_pass_meshes)
   {
