@@ -14,6 +14,10 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+# Installed binaries find srmesh's own libraries next to them or in ../lib (cmake --install
+# --prefix P: P/bin/srmesh runs without the build tree); VTK and the rest are system libraries.
+file(RELATIVE_PATH SRMESH_BIN_TO_LIB "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN")
 
 option(SRMESH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(SRMESH_SANITIZE)
@@ -24,13 +28,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
-# Debian's OpenSubdiv CMake package names static libraries that are not shipped: find it by hand.
-find_path(OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
-find_library(OSD_CPU_LIBRARY NAMES osdCPU REQUIRED)
-add_library(srmesh_opensubdiv INTERFACE IMPORTED)
-set_target_properties(srmesh_opensubdiv PROPERTIES
-  INTERFACE_INCLUDE_DIRECTORIES "${OSD_INCLUDE_DIR}"
-  INTERFACE_LINK_LIBRARIES "${OSD_CPU_LIBRARY}")
+include(cmake/SRMeshOpenSubdiv.cmake)
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
@@ -50,11 +48,14 @@ vtk_module_scan(
   REQUEST_MODULES SRMesh::Filters
   PROVIDES_MODULES srmesh_modules
   ENABLE_TESTS OFF)
+set(SRMESH_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/SRMesh")
 vtk_module_build(
   MODULES ${srmesh_modules}
+  PACKAGE SRMesh
+  INSTALL_EXPORT SRMesh
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/srmesh"
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/srmesh"
+  CMAKE_DESTINATION "${SRMESH_CMAKE_DIR}"
   VERSION ${PROJECT_VERSION})
 
 set(SRMESH_PYTHON_DIR "lib/python3/dist-packages")
@@ -66,8 +67,32 @@ vtk_module_wrap_python(
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)
-configure_file(filters/python/__init__.py
-  "${CMAKE_BINARY_DIR}/${SRMESH_PYTHON_DIR}/srmesh/__init__.py" COPYONLY)
+# __init__.py knows the VTK it was built against and refuses another (issue 17).
+configure_file(filters/python/__init__.py.in
+  "${CMAKE_BINARY_DIR}/${SRMESH_PYTHON_DIR}/srmesh/__init__.py" @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/${SRMESH_PYTHON_DIR}/srmesh/__init__.py"
+  DESTINATION "${SRMESH_PYTHON_DIR}/srmesh")
+
+# find_package(SRMesh) from an install prefix gives SRMesh::Filters (and SRMesh::srmesh_core,
+# which it links privately) with VTK, Eigen and Threads found.
+include(CMakePackageConfigHelpers)
+# Every VTK module the filters link, private ones too: the imported SRMesh::Filters names them
+# (IMPORTED_LINK_DEPENDENT_LIBRARIES), so the package must find them all.
+file(STRINGS filters/vtk.module _module_lines REGEX "^ *VTK::")
+string(REGEX REPLACE " *VTK::" "" SRMESH_VTK_COMPONENTS "${_module_lines}")
+string(REPLACE ";" " " SRMESH_VTK_COMPONENTS "${SRMESH_VTK_COMPONENTS}")
+math(EXPR _vtk_next_minor "${VTK_MINOR_VERSION} + 1")
+set(SRMESH_VTK_RANGE "${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION}...<${VTK_MAJOR_VERSION}.${_vtk_next_minor}")
+configure_package_config_file(cmake/SRMeshConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${SRMESH_CMAKE_DIR}/SRMeshConfig.cmake"
+  INSTALL_DESTINATION "${SRMESH_CMAKE_DIR}")
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${SRMESH_CMAKE_DIR}/SRMeshConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/${SRMESH_CMAKE_DIR}/SRMeshConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${SRMESH_CMAKE_DIR}/SRMeshConfigVersion.cmake"
+  DESTINATION "${SRMESH_CMAKE_DIR}")
 
 add_subdirectory(apps)
 

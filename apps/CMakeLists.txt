@@ -43,3 +43,5 @@ target_link_libraries(srmesh_cli PUBLIC srmesh_peers srmesh_core SRMesh::Filters
 add_executable(srmesh ${SRMESH_APP_COMMANDS})
 target_link_libraries(srmesh PRIVATE srmesh_cli srmesh_core SRMesh::Filters ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS srmesh MODULES ${VTK_LIBRARIES})
+set_target_properties(srmesh PROPERTIES INSTALL_RPATH "$ORIGIN/${SRMESH_BIN_TO_LIB}")
+install(TARGETS srmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -41,3 +41,10 @@ foreach(py IN LISTS SRMESH_PY_TESTS)
   set_tests_properties(python.${name} PROPERTIES RESOURCE_LOCK x11 ENVIRONMENT
     "PYTHONPATH=${SRMESH_PYTHONPATH};SRMESH_TESTING_DATA=${SRMESH_TESTING_DATA};SRMESH_BINARY=${CMAKE_BINARY_DIR}/bin/srmesh;SRMESH_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endforeach()
+
+# Install into a temporary prefix, build a consumer of find_package(SRMesh) there, import the
+# Python package and run the program from the prefix (issue 14).
+add_test(NAME install.prefix_consumer_python
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh" "${CMAKE_BINARY_DIR}"
+  "${PROJECT_SOURCE_DIR}")
+set_tests_properties(install.prefix_consumer_python PROPERTIES TIMEOUT 600)
