@@ -4,6 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
+# The ParaView plugin, in its own build tree build-paraview/, and its pvpython/pvbatch tests.
+scripts/build-paraview-plugin.sh
 # Debian's VTK renders through X only (no OSMesa/EGL): the tests run under a virtual X server.
 # The tests that open X windows run one at a time (RESOURCE_LOCK x11); a failing test is run
 # once more (--repeat until-pass:2) because Xvfb has been seen to refuse a connection under load.
