@@ -79,6 +79,10 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Pin sites at input points farther than this fraction of the diagonal from the first result and run the later stages again; 0: one pass.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SamplingEdgeRatio" command="SetSamplingEdgeRatio" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Resample the input before the segmentation: split edges longer than this times the output's edge length, without moving the surface; 0: off.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="KeepStages" command="SetKeepStages" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Keep the stage results of the kept pass (vtkSRRemesher::GetStageOutput; costs memory).</Documentation>
