@@ -26,7 +26,8 @@ enum class SnapOutcome
 // neighbours, nearest first, none snapped or on the boundary yet: the first whose move keeps
 // its triangles well shaped and unturned goes onto the point; failing that, when the miss
 // exceeds the partial threshold, the nearest one moves part of the way.
-SnapOutcome snap_one(TriMesh& mesh, const Topology& topo, const ClosestPointQuery& in_query,
+SnapOutcome snap_one(TriMesh& mesh, const Topology& topo, const TriMesh& input,
+  const ClosestPointQuery& in_query,
   std::vector<char>& moved, const Vec3& target, double miss, int hit_face,
   const SnapOptions& options, double tau_partial)
 {
@@ -45,6 +46,12 @@ SnapOutcome snap_one(TriMesh& mesh, const Topology& topo, const ClosestPointQuer
   cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
   int tried = 0;
   SnapOutcome outcome = SnapOutcome::None;
+  const auto folded = [&](const Vec3& normal, const Face& t) {
+    const Vec3 c = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
+    const Face& g = input.faces[in_query.closest(c).face];
+    const Vec3 m = (input.points[g[1]] - input.points[g[0]]).cross(input.points[g[2]] - input.points[g[0]]);
+    return normal.dot(m) < 0.0;
+  };
   // Phase 0: full snaps of the candidates; phase 1: a partial move of the nearest one.
   for (int phase = 0; phase < 2 && outcome == SnapOutcome::None; ++phase)
   {
@@ -67,13 +74,16 @@ SnapOutcome snap_one(TriMesh& mesh, const Topology& topo, const ClosestPointQuer
       const Vec3 old = mesh.points[best];
       std::vector<double> before;
       std::vector<Vec3> before_n;
+      std::vector<char> before_folded;
       for (const int* f = topo.vertex_faces_begin(best); f != topo.vertex_faces_end(best); ++f)
       {
         const Face& t = mesh.faces[*f];
         before.push_back(triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
         before_n.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
+        before_folded.push_back(options.refuse_folds && folded(before_n.back(), t));
       }
-      // Does `best` at x keep its triangles well shaped and unturned?
+      // Does `best` at x keep its triangles well shaped, unturned and facing the input's way
+      // (a triangle folded against the input triangle nearest to its centroid is refused)?
       auto acceptable = [&](const Vec3& x, double min_angle) {
         mesh.points[best] = x;
         int k = 0;
@@ -85,7 +95,7 @@ SnapOutcome snap_one(TriMesh& mesh, const Topology& topo, const ClosestPointQuer
           // No triangle may turn over (tips and groove bottoms make steep but unfolded ones).
           const double len = n.norm() * before_n[k].norm();
           const double turn = len > 0 ? n.dot(before_n[k]) / len : -1.0;
-          if ((a < min_angle && a < before[k]) || turn < 0.1)
+          if ((a < min_angle && a < before[k]) || turn < 0.1 || (options.refuse_folds && folded(n, t) && !before_folded[k]))
           {
             mesh.points[best] = old;
             return false;
@@ -251,7 +261,7 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
       {
         break;
       }
-      const SnapOutcome outcome = snap_one(mesh, topo, in_query, moved, input.points[p], dist[p],
+      const SnapOutcome outcome = snap_one(mesh, topo, input, in_query, moved, input.points[p], dist[p],
         face[p], options, tau_partial);
       if (outcome == SnapOutcome::None)
       {

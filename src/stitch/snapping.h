@@ -20,6 +20,12 @@ struct SnapOptions
   /// coarsely deviates about that much from a curved input anyway, and snapping its vertices
   /// onto every such point turns its triangles into slivers. 0: the diagonal threshold alone.
   double edge_ratio = 0.5;
+  /// Refuse a snap that folds one of the vertex's triangles against the input (its normal more
+  /// than 90 degrees from that of the input triangle nearest to its centroid; a triangle
+  /// folded before may stay so). Default off: on the hard corpus it lowers the folded share
+  /// (median 3.0 -> 2.2%) but raises the Hausdorff distance (median 3.7 -> 4.3%), and on the
+  /// shared camel head at 30% from 1.2 to 1.6% (docs/remesher.md).
+  bool refuse_folds = false;
   /// A snap must leave every incident triangle with a smallest angle of at least this
   /// (degrees) or no worse than before. Default 15.
   double min_angle = 15.0;
