@@ -362,3 +362,37 @@ TEST(RemeshImage, RockerArm)
   const RemeshRun r = remesh("rocker_arm.obj", 3000);
   expect_render_matches(r.pipeline.result(), "remesh_rocker_arm");
 }
+
+// A torus cannot be cut into fewer than a few disk segments: a target of 8 vertices is refused
+// by a note as soon as the calibration knows it, before the fit, with the count it reaches.
+TEST(Remesh, UnreachableTargetIsSaidBeforeTheFit)
+{
+  RemeshOptions o;
+  o.target_vertices = 8;
+  o.pin_threshold = 0.0;
+  std::string stage;
+  std::vector<std::string> notes_at_stage;
+  o.progress = [&stage](const std::string& s, double) {
+    stage = s;
+    return true;
+  };
+  o.log = [&](const std::string& note) { notes_at_stage.push_back(stage + ": " + note); };
+  const RemeshResult r = srmesh::remesh(test::torus(32, 16, 1.0, 0.35), o);
+  ASSERT_FALSE(notes_at_stage.empty());
+  const std::string& first = notes_at_stage.front();
+  EXPECT_NE(first.find("warning: the vertex target 8 cannot be reached on this surface (1 "
+                       "component(s), Euler characteristic 0, 0 boundary loop(s))"),
+    std::string::npos)
+    << first;
+  EXPECT_EQ(first.find("fitting"), std::string::npos) << first;
+  // The count it reaches is the layout's prediction (V + E per Loop level), which the stitch
+  // changes by a few vertices.
+  const std::size_t at = first.find("segments, about ");
+  ASSERT_NE(at, std::string::npos) << first;
+  const long reach = std::stol(first.substr(at + 16));
+  EXPECT_NEAR(double(reach), double(r.mesh.num_vertices()), 0.1 * r.mesh.num_vertices());
+  for (const std::string& n : notes_at_stage)
+  {
+    EXPECT_EQ(n.find("% off the target"), std::string::npos) << "said twice: " << n;
+  }
+}
