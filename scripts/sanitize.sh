@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds srmesh with AddressSanitizer + UndefinedBehaviorSanitizer into build-asan/ and runs
 # 1. the C++ test suite under them (the Python tests that load the srmesh Python module are
-#    skipped: Debian's python3 is not built with ASan and would need the runtime preloaded);
+#    skipped: Debian's python3 is not built with ASan and would need the runtime preloaded; so
+#    is the install test, which imports the installed module);
 # 2. the command-line robustness harness (tests/python/test_robustness.py, ~90 bad inputs) and
 #    the randomised full-pipeline test with the ASan build of `srmesh`: the harness is plain
 #    Python (vtk + numpy) and only starts the instrumented program. An ASan/UBSan report aborts
@@ -17,7 +18,7 @@ cd build-asan
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 start=$(date +%s)
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 --repeat until-pass:2 -E '^python\.' "$@"
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 --repeat until-pass:2 -E '^(python|install)\.' "$@"
 echo "sanitize: C++ tests took $(( $(date +%s) - start )) s"
 if [[ "${SRMESH_SANITIZE_SKIP_CLI:-0}" != 1 ]]; then
   start=$(date +%s)
