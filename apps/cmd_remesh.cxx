@@ -1,5 +1,6 @@
 // srmesh remesh IN -o OUT [--target-vertices N | --sites M] [--levels L] ...
 #include "cli.h"
+#include "hierarchy_io.h"
 #include "progress.h"
 #include "remesh_pipeline.h"
 #include "render.h"
@@ -36,7 +37,8 @@ void print_help()
   std::cout
     << "usage: srmesh remesh IN -o OUT [--target-vertices N | --sites M] [--levels L]\n"
        "                     [--lloyd-iterations K] [--seed S] [--stats FILE.json]\n"
-       "                     [--render FILE.png] [--keep-stages DIR] [--quiet]\n\n"
+       "                     [--render FILE.png] [--keep-stages DIR] [--quiet]\n"
+       "                     [--connectivity free|semi-regular] [--hierarchy DIR]\n\n"
        "Curvature-adapted semi-regular remeshing (the paper's whole method): clean the input,\n"
        "curvature, CVT segmentation + geodesic labelling, one polygon patch per segment, Loop\n"
        "subdivision + SDM fitting of every patch, stitching, tangential relaxation.\n\n"
@@ -81,6 +83,16 @@ void print_help()
        "                       default "
     << num(d.sampling_edge_ratio)
     << "; 0 = segment the input's own triangulation)\n"
+       "  --connectivity C     free (default): the finish flips, splits and collapses edges for\n"
+       "                       better triangles, giving up the subdivision hierarchy;\n"
+       "                       semi-regular: the output is the Loop (1-to-4) split of a base\n"
+       "                       mesh, --levels times, and the finish only moves vertices (no\n"
+       "                       feature finish: creases are not followed)\n"
+       "  --hierarchy DIR      with semi-regular: write DIR/level0.vtp (the base mesh) ..\n"
+       "                       DIR/levelL.vtp (= OUT), each level's points the first points of\n"
+       "                       the next, the point array ParentEdge (the two points of the\n"
+       "                       coarser level a point was inserted between; -1 -1 for inherited\n"
+       "                       points), and DIR/levels.json (srmesh stats of every level)\n"
        "  --no-repair          no edge flips / vertex moves for the last bad triangles\n"
        "  --no-features        do not keep sharp creases (feature lines) on the output\n"
        "  --feature-angle A    dihedral angle (degrees) of a feature edge (default "
@@ -155,6 +167,19 @@ int remesh_main(int argc, char** argv)
   {
     srmesh::cli::claim_output(render_path, { "png" });
   }
+  const std::string connectivity = args.get("connectivity", "free");
+  if (connectivity != "free" && connectivity != "semi-regular")
+  {
+    throw srmesh::cli::usage_error(
+      "--connectivity must be 'free' or 'semi-regular', got '" + connectivity + "'");
+  }
+  o.connectivity = connectivity == "semi-regular" ? srmesh::Connectivity::SemiRegular
+                                                  : srmesh::Connectivity::Free;
+  const std::string hierarchy = args.get("hierarchy", "");
+  if (args.has("hierarchy") && o.connectivity != srmesh::Connectivity::SemiRegular)
+  {
+    throw srmesh::cli::usage_error("--hierarchy needs --connectivity semi-regular");
+  }
   const bool bars = srmesh::cli::progress_wanted(args.flag("quiet"));
   args.finish();
 
@@ -166,6 +191,10 @@ int remesh_main(int argc, char** argv)
   if (!stages.empty())
   {
     srmesh::cli::prepare_stage_directory(stages);
+  }
+  if (!hierarchy.empty())
+  {
+    srmesh::cli::prepare_hierarchy_directory(hierarchy);
   }
   auto input = srmesh::cli::read_mesh(in_path);
   o.keep_stages = !stages.empty();
@@ -184,6 +213,10 @@ int remesh_main(int argc, char** argv)
   if (!stages.empty())
   {
     srmesh::cli::write_stages(pipeline, stages);
+  }
+  if (!hierarchy.empty())
+  {
+    srmesh::cli::write_hierarchy(pipeline.core.hierarchy, input, hierarchy);
   }
   if (!stats_path.empty())
   {

@@ -1,5 +1,6 @@
 // srmesh stats MESH [--ref REF] [--json]
 #include "cli.h"
+#include "hierarchy_io.h"
 
 #include "stats_report.h"
 #include "vtkSRMeshQuality.h"
@@ -20,7 +21,8 @@ int stats_main(int argc, char** argv)
   if (args.help())
   {
     std::cout
-      << "usage: srmesh stats MESH [--ref REF] [--json] [--samples N] [-o OUT.vtp]\n\n"
+      << "usage: srmesh stats MESH [--ref REF] [--json] [--samples N] [-o OUT.vtp]\n"
+         "                    [--hierarchy DIR]\n\n"
          "Triangle quality and topology statistics of MESH (vtkSRMeshQuality):\n"
          "  vertices              vertices used by faces\n"
          "  triangles             number of triangles (polygons are triangulated)\n"
@@ -43,10 +45,16 @@ int stats_main(int argc, char** argv)
          "and the triangles of MESH folded against REF (normal more than 90 degrees from that of\n"
          "the REF triangle nearest to the triangle's centroid):\n"
          "  folded_triangles      their number\n"
-         "  folded_triangles_pct  percent of MESH's triangles\n\n"
+         "  folded_triangles_pct  percent of MESH's triangles\n"
+         "With --hierarchy DIR (written by srmesh remesh --connectivity semi-regular):\n"
+         "  hierarchy_levels          L: DIR holds level0.vtp .. levelL.vtp (-1: none)\n"
+         "  subdivision_connectivity  true when every level is the 1-to-4 split of the one\n"
+         "                            below (by ParentEdge) and MESH has the finest level's\n"
+         "                            points and triangles; what fails is said on stderr\n\n"
          "options:\n"
          "  --ref REF      reference surface for the distances and folded triangles\n"
          "  --json         print one JSON object with exactly the keys above\n"
+         "  --hierarchy DIR  check the semi-regular hierarchy folder DIR of MESH\n"
          "  --samples N    sample points per surface besides the vertices (default 0 = automatic:\n"
          "                 4 x triangles of the larger mesh, clamped to [50000, 1000000])\n"
          "  -o OUT         also write MESH with the cell arrays Quality, MinAngle and (with --ref)\n"
@@ -60,6 +68,11 @@ int stats_main(int argc, char** argv)
     throw srmesh::cli::usage_error("--ref needs a file name (see srmesh stats --help)");
   }
   const bool json = args.flag("json");
+  const std::string hierarchy = args.get("hierarchy", "");
+  if (args.has("hierarchy") && hierarchy.empty())
+  {
+    throw srmesh::cli::usage_error("--hierarchy needs a directory (see srmesh stats --help)");
+  }
   const long samples = args.get_int("samples", 0, 0, 100000000);
   const std::string out = args.get("output", "");
   if (!out.empty())
@@ -87,7 +100,17 @@ int stats_main(int argc, char** argv)
     srmesh::cli::write_mesh(filter->GetOutput(), out);
   }
 
-  const srmesh::cli::StatRows rows = srmesh::cli::stats_rows(filter);
+  srmesh::cli::StatRows rows = srmesh::cli::stats_rows(filter);
+  if (!hierarchy.empty())
+  {
+    const srmesh::cli::HierarchyCheck c = srmesh::cli::check_hierarchy_directory(hierarchy, mesh);
+    rows.emplace_back("hierarchy_levels", std::to_string(c.levels));
+    rows.emplace_back("subdivision_connectivity", c.problem.empty() ? "true" : "false");
+    if (!c.problem.empty())
+    {
+      std::cerr << "stats: no subdivision connectivity: " << c.problem << "\n";
+    }
+  }
   std::cout << (json ? srmesh::cli::stats_json(rows) + "\n" : srmesh::cli::stats_table(rows));
   return 0;
 }

@@ -7,6 +7,8 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <string>
@@ -33,6 +35,87 @@ Refiner fan_refiner(int n, int L)
   Refiner refiner = make_refiner(
     vpf, fv, n + 1, sharp, Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER, L);
   return refiner;
+}
+
+// Dyadic barycentric coordinates of the level-L vertices of patch s's fan (fan vertex 0 is the
+// centre, 1 + i the corner0 of side i): every vertex child keeps its parent's weights and every
+// edge child gets the mean of its edge's, in integers summing to 2^L.
+std::vector<BaseCoordinate> base_coordinates(
+  const Far::TopologyRefiner& refiner, const PatchLayout& layout, int s, int L)
+{
+  const Patch& patch = layout.patches[s];
+  const int n = static_cast<int>(patch.sides.size());
+  std::vector<int> control(n + 1);
+  control[0] = layout.center_vertex(s);
+  for (int i = 0; i < n; ++i)
+  {
+    control[1 + i] = layout.corner_vertex(patch.sides[i].corner0);
+  }
+  // Per vertex: up to three (fan vertex, weight) pairs.
+  using Weights = std::array<std::pair<int, int>, 3>;
+  const Weights none{ { { -1, 0 }, { -1, 0 }, { -1, 0 } } };
+  std::vector<Weights> w(n + 1, none);
+  for (int v = 0; v <= n; ++v)
+  {
+    w[v][0] = { v, 1 << L };
+  }
+  for (int l = 0; l < L; ++l)
+  {
+    const Far::TopologyLevel& lev = refiner.GetLevel(l);
+    std::vector<Weights> next(refiner.GetLevel(l + 1).GetNumVertices(), none);
+    for (int v = 0; v < lev.GetNumVertices(); ++v)
+    {
+      next[lev.GetVertexChildVertex(v)] = w[v];
+    }
+    for (int e = 0; e < lev.GetNumEdges(); ++e)
+    {
+      const auto ev = lev.GetEdgeVertices(e);
+      std::map<int, int> sum;
+      for (const int end : { ev[0], ev[1] })
+      {
+        for (const auto& [fan_vertex, weight] : w[end])
+        {
+          if (fan_vertex >= 0)
+          {
+            sum[fan_vertex] += weight;
+          }
+        }
+      }
+      if (sum.size() > 3)
+      {
+        throw ProcessingError("fit_submeshes: a refined edge of patch " + std::to_string(s) +
+          " spans more than one fan triangle");
+      }
+      Weights& mid = next[lev.GetEdgeChildVertex(e)];
+      int k = 0;
+      for (const auto& [fan_vertex, weight] : sum)
+      {
+        mid[k++] = { fan_vertex, weight / 2 };
+      }
+    }
+    w.swap(next);
+  }
+  std::vector<BaseCoordinate> base(w.size());
+  for (std::size_t v = 0; v < w.size(); ++v)
+  {
+    std::array<std::pair<int, int>, 3> c{ { { -1, 0 }, { -1, 0 }, { -1, 0 } } };
+    int k = 0;
+    for (const auto& [fan_vertex, weight] : w[v])
+    {
+      if (fan_vertex >= 0 && weight > 0)
+      {
+        c[k++] = { control[fan_vertex], weight };
+      }
+    }
+    std::sort(c.begin(), c.begin() + k);
+    for (int j = 0; j < k; ++j)
+    {
+      base[v].vertex[j] = c[j].first;
+      base[v].weight[j] = c[j].second;
+    }
+    base[v].segment = k == 3 ? s : -1;
+  }
+  return base;
 }
 
 // Side chains at level L: side i runs corner i -> corner i+1 with m + 1 vertices.
@@ -258,6 +341,7 @@ Submesh PatchFitter::fit(int s) const
     const auto t = last.GetFaceVertices(f);
     sub.mesh.faces.push_back({ t[0], t[1], t[2] });
   }
+  sub.base = base_coordinates(*refiner, layout_, s, L);
   return sub;
 }
 

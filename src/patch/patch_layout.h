@@ -5,6 +5,8 @@
 
 #include "mesh/tri_mesh.h"
 
+#include <array>
+#include <tuple>
 #include <vector>
 
 namespace srmesh
@@ -66,6 +68,28 @@ struct PatchLayout
   int corner_vertex(int c) const { return static_cast<int>(patches.size()) + c; }
 };
 
+/// Where a refined vertex sits on the base mesh (the control mesh of the layout): up to three
+/// control-mesh vertices (PatchLayout::center_vertex / corner_vertex, ascending, -1 unused) with
+/// integer weights summing to 2^L, the vertex's dyadic barycentric coordinates on its fan
+/// triangle. A vertex inside a fan triangle (three weights) also names its patch, so that two
+/// triangles on the same three control vertices cannot meet; one on a base edge or vertex does
+/// not (both patches of an arc give it the same coordinate). This is what identifies a vertex
+/// across the levels of the semi-regular hierarchy (remesh/hierarchy.h).
+struct BaseCoordinate
+{
+  std::array<int, 3> vertex{ { -1, -1, -1 } };
+  std::array<int, 3> weight{ { 0, 0, 0 } };
+  int segment = -1;
+  bool operator<(const BaseCoordinate& o) const
+  {
+    return std::tie(vertex, weight, segment) < std::tie(o.vertex, o.weight, o.segment);
+  }
+  bool operator==(const BaseCoordinate& o) const
+  {
+    return vertex == o.vertex && weight == o.weight && segment == o.segment;
+  }
+};
+
 /// One fitted, refined patch (paper 3.2): the patch fan Loop-subdivided L times, at its fitted
 /// limit positions. Boundary vertices carry where they sit on the layout, so the stitcher can
 /// match them with the neighbour's.
@@ -77,6 +101,7 @@ struct Submesh
   std::vector<int> arc;         ///< per vertex: arc id for non-corner boundary vertices, or -1
   std::vector<int> arc_param;   ///< per vertex on an arc: 1 .. 2^L - 1 from the arc's corner0
   std::vector<double> fit_error; ///< RMS distance / bbox diagonal after each fitting iteration
+  std::vector<BaseCoordinate> base; ///< per vertex: its place on the base mesh
 };
 
 } // namespace srmesh

@@ -34,6 +34,7 @@ struct Pass
   TriMesh mesh;
   std::vector<int> face_segment;
   ZeroAreaRepair zero_area;
+  SemiRegularHierarchy hierarchy;
 };
 
 // A stage's share of the progress bar: the whole run is mapped onto [0, 1] as clean 0-0.03,
@@ -167,6 +168,11 @@ void Remesher::check_settings()
   if (exact)
   {
     target_ = 0;
+  }
+  if (o_.connectivity == Connectivity::SemiRegular && o_.stitch.mode == StitchMode::PaperStrips)
+  {
+    throw InvalidParameter("semi-regular connectivity needs the merged stitching, not the "
+      "paper's strips");
   }
 }
 
@@ -332,7 +338,9 @@ void Remesher::fit_and_stitch(Pass& pass)
   pass.submeshes = fit_submeshes(*surface_, pass.segmentation, pass.layout, fo);
   r_.seconds.fit += since(t);
 
+  const bool semi_regular = o_.connectivity == Connectivity::SemiRegular;
   StitchOptions so = o_.stitch;
+  so.keep_connectivity = so.keep_connectivity || semi_regular;
   so.keep_pass_meshes = so.keep_pass_meshes || o_.keep_stages;
   so.count_folded = so.count_folded || o_.keep_stages;
   so.progress = pass_progress("stitching", 0.8, 1.0);
@@ -355,7 +363,17 @@ void Remesher::fit_and_stitch(Pass& pass)
     pass.stitch.face_segment.clear();
     pass.submeshes = std::vector<Submesh>();
   }
-  pass.zero_area = repair_zero_area(pass.mesh, &pass.face_segment);
+  if (semi_regular)
+  {
+    pass.hierarchy = build_hierarchy(pass.mesh, pass.stitch.base, pass.layout, o_.fit.levels);
+    pass.stitch.base.clear();
+    pass.mesh = pass.hierarchy.levels.back();
+    pass.face_segment = pass.hierarchy.face_segment;
+  }
+  else
+  {
+    pass.zero_area = repair_zero_area(pass.mesh, &pass.face_segment);
+  }
   check_output_mesh(pass.mesh, "the remeshed surface");
 }
 
@@ -545,6 +563,7 @@ RemeshResult Remesher::run()
   r_.zero_area = kept_.zero_area;
   r_.mesh = std::move(kept_.mesh);
   r_.face_segment = std::move(kept_.face_segment);
+  r_.hierarchy = std::move(kept_.hierarchy);
   const long made = r_.mesh.num_vertices();
   if (target_ > 0 && !reach_warned_ && std::abs(double(made - target_)) > 0.15 * double(target_))
   {

@@ -9,6 +9,7 @@
 #include "fit/subdivision_fit.h"
 #include "patch/patch_builder.h"
 #include "remesh/calibration.h"
+#include "remesh/hierarchy.h"
 #include "remesh/missed_points.h"
 #include "remesh/zero_area.h"
 #include "segment/segmentation.h"
@@ -25,6 +26,17 @@ namespace srmesh
 /// "patches", "fitting", "stitching") and the fraction of the whole run done, in [0, 1].
 /// Returning false aborts the run (remesh() throws Aborted).
 using RemeshProgress = std::function<bool(const std::string& stage, double fraction)>;
+
+/// What the output's connectivity may be (RemeshOptions::connectivity).
+enum class Connectivity
+{
+  /// The finishing passes may flip, split and collapse edges for better triangles: the output
+  /// has no subdivision hierarchy.
+  Free = 0,
+  /// The output is the fit.levels-fold 1-to-4 split of the base mesh (the patch fans), and
+  /// RemeshResult::hierarchy holds every level; stitching only moves vertices.
+  SemiRegular = 1,
+};
 
 /// Every setting of the remesher, with its default; the CLI's help and vtkSRRemesher read
 /// their defaults from here.
@@ -63,6 +75,11 @@ struct RemeshOptions
   /// a coarse or sliver input triangulation does not shape the segments. 0 = off; not used
   /// with exact sites or paper strips.
   double sampling_edge_ratio = 2.0;
+  /// Free, or SemiRegular: stitching keeps the merged connectivity
+  /// (FinishOptions::keep_connectivity), the zero-area repair does not run (a segmentation
+  /// whose result has a zero-area triangle is drawn again), and the levels are returned. Not
+  /// with paper strips. Default Free.
+  Connectivity connectivity = Connectivity::Free;
   /// Refuses (InvalidParameter) runs whose output would have more triangles than this.
   double max_output_triangles = 1e7;
   /// Keep the stage results of the kept pass in RemeshResult::stages, and the mesh after every
@@ -128,6 +145,8 @@ struct RemeshResult
   RemeshSeconds seconds;
   std::vector<std::string> notes;
   RemeshStages stages;           ///< filled with RemeshOptions::keep_stages
+  /// With Connectivity::SemiRegular: the base mesh and every level, the last one `mesh`.
+  SemiRegularHierarchy hierarchy;
 };
 
 /// Remeshes `input`. Throws InvalidInput when nothing usable is left after cleaning,

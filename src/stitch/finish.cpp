@@ -128,10 +128,13 @@ void second_snap(FinishResult& r, const TriMesh& input, const SurfaceProjector& 
 void finish_boundary(FinishResult& r, const SurfaceProjector& projector, const FinishOptions& o,
   PassLog& pass)
 {
-  r.boundary_apexes = pass("absorb_boundary_apexes",
-    absorb_boundary_apexes(r.mesh, projector, o.boundary_apexes, face_data(r)));
-  r.boundary_splits = pass("split_far_boundary_edges",
-    split_far_boundary_edges(r.mesh, projector, o.hole_chords, face_data(r)));
+  if (!o.keep_connectivity)
+  {
+    r.boundary_apexes = pass("absorb_boundary_apexes",
+      absorb_boundary_apexes(r.mesh, projector, o.boundary_apexes, face_data(r)));
+    r.boundary_splits = pass("split_far_boundary_edges",
+      split_far_boundary_edges(r.mesh, projector, o.hole_chords, face_data(r)));
+  }
   r.unprojected_fixes =
     pass("fix_degenerate_triangles", fix_degenerate_triangles(r.mesh, &projector));
 }
@@ -207,6 +210,7 @@ void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector&
 {
   TriMesh& mesh = r.mesh;
   PassLog pass(r, o, projector);
+  const bool edit = o.flip && !o.keep_connectivity;
   RelaxOptions relax = o.relax;
   if (o.progress)
   {
@@ -214,7 +218,7 @@ void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector&
   }
   r.relax_rejected_moves =
     pass("relax_on_surface", relax_on_surface(mesh, projector, relax).moves_rejected);
-  if (o.flip && relax.iterations > 0)
+  if (edit && relax.iterations > 0)
   {
     r.flips = pass("flip_bad_edges", flip_bad_edges(mesh, o.flips));
     if (r.flips > 0)
@@ -238,7 +242,17 @@ void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector&
     r.relax_rejected_moves +=
       pass("relax_around_snaps", relax_on_surface(mesh, projector, around).moves_rejected);
   }
-  if (o.flip)
+  if (o.flip && o.keep_connectivity)
+  {
+    // The vertex moves of the repairs alone.
+    pass("optimize_bad_triangles", optimize_bad_triangles(mesh, projector, o.optimize));
+    RepairOptions repair = o.repair;
+    repair.flips = false;
+    repair.fixed = per_vertex(r.snap.moved, mesh);
+    r.repair = repair_bad_triangles(mesh, projector, repair);
+    pass("repair_bad_triangles", r.repair.moves);
+  }
+  if (edit)
   {
     FlipOptions last = o.flips;
     last.max_min_angle = std::min(last.max_min_angle, o.last_flip_angle);
@@ -264,7 +278,7 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
   const FinishOptions& o)
 {
   const FeatureOptions& fo = o.features;
-  if (!fo.enabled || o.relax.iterations <= 0)
+  if (!fo.enabled || o.keep_connectivity || o.relax.iterations <= 0)
   {
     return false;
   }

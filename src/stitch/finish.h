@@ -82,6 +82,10 @@ struct FinishOptions
   /// The connectivity repairs: flips, vertex moves, far-edge flips and the local repair.
   /// Default on.
   bool flip = true;
+  /// Keep the merged mesh's connectivity: only vertex moves (relaxation, snapping, the
+  /// degenerate-triangle moves); no flip, split, collapse or removal, and no feature finish
+  /// (its band remeshing and flips edit). The semi-regular output needs it. Default off.
+  bool keep_connectivity = false;
   /// The first flip pass; the later flip passes use min(max_min_angle, last_flip_angle).
   FlipOptions flips;
   /// Angle (degrees) of the flip pass after snapping: only the worst triangles, since flips

@@ -69,10 +69,13 @@ struct Assembly
   std::vector<int> count;
   std::vector<Face> faces;
   std::vector<int> face_segment;
+  std::vector<BaseCoordinate> base;
+  bool base_agrees = true;
   int add_vertex()
   {
     sum.emplace_back(Vec3::Zero());
     count.push_back(0);
+    base.emplace_back();
     return static_cast<int>(sum.size()) - 1;
   }
 };
@@ -171,6 +174,11 @@ void merge_mid_curve(Assembly& as, const PatchLayout& layout, const std::vector<
         g = as.add_vertex();
       }
       gid[v] = g;
+      if (!s.base.empty())
+      {
+        as.base_agrees = as.base_agrees && (as.count[g] == 0 || as.base[g] == s.base[v]);
+        as.base[g] = s.base[v];
+      }
       as.sum[g] += s.mesh.points[v];
       as.count[g] += 1;
     }
@@ -370,6 +378,12 @@ MergeResult merge_submeshes(const PatchLayout& layout, const std::vector<Submesh
   }
   r.mesh.faces = std::move(as.faces);
   r.face_segment = std::move(as.face_segment);
+  const bool all_based = std::all_of(submeshes.begin(), submeshes.end(),
+    [](const Submesh& s) { return s.base.size() == s.mesh.points.size(); });
+  if (mode == StitchMode::MergeMidCurve && all_based && as.base_agrees)
+  {
+    r.base = std::move(as.base);
+  }
   return r;
 }
 

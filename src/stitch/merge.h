@@ -28,6 +28,9 @@ struct MergeResult
   int merged_vertices = 0;        ///< submesh vertices merged with a neighbour's
   int strip_faces = 0;            ///< faces made by the Q/R rule
   int corner_faces = 0;           ///< faces closing the holes at corners
+  /// Per vertex: its place on the base mesh (Submesh::base), when every submesh has one and the
+  /// merged copies agree (MergeMidCurve only); empty otherwise.
+  std::vector<BaseCoordinate> base;
 };
 
 /// Joins the submeshes in the way `mode` says; vertex positions are the mean of the submesh

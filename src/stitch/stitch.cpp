@@ -111,6 +111,10 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   result.merged_vertices = merged.merged_vertices;
   result.strip_faces = merged.strip_faces;
   result.corner_faces = merged.corner_faces;
+  if (options.keep_connectivity)
+  {
+    result.base = std::move(merged.base);
+  }
   const SurfaceProjector projector(input);
   const bool count_folded = options.count_folded || options.check_invariants;
   const auto folded = [&]() {

@@ -27,6 +27,9 @@ struct StitchResult : FinishResult
   int merged_vertices = 0;        ///< submesh vertices merged with a neighbour's
   int strip_faces = 0;            ///< faces made by the Q/R rule
   int corner_faces = 0;           ///< faces closing the holes at corners
+  /// With FinishOptions::keep_connectivity: per vertex of `mesh`, its place on the base mesh
+  /// (MergeResult::base; empty when the merge could not give it).
+  std::vector<BaseCoordinate> base;
 };
 
 /// Merges the submeshes into one mesh with the input's topology, projects it onto the input and

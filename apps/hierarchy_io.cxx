@@ -1,0 +1,185 @@
+#include "hierarchy_io.h"
+
+#include "cli.h"
+#include "stats_report.h"
+
+#include "vtkSRMeshConvertInternal.h"
+#include "vtkSRMeshQuality.h"
+
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace srmesh
+{
+namespace cli
+{
+
+namespace
+{
+std::string level_path(const std::string& dir, int k)
+{
+  return dir + "/level" + std::to_string(k) + ".vtp";
+}
+
+vtkSmartPointer<vtkPolyData> level_polydata(const SemiRegularHierarchy& h, int k)
+{
+  vtkSmartPointer<vtkPolyData> pd = bridge::to_polydata(h.levels[k]);
+  auto parent = vtkSmartPointer<vtkIntArray>::New();
+  parent->SetName("ParentEdge");
+  parent->SetNumberOfComponents(2);
+  parent->SetNumberOfTuples(static_cast<vtkIdType>(h.parent_edge[k].size()));
+  for (std::size_t i = 0; i < h.parent_edge[k].size(); ++i)
+  {
+    parent->SetTypedComponent(static_cast<vtkIdType>(i), 0, h.parent_edge[k][i][0]);
+    parent->SetTypedComponent(static_cast<vtkIdType>(i), 1, h.parent_edge[k][i][1]);
+  }
+  pd->GetPointData()->AddArray(parent);
+  return pd;
+}
+
+// The points and triangles of a level file, and its ParentEdge array.
+bool read_level(const std::string& path, TriMesh& mesh, std::vector<std::array<int, 2>>& parent,
+  std::string& problem)
+{
+  vtkSmartPointer<vtkPolyData> pd = read_mesh(path);
+  mesh = bridge::to_trimesh(pd, false);
+  vtkDataArray* a = pd->GetPointData()->GetArray("ParentEdge");
+  if (!a || a->GetNumberOfComponents() != 2 || a->GetNumberOfTuples() != pd->GetNumberOfPoints())
+  {
+    problem = path + " has no ParentEdge point array of 2 components";
+    return false;
+  }
+  parent.resize(a->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    parent[i] = { { static_cast<int>(a->GetComponent(i, 0)),
+      static_cast<int>(a->GetComponent(i, 1)) } };
+  }
+  return true;
+}
+} // namespace
+
+void prepare_hierarchy_directory(const std::string& dir)
+{
+  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+  {
+    throw usage_error("--hierarchy: cannot create '" + dir + "': " + std::strerror(errno));
+  }
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+  {
+    throw usage_error("--hierarchy: '" + dir + "' is not a directory");
+  }
+  if (::access(dir.c_str(), W_OK) != 0)
+  {
+    throw usage_error("--hierarchy: '" + dir + "' is not writable");
+  }
+  for (const std::string name : { std::string("levels.json"), std::string("level0.vtp") })
+  {
+    if (::lstat((dir + "/" + name).c_str(), &st) == 0)
+    {
+      throw usage_error("--hierarchy: '" + dir + "' already holds " + name +
+        " (choose a new or empty directory; nothing is overwritten)");
+    }
+  }
+}
+
+void write_hierarchy(const SemiRegularHierarchy& h, vtkPolyData* reference, const std::string& dir)
+{
+  std::string json = "[\n";
+  for (int k = 0; k <= h.num_levels(); ++k)
+  {
+    vtkSmartPointer<vtkPolyData> level = level_polydata(h, k);
+    auto quality = vtkSmartPointer<vtkSRMeshQuality>::New();
+    quality->SetInputData(level);
+    quality->SetReferenceData(reference);
+    run(quality);
+    StatRows rows = stats_rows(quality);
+    rows.insert(rows.begin(), { "level", std::to_string(k) });
+    json += stats_json(rows, "  ") + (k < h.num_levels() ? ",\n" : "\n");
+    write_mesh(level, level_path(dir, k));
+  }
+  json += "]\n";
+  const std::string path = dir + "/levels.json";
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp);
+    f << json;
+    f.flush();
+    if (!f)
+    {
+      f.close();
+      std::remove(tmp.c_str());
+      throw processing_error("cannot write '" + path + "'");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+  {
+    std::remove(tmp.c_str());
+    throw processing_error("cannot write '" + path + "': " + std::strerror(errno));
+  }
+  note_written(path);
+}
+
+HierarchyCheck check_hierarchy_directory(const std::string& dir, vtkPolyData* mesh)
+{
+  HierarchyCheck c;
+  TriMesh coarse, fine;
+  std::vector<std::array<int, 2>> parent;
+  struct stat st;
+  for (int k = 0; ::stat(level_path(dir, k).c_str(), &st) == 0; ++k)
+  {
+    if (!read_level(level_path(dir, k), fine, parent, c.problem))
+    {
+      return c;
+    }
+    if (k == 0)
+    {
+      for (const auto& p : parent)
+      {
+        if (p[0] != -1 || p[1] != -1)
+        {
+          c.problem = level_path(dir, 0) + " has a point with a parent edge";
+          return c;
+        }
+      }
+    }
+    else
+    {
+      const std::string problem = check_subdivision_connectivity(coarse, fine, parent);
+      if (!problem.empty())
+      {
+        c.problem = "level" + std::to_string(k) + ".vtp over level" + std::to_string(k - 1) +
+          ".vtp: " + problem;
+        return c;
+      }
+    }
+    c.levels = k;
+    coarse = std::move(fine);
+    fine = TriMesh();
+  }
+  if (c.levels < 0)
+  {
+    c.problem = "'" + dir + "' holds no level0.vtp";
+    return c;
+  }
+  const TriMesh m = bridge::to_trimesh(mesh, false);
+  if (m.num_vertices() != coarse.num_vertices() || m.faces != coarse.faces)
+  {
+    c.problem = "the mesh does not have the points and triangles of level" +
+      std::to_string(c.levels) + ".vtp";
+  }
+  return c;
+}
+
+} // namespace cli
+} // namespace srmesh
