@@ -5,6 +5,7 @@
 
 #include "vtkSRMeshConvertInternal.h"
 #include "vtkSRMeshQuality.h"
+#include "vtkSRStagesInternal.h"
 
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
@@ -28,22 +29,6 @@ namespace
 std::string level_path(const std::string& dir, int k)
 {
   return dir + "/level" + std::to_string(k) + ".vtp";
-}
-
-vtkSmartPointer<vtkPolyData> level_polydata(const SemiRegularHierarchy& h, int k)
-{
-  vtkSmartPointer<vtkPolyData> pd = bridge::to_polydata(h.levels[k]);
-  auto parent = vtkSmartPointer<vtkIntArray>::New();
-  parent->SetName("ParentEdge");
-  parent->SetNumberOfComponents(2);
-  parent->SetNumberOfTuples(static_cast<vtkIdType>(h.parent_edge[k].size()));
-  for (std::size_t i = 0; i < h.parent_edge[k].size(); ++i)
-  {
-    parent->SetTypedComponent(static_cast<vtkIdType>(i), 0, h.parent_edge[k][i][0]);
-    parent->SetTypedComponent(static_cast<vtkIdType>(i), 1, h.parent_edge[k][i][1]);
-  }
-  pd->GetPointData()->AddArray(parent);
-  return pd;
 }
 
 // The points and triangles of a level file, and its ParentEdge array.
@@ -98,7 +83,7 @@ void write_hierarchy(const SemiRegularHierarchy& h, vtkPolyData* reference, cons
   std::string json = "[\n";
   for (int k = 0; k <= h.num_levels(); ++k)
   {
-    vtkSmartPointer<vtkPolyData> level = level_polydata(h, k);
+    vtkSmartPointer<vtkPolyData> level = bridge::hierarchy_level_to_polydata(h, k);
     auto quality = vtkSmartPointer<vtkSRMeshQuality>::New();
     quality->SetInputData(level);
     quality->SetReferenceData(reference);

@@ -41,6 +41,8 @@ vtkSRRemesher::vtkSRRemesher()
   this->FeatureAngle = d.stitch.features.angle;
   this->PinThreshold = d.pin_threshold;
   this->SamplingEdgeRatio = d.sampling_edge_ratio;
+  this->Connectivity = d.connectivity == srmesh::Connectivity::SemiRegular ? SEMI_REGULAR : FREE;
+  this->SetNumberOfOutputPorts(2);
 }
 
 vtkSRRemesher::~vtkSRRemesher() = default;
@@ -65,6 +67,8 @@ void vtkSRRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "PinThreshold: " << this->PinThreshold << "\n";
   os << indent << "SamplingEdgeRatio: " << this->SamplingEdgeRatio << "\n";
+  os << indent << "Connectivity: " << (this->Connectivity == FREE ? "Free" : "SemiRegular")
+     << "\n";
   os << indent << "KeepStages: " << (this->KeepStages ? "On" : "Off") << "\n";
 }
 
@@ -79,6 +83,7 @@ int vtkSRRemesher::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* base = vtkPolyData::GetData(outputVector, 1);
   this->Stages->data.clear();
   this->Notes.clear();
   try
@@ -101,6 +106,8 @@ int vtkSRRemesher::RequestData(
     o.stitch.features.angle = this->FeatureAngle;
     o.pin_threshold = this->PinThreshold;
     o.sampling_edge_ratio = this->SamplingEdgeRatio;
+    o.connectivity = this->Connectivity == SEMI_REGULAR ? srmesh::Connectivity::SemiRegular
+                                                        : srmesh::Connectivity::Free;
     o.keep_stages = this->KeepStages != 0;
     o.progress = [this](const std::string& stage, double fraction) {
       this->SetProgressText(stage.c_str());
@@ -109,6 +116,10 @@ int vtkSRRemesher::RequestData(
     };
     const srmesh::RemeshResult r = srmesh::remesh(srmesh::bridge::to_trimesh(input), o);
     output->ShallowCopy(srmesh::bridge::remesh_to_polydata(r));
+    if (!r.hierarchy.levels.empty())
+    {
+      base->ShallowCopy(srmesh::bridge::hierarchy_level_to_polydata(r.hierarchy, 0));
+    }
     if (o.keep_stages)
     {
       for (const srmesh::bridge::StageOutput& s : srmesh::bridge::stages_to_polydata(r, input))

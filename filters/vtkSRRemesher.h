@@ -22,6 +22,13 @@
  * (`RemeshSites`, `RemeshSegments`, `RemeshPinned`, `RemeshFullRuns`, `RemeshSeed`,
  * `ZeroAreaFlips`, `ZeroAreaRemoved`).
  *
+ * With Connectivity SEMI_REGULAR the output is the Levels-fold Loop (1-to-4) split of a base
+ * mesh (the patch fans) and stitching only moves vertices (no repair flips, no feature finish):
+ * output port 0 then also has the point array `ParentEdge` (2 integer components: the two
+ * points of the level below of the edge a point was inserted on, -1 -1 for the points of the
+ * level below, which come first), and output port 1 is the base mesh (level 0). With FREE
+ * (the default) the finish may flip, split and collapse edges and port 1 is empty.
+ *
  * Progress is reported over the whole run (ProgressText names the stage); AbortExecute stops
  * it. Errors (reported, filter returns 0, empty output): nothing usable after cleaning, a target
  * far above what Levels can give, an output over 10 million triangles, every seed failing.
@@ -46,6 +53,12 @@ public:
   {
     MERGE_MID_CURVE = 0,
     PAPER_STRIPS = 1
+  };
+
+  enum Connectivities
+  {
+    FREE = 0,
+    SEMI_REGULAR = 1
   };
 
   ///@{
@@ -149,6 +162,18 @@ public:
   vtkBooleanMacro(KeepStages, vtkTypeBool);
   ///@}
 
+  ///@{
+  /// FREE: the finish may edit the connectivity for better triangles; SEMI_REGULAR: the output
+  /// is the Levels-fold 1-to-4 split of the base mesh (port 1). Default FREE.
+  vtkSetClampMacro(Connectivity, int, FREE, SEMI_REGULAR);
+  vtkGetMacro(Connectivity, int);
+  void SetConnectivityToFree() { this->SetConnectivity(FREE); }
+  void SetConnectivityToSemiRegular() { this->SetConnectivity(SEMI_REGULAR); }
+  ///@}
+
+  /// The base mesh of the last update with SEMI_REGULAR (output port 1; empty with FREE).
+  vtkPolyData* GetBaseMesh() { return this->GetOutput(1); }
+
   /// With KeepStages, after an update: the output of stage `name`, as the stage filters give
   /// it: "clean" (vtkSRClean), "curvature" (vtkSRCurvature), "segments" (vtkSRSegmentation),
   /// "patches" (vtkSRPatchBuilder), "submeshes" (vtkSRSubdivisionFit). Null otherwise.
@@ -188,6 +213,7 @@ protected:
   double FeatureAngle;
   double PinThreshold;
   double SamplingEdgeRatio;
+  int Connectivity;
   vtkTypeBool KeepStages = 0;
 
   int NumberOfSitesUsed = 0;

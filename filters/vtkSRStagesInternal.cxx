@@ -110,9 +110,27 @@ void add_stitch_counts(vtkFieldData* fd, const StitchResult& r)
   add_count(fd, "FeatureVertices", r.features_used ? r.feature_vertices : 0);
 }
 
+vtkSmartPointer<vtkPolyData> hierarchy_level_to_polydata(const SemiRegularHierarchy& h, int k)
+{
+  vtkSmartPointer<vtkPolyData> pd = to_polydata(h.levels[k]);
+  auto parent = vtkSmartPointer<vtkIntArray>::New();
+  parent->SetName("ParentEdge");
+  parent->SetNumberOfComponents(2);
+  parent->SetNumberOfTuples(static_cast<vtkIdType>(h.parent_edge[k].size()));
+  for (std::size_t i = 0; i < h.parent_edge[k].size(); ++i)
+  {
+    parent->SetTypedComponent(static_cast<vtkIdType>(i), 0, h.parent_edge[k][i][0]);
+    parent->SetTypedComponent(static_cast<vtkIdType>(i), 1, h.parent_edge[k][i][1]);
+  }
+  pd->GetPointData()->AddArray(parent);
+  return pd;
+}
+
 vtkSmartPointer<vtkPolyData> remesh_to_polydata(const RemeshResult& r)
 {
-  vtkSmartPointer<vtkPolyData> out = to_polydata(r.mesh);
+  vtkSmartPointer<vtkPolyData> out = r.hierarchy.levels.empty()
+    ? to_polydata(r.mesh)
+    : hierarchy_level_to_polydata(r.hierarchy, r.hierarchy.num_levels());
   out->GetCellData()->AddArray(make_int_array("SegmentId", r.face_segment));
   vtkFieldData* fd = out->GetFieldData();
   add_stitch_counts(fd, r.stitch);

@@ -83,10 +83,19 @@
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Resample the input before the segmentation: split edges longer than this times the output's edge length, without moving the surface; 0: off.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Connectivity" command="SetConnectivity" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Free"/>
+          <Entry value="1" text="Semi-regular"/>
+        </EnumerationDomain>
+        <Documentation>Free: the finish may flip, split and collapse edges for better triangles. Semi-regular: the output is the Levels-fold 1-to-4 split of a base mesh (second output port), with the point array ParentEdge; stitching only moves vertices.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="KeepStages" command="SetKeepStages" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Keep the stage results of the kept pass (vtkSRRemesher::GetStageOutput; costs memory).</Documentation>
       </IntVectorProperty>
+      <OutputPort name="Remeshed" index="0"/>
+      <OutputPort name="Base Mesh" index="1"/>
       <Hints>
         <ShowInMenu category="SRMesh"/>
       </Hints>

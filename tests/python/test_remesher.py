@@ -63,6 +63,41 @@ class Remesher(unittest.TestCase):
         self.assertTrue(np.array_equal(t_f, t_cli), "same triangles")
         self.assertTrue(np.array_equal(p_f, p_cli), "same points, bit for bit")
 
+    def test_semi_regular_output_and_base_mesh(self):
+        """Connectivity semi-regular: port 1 is the base mesh, port 0 its 1-to-4 split with
+        ParentEdge, and the same mesh as `srmesh remesh --connectivity semi-regular`."""
+        path = os.path.join(DATA, "eight.ply")
+        reader = vtkPLYReader()
+        reader.SetFileName(path)
+        remesher = vtkSRRemesher()
+        remesher.SetInputConnection(reader.GetOutputPort())
+        remesher.SetTargetVertices(300)
+        remesher.SetConnectivityToSemiRegular()
+        remesher.Update()
+        out, base = remesher.GetOutput(), remesher.GetBaseMesh()
+        self.assertGreater(base.GetNumberOfPolys(), 0)
+        self.assertEqual(out.GetNumberOfPolys(), 4 * base.GetNumberOfPolys())
+        p_out, t_out = points_and_triangles(out)
+        p_base, t_base = points_and_triangles(base)
+        nb = base.GetNumberOfPoints()
+        self.assertTrue(np.array_equal(p_out[:nb], p_base), "the base points come first")
+        parent = vtk_to_numpy(out.GetPointData().GetArray("ParentEdge"))
+        self.assertTrue((parent[:nb] == -1).all())
+        edges = {tuple(sorted(e)) for t in t_base for e in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0]))}
+        self.assertEqual({tuple(sorted(p)) for p in parent[nb:]}, edges,
+                         "one new point on every base edge")
+        with tempfile.TemporaryDirectory() as tmp:
+            cli_out = os.path.join(tmp, "cli.vtp")
+            subprocess.run([BINARY, "remesh", path, "--target-vertices", "300", "-o", cli_out,
+                            "--connectivity", "semi-regular", "--quiet"], check=True,
+                           capture_output=True)
+            r = vtkXMLPolyDataReader()
+            r.SetFileName(cli_out)
+            r.Update()
+            p_cli, t_cli = points_and_triangles(r.GetOutput())
+        self.assertTrue(np.array_equal(t_out, t_cli), "same triangles")
+        self.assertTrue(np.array_equal(p_out, p_cli), "same points, bit for bit")
+
     def test_defaults_are_the_cores(self):
         r = vtkSRRemesher()
         self.assertEqual(r.GetTargetVertices(), 0)
