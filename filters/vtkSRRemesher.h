@@ -23,7 +23,7 @@
  * `ZeroAreaFlips`, `ZeroAreaRemoved`).
  *
  * With Connectivity SEMI_REGULAR the output is the Levels-fold Loop (1-to-4) split of a base
- * mesh (the patch fans) and stitching only moves vertices (no repair flips, no feature finish):
+ * mesh (the patch fans) and stitching only moves vertices (no flip, split or collapse):
  * output port 0 then also has the point array `ParentEdge` (2 integer components: the two
  * points of the level below of the edge a point was inserted on, -1 -1 for the points of the
  * level below, which come first), and output port 1 is the base mesh (level 0). With FREE

@@ -278,7 +278,7 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
   const FinishOptions& o)
 {
   const FeatureOptions& fo = o.features;
-  if (!fo.enabled || o.keep_connectivity || o.relax.iterations <= 0)
+  if (!fo.enabled || o.relax.iterations <= 0)
   {
     return false;
   }
@@ -299,6 +299,10 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
   r.mesh = std::move(work);
   TriMesh& mesh = r.mesh;
   PassLog pass(r, o, projector);
+  // With keep_connectivity only the vertex moves run: no apex absorption, band remeshing or
+  // flips (constrain_to_features only moves vertices onto lines along existing edge paths).
+  const bool keep = o.keep_connectivity;
+  const bool edit = o.flip && !keep;
   pass("constrain_to_features", fc.chains_found);
   r.feature_vertices = count_constrained(fc);
   RelaxOptions relax;
@@ -307,12 +311,12 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
   const RelaxOptions half = half_sweeps(relax);
   r.relax_rejected_moves +=
     pass("relax_with_features", relax_with_features(mesh, projector, fp, fc, relax));
-  if (pass("absorb_flat_apexes", absorb_flat_apexes(mesh, fp, fc, fo.flat_apexes)) > 0)
+  if (!keep && pass("absorb_flat_apexes", absorb_flat_apexes(mesh, fp, fc, fo.flat_apexes)) > 0)
   {
     r.relax_rejected_moves +=
       pass("relax_with_features", relax_with_features(mesh, projector, fp, fc, half));
   }
-  if (fo.band.iterations > 0)
+  if (!keep && fo.band.iterations > 0)
   {
     const FeatureBandResult band =
       remesh_feature_band(mesh, projector, fp, fc, fo.band, face_data(r));
@@ -322,7 +326,7 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
     pass("remesh_feature_band", band.splits + band.collapses + band.flips);
     r.feature_vertices = count_constrained(fc);
   }
-  if (o.flip)
+  if (edit)
   {
     FlipOptions flips = o.flips;
     flips.max_min_angle = std::max(o.flips.max_min_angle, fo.flip_angle);
@@ -345,10 +349,13 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
   }
   if (o.flip)
   {
-    FlipOptions last = o.flips;
-    last.max_min_angle = std::min(o.flips.max_min_angle, o.last_flip_angle);
-    r.flips += pass("flip_worst_with_features", flip_with_features(mesh, fc, last));
-    pass("absorb_flat_apexes", absorb_flat_apexes(mesh, fp, fc, fo.flat_apexes));
+    if (edit)
+    {
+      FlipOptions last = o.flips;
+      last.max_min_angle = std::min(o.flips.max_min_angle, o.last_flip_angle);
+      r.flips += pass("flip_worst_with_features", flip_with_features(mesh, fc, last));
+      pass("absorb_flat_apexes", absorb_flat_apexes(mesh, fp, fc, fo.flat_apexes));
+    }
     pass("optimize_with_features", optimize_with_features(mesh, projector, fp, fc, fo.optimize));
     r.repair =
       repair_bad_triangles(mesh, projector, feature_repair(o.repair, mesh, fc, around.fixed));

@@ -82,9 +82,10 @@ struct FinishOptions
   /// The connectivity repairs: flips, vertex moves, far-edge flips and the local repair.
   /// Default on.
   bool flip = true;
-  /// Keep the merged mesh's connectivity: only vertex moves (relaxation, snapping, the
-  /// degenerate-triangle moves); no flip, split, collapse or removal, and no feature finish
-  /// (its band remeshing and flips edit). The semi-regular output needs it. Default off.
+  /// Keep the merged mesh's connectivity: only vertex moves (relaxation, snapping, the vertex
+  /// moves of the repairs, the degenerate-triangle moves; in the feature finish the moves
+  /// onto and along the lines); no flip, split, collapse or removal. The semi-regular output
+  /// needs it. Default off.
   bool keep_connectivity = false;
   /// The first flip pass; the later flip passes use min(max_min_angle, last_flip_angle).
   FlipOptions flips;
