@@ -189,6 +189,14 @@ std::vector<char> undo_snaps_at_features(TriMesh& mesh, const std::vector<Vec3>&
 
 // The local repair with the feature and snapped vertices held and no flips (a flip could cut
 // a feature chain), and no last-resort rounds (they would free the held vertices).
+// With keep_connectivity no flip can undo a fold a snap makes: such snaps are refused.
+SnapOptions snap_options(const FinishOptions& o)
+{
+  SnapOptions snap = o.snap;
+  snap.refuse_folds = snap.refuse_folds || o.keep_connectivity;
+  return snap;
+}
+
 RepairOptions feature_repair(RepairOptions repair, const TriMesh& mesh,
   const FeatureConstraints& fc, const std::vector<char>& snapped)
 {
@@ -232,7 +240,7 @@ void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector&
         pass("relax_on_surface", relax_on_surface(mesh, projector, relax).moves_rejected);
     }
   }
-  r.snap = snap_to_missed_points(mesh, input, o.snap);
+  r.snap = snap_to_missed_points(mesh, input, snap_options(o));
   pass("snap_to_missed_points", r.snap.snapped);
   if (r.snap.snapped > 0 && o.relax.iterations > 0)
   {
@@ -338,7 +346,7 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
     }
   }
   const std::vector<Vec3> before_snap = mesh.points;
-  r.snap = snap_to_missed_points(mesh, input, o.snap);
+  r.snap = snap_to_missed_points(mesh, input, snap_options(o));
   RelaxOptions around = half;
   around.fixed = undo_snaps_at_features(mesh, before_snap, fc, fo.snap_undo_angle, r.snap);
   pass("snap_to_missed_points", r.snap.snapped);
