@@ -187,8 +187,9 @@ std::vector<char> undo_snaps_at_features(TriMesh& mesh, const std::vector<Vec3>&
   return fixed;
 }
 
-// The local repair with the feature and snapped vertices held and no flips (a flip could cut
-// a feature chain), and no last-resort rounds (they would free the held vertices).
+// Without flips the last-resort rounds of the repair aim higher (RepairOptions::floor_angle).
+constexpr double keep_floor_angle = 20.0;
+
 // With keep_connectivity no flip can undo a fold a snap makes: such snaps are refused.
 SnapOptions snap_options(const FinishOptions& o)
 {
@@ -197,6 +198,8 @@ SnapOptions snap_options(const FinishOptions& o)
   return snap;
 }
 
+// The local repair with the feature and snapped vertices held and no flips (a flip could cut
+// a feature chain), and no last-resort rounds (they would free the held vertices).
 RepairOptions feature_repair(RepairOptions repair, const TriMesh& mesh,
   const FeatureConstraints& fc, const std::vector<char>& snapped)
 {
@@ -256,6 +259,7 @@ void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector&
     pass("optimize_bad_triangles", optimize_bad_triangles(mesh, projector, o.optimize));
     RepairOptions repair = o.repair;
     repair.flips = false;
+    repair.floor_angle = std::max(repair.floor_angle, keep_floor_angle);
     repair.fixed = per_vertex(r.snap.moved, mesh);
     r.repair = repair_bad_triangles(mesh, projector, repair);
     pass("repair_bad_triangles", r.repair.moves);
