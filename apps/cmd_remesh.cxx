@@ -65,8 +65,8 @@ void print_help()
        "  --stitch MODE        merge (default: shared sides merged on their mid-curve) or paper\n"
        "                       (the paper's Q/R strips and corner faces; makes slivers)\n"
        "  --relax-iterations R tangential relaxation sweeps after stitching (default "
-    << d.stitch.relax.iterations
-    << ")\n"
+    << d.stitch.relax.iterations << "; x" << d.stitch.keep_connectivity_relax_factor
+    << " with --connectivity semi-regular)\n"
        "  --snap-threshold T   snap vertices onto input points farther than T x bbox diagonal\n"
        "                       from the result (default "
     << num(d.stitch.snap.threshold)

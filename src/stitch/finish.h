@@ -87,6 +87,11 @@ struct FinishOptions
   /// onto and along the lines); no flip, split, collapse or removal. The semi-regular output
   /// needs it. Default off.
   bool keep_connectivity = false;
+  /// With keep_connectivity, stitch_submeshes runs relax.iterations times this many sweeps: no
+  /// flip shapes the triangles, the relaxation alone does (at 30%, 1 level: Qavg of the kitten
+  /// 0.887 -> 0.899, face 0.871 -> 0.891, horse 0.889 -> 0.902 from 10 to 30 sweeps;
+  /// docs/semi-regular.md). Default 3.
+  int keep_connectivity_relax_factor = 3;
   /// The first flip pass; the later flip passes use min(max_min_angle, last_flip_angle).
   FlipOptions flips;
   /// Angle (degrees) of the flip pass after snapping: only the worst triangles, since flips

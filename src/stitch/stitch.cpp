@@ -139,6 +139,11 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   }
   report_progress(options.progress, 0.3);
 
+  FinishOptions finish = options;
+  if (finish.keep_connectivity)
+  {
+    finish.relax.iterations *= finish.keep_connectivity_relax_factor;
+  }
   // Both finishes run, the feature-preserving one on a second thread (both only read the input
   // and the projector, and each is deterministic, so the result does not depend on timing).
   FinishResult featured;
@@ -146,9 +151,9 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   featured.face_segment = result.face_segment;
   bool have_featured = false;
   Worker feature_finish([&]() {
-    have_featured = options.project && finish_with_features(featured, input, projector, options);
+    have_featured = options.project && finish_with_features(featured, input, projector, finish);
   });
-  finish_plain(result, input, projector, options);
+  finish_plain(result, input, projector, finish);
   feature_finish.join();
 
   const bool use_features = have_featured &&
