@@ -3,6 +3,7 @@
 #include "fit/subdivision_fit.h"
 
 #include "fit/subdivision_fit_internal.h"
+#include "mesh/threads.h"
 
 #include <algorithm>
 #include <atomic>
@@ -166,10 +167,11 @@ std::vector<Submesh> fit_patches(const PatchFitter& fitter, int ns, const FitOpt
       ++done;
     }
   };
-  std::vector<std::thread> workers;
+  // ThreadGroup: a worker that cannot be started (out of memory) is no std::terminate.
+  ThreadGroup workers;
   for (int t = 1; t < std::min(options.threads, ns); ++t)
   {
-    workers.emplace_back(work);
+    workers.run(work);
   }
   // The calling thread works too and reports progress.
   while (!stop)
@@ -181,10 +183,7 @@ std::vector<Submesh> fit_patches(const PatchFitter& fitter, int ns, const FitOpt
     }
     fit_one(s, true);
   }
-  for (std::thread& t : workers)
-  {
-    t.join();
-  }
+  workers.join();
   if (failure)
   {
     std::rethrow_exception(failure);

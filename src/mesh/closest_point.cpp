@@ -1,5 +1,7 @@
 #include "mesh/closest_point.h"
 
+#include "mesh/threads.h"
+
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -206,17 +208,11 @@ struct ClosestPointQuery::Builder
     {
       // The right subtree on a second thread, appended after the left one with its ids shifted:
       // the same tree, numbered as the serial build numbers it.
+      // An exception of either half (out of memory) reaches the caller through join().
       std::vector<Node> right_nodes;
-      std::thread worker([&] { build(mid, end, right_nodes, false); });
-      try
-      {
-        left = build(begin, mid, nodes, false);
-      }
-      catch (...)
-      {
-        worker.join();
-        throw;
-      }
+      ThreadGroup worker;
+      worker.run([&] { build(mid, end, right_nodes, false); });
+      left = build(begin, mid, nodes, false);
       worker.join();
       const int offset = static_cast<int>(nodes.size());
       for (Node& n : right_nodes)

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "mesh/closest_point.h"
+#include "mesh/threads.h"
 #include "mesh/topology.h"
 #include "patch/patch_builder.h"
 
@@ -54,7 +55,9 @@ class AsyncClosestPointQuery
 {
 public:
   explicit AsyncClosestPointQuery(const TriMesh& mesh)
-    : thread_([this, &mesh] {
+  {
+    // ThreadGroup: built here when no thread can be started; destroyed (joined) first.
+    thread_.run([this, &mesh] {
       try
       {
         query_ = std::make_unique<ClosestPointQuery>(mesh);
@@ -63,25 +66,14 @@ public:
       {
         error_ = std::current_exception();
       }
-    })
-  {
-  }
-  ~AsyncClosestPointQuery()
-  {
-    if (thread_.joinable())
-    {
-      thread_.join();
-    }
+    });
   }
   AsyncClosestPointQuery(const AsyncClosestPointQuery&) = delete;
   AsyncClosestPointQuery& operator=(const AsyncClosestPointQuery&) = delete;
 
   const ClosestPointQuery& get()
   {
-    if (thread_.joinable())
-    {
-      thread_.join();
-    }
+    thread_.join();
     if (error_)
     {
       std::rethrow_exception(error_);
@@ -92,7 +84,7 @@ public:
 private:
   std::unique_ptr<ClosestPointQuery> query_;
   std::exception_ptr error_;
-  std::thread thread_; // last: starts after the members it writes exist
+  ThreadGroup thread_; // last: starts after the members it writes exist
 };
 
 /// The layout checks of verify_layout against the input's topology (layout.cpp).

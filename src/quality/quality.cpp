@@ -1,6 +1,7 @@
 #include "quality/quality.h"
 
 #include "mesh/closest_point.h"
+#include "mesh/threads.h"
 #include "mesh/topology.h"
 
 #include <algorithm>
@@ -59,16 +60,13 @@ OneSided measure(const std::vector<Vec3>& points, const ClosestPointQuery& query
       part_max[t] = m;
       part_sum[t] = acc;
     };
-    std::vector<std::thread> workers;
+    ThreadGroup workers;
     for (int t = 1; t < nt && b0 + t * chunk < b1; ++t)
     {
-      workers.emplace_back(work, t);
+      workers.run([&work, t] { work(t); });
     }
     work(0);
-    for (auto& w : workers)
-    {
-      w.join();
-    }
+    workers.join();
     for (int t = 0; t < nt; ++t)
     {
       out.max = std::max(out.max, part_max[t]);
@@ -94,16 +92,13 @@ void parallel_ranges(int n, int threads, const Work& work)
 {
   const int nt = std::max(1, std::min(threads, n / 1024 + 1));
   const int chunk = (n + nt - 1) / nt;
-  std::vector<std::thread> workers;
+  ThreadGroup workers;
   for (int t = 1; t < nt; ++t)
   {
-    workers.emplace_back([&, t]() { work(std::min(n, t * chunk), std::min(n, (t + 1) * chunk)); });
+    workers.run([&, t]() { work(std::min(n, t * chunk), std::min(n, (t + 1) * chunk)); });
   }
   work(0, std::min(n, chunk));
-  for (auto& w : workers)
-  {
-    w.join();
-  }
+  workers.join();
 }
 } // namespace
 
@@ -316,14 +311,15 @@ DistanceResult compute_distance(const TriMesh& mesh, const TriMesh& reference,
     to_mesh_ptr = std::make_unique<ClosestPointQuery>(mesh);
     from_ref = sample_surface(reference, samples);
   };
-  std::thread helper;
+  // What the helper throws (out of memory) is rethrown here by join().
+  ThreadGroup helper;
   if (threads > 1)
   {
-    helper = std::thread(second);
+    helper.run(second);
   }
   const ClosestPointQuery to_ref(reference);
   const std::vector<Vec3> from_mesh = sample_surface(mesh, samples);
-  if (helper.joinable())
+  if (threads > 1)
   {
     helper.join();
   }

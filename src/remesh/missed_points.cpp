@@ -1,6 +1,7 @@
 #include "remesh/missed_points.h"
 
 #include "mesh/closest_point.h"
+#include "mesh/threads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,10 +30,10 @@ MissedPoints missed_points(const TriMesh& input, const TriMesh& output, double t
   }
   std::vector<double> dist(n, 0.0);
   const int workers = std::max(1, threads);
-  std::vector<std::thread> pool;
+  ThreadGroup pool;
   for (int t = 0; t < workers; ++t)
   {
-    pool.emplace_back([&, t]() {
+    pool.run([&, t]() {
       for (int v = t; v < n; v += workers)
       {
         if (used[v])
@@ -42,10 +43,7 @@ MissedPoints missed_points(const TriMesh& input, const TriMesh& output, double t
       }
     });
   }
-  for (std::thread& th : pool)
-  {
-    th.join();
-  }
+  pool.join();
   MissedPoints r;
   std::vector<int> far;
   for (int v = 0; v < n; ++v)

@@ -1,6 +1,7 @@
 #include "stitch/snapping.h"
 
 #include "mesh/closest_point.h"
+#include "mesh/threads.h"
 #include "mesh/topology.h"
 #include "quality/quality.h"
 
@@ -206,10 +207,10 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
     const ClosestPointQuery query(mesh);
     const int threads = std::max(1, options.threads);
     const int n_active = static_cast<int>(active.size());
-    std::vector<std::thread> pool;
+    ThreadGroup pool;
     for (int t = 0; t < threads; ++t)
     {
-      pool.emplace_back([&, t] {
+      pool.run([&, t] {
         for (int i = t; i < n_active; i += threads)
         {
           const int v = active[i];
@@ -219,10 +220,7 @@ SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const Snap
         }
       });
     }
-    for (auto& th : pool)
-    {
-      th.join();
-    }
+    pool.join();
     if (pass == 0)
     {
       std::vector<int> near_miss;

@@ -1,5 +1,6 @@
 #include "stitch/stitch.h"
 
+#include "mesh/threads.h"
 #include "mesh/topology.h"
 #include "stitch/invariants.h"
 #include "stitch/projection.h"
@@ -56,46 +57,6 @@ int project_onto_input(TriMesh& out, const SurfaceProjector& projector)
   return out.num_vertices();
 }
 
-// Runs `work` on a thread of its own; join() (also run on destruction, so an exception on the
-// calling thread never leaves it running) rethrows what it threw.
-class Worker
-{
-public:
-  template <class F>
-  explicit Worker(F work)
-    : thread_([this, work]() {
-      try
-      {
-        work();
-      }
-      catch (...)
-      {
-        error_ = std::current_exception();
-      }
-    })
-  {
-  }
-  ~Worker()
-  {
-    if (thread_.joinable())
-    {
-      thread_.join();
-    }
-  }
-  void join()
-  {
-    thread_.join();
-    if (error_)
-    {
-      std::rethrow_exception(error_);
-    }
-  }
-
-private:
-  std::exception_ptr error_;
-  std::thread thread_;
-};
-
 } // namespace
 
 StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
@@ -141,7 +102,10 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   featured.mesh = result.mesh;
   featured.face_segment = result.face_segment;
   bool have_featured = false;
-  Worker feature_finish([&]() {
+  // ThreadGroup: what the second thread throws (out of memory) is rethrown by join(), and the
+  // destructor joins it when finish_plain throws.
+  ThreadGroup feature_finish;
+  feature_finish.run([&]() {
     have_featured = options.project && finish_with_features(featured, input, projector, options);
   });
   finish_plain(result, input, projector, options);
