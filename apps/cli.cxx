@@ -976,7 +976,14 @@ void run(vtkAlgorithm* algorithm, ExitCode code)
   algorithm->Update();
   if (catcher.error)
   {
-    throw Failure(code, catcher.message);
+    // The srmesh filters say why they failed (bridge::error_code): a bad input is exit 3 and a
+    // bad parameter exit 2 in every command, as in remesh.
+    switch (algorithm->GetErrorCode())
+    {
+      case bridge::kInvalidInputError: throw input_error(catcher.message);
+      case bridge::kInvalidParameterError: throw usage_error(catcher.message);
+      default: throw Failure(code, catcher.message);
+    }
   }
 }
 

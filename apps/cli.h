@@ -104,8 +104,9 @@ std::string discard_outputs();
 /// single "srmesh: error:" line.
 std::string one_line(const std::string& message);
 
-/// Updates `algorithm`; if it reports an error (or the output is empty), throws a processing
-/// error with the filter's own message.
+/// Updates `algorithm`; if it reports an error, throws a Failure with the filter's own message:
+/// an input error (exit 3) or a usage error (exit 2) when an srmesh filter says its input or a
+/// parameter was bad (its ErrorCode), else `code`.
 void run(vtkAlgorithm* algorithm, ExitCode code = kProcessing);
 
 /// Stops VTK from printing warnings and errors on the console while keeping ErrorEvents (which

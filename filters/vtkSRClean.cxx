@@ -5,6 +5,7 @@
 
 #include "clean/clean.h"
 
+#include <vtkErrorCode.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -78,6 +79,7 @@ void vtkSRClean::PrintSelf(ostream& os, vtkIndent indent)
 int vtkSRClean::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->SetErrorCode(vtkErrorCode::NoError); // set again by a failure (error_code)
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->Internals->ComponentSizes.clear();
@@ -114,6 +116,7 @@ int vtkSRClean::RequestData(
   }
   catch (const srmesh::Error& e)
   {
+    this->SetErrorCode(srmesh::bridge::error_code(e));
     vtkErrorMacro(<< e.what());
     return 0;
   }

@@ -5,6 +5,7 @@
 
 #include "curvature/curvature.h"
 
+#include <vtkErrorCode.h>
 #include <vtkDataArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -22,6 +23,7 @@ void vtkSRCurvature::PrintSelf(ostream& os, vtkIndent indent)
 int vtkSRCurvature::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->SetErrorCode(vtkErrorCode::NoError); // set again by a failure (error_code)
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   try
@@ -35,6 +37,7 @@ int vtkSRCurvature::RequestData(
   }
   catch (const srmesh::Error& e)
   {
+    this->SetErrorCode(srmesh::bridge::error_code(e));
     vtkErrorMacro(<< e.what());
     return 0;
   }

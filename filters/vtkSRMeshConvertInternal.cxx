@@ -4,6 +4,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkIntArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -122,6 +123,20 @@ vtkSmartPointer<vtkDataArray> make_int_array(const std::string& name, const std:
     a->SetValue(static_cast<vtkIdType>(i), values[i]);
   }
   return a;
+}
+
+unsigned long error_code(const srmesh::Error& e)
+{
+  static_assert(kInvalidInputError == vtkErrorCode::UserError + 1, "ErrorKind follows UserError");
+  if (dynamic_cast<const InvalidInput*>(&e))
+  {
+    return kInvalidInputError;
+  }
+  if (dynamic_cast<const InvalidParameter*>(&e))
+  {
+    return kInvalidParameterError;
+  }
+  return kProcessingError;
 }
 
 ProgressCallback progress_for(vtkAlgorithm* algorithm, double begin, double end)

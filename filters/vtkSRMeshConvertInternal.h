@@ -31,6 +31,18 @@ vtkSmartPointer<vtkDataArray> make_array(const std::string& name, const std::vec
 /// An int array named `name` (1 component) filled from `values`.
 vtkSmartPointer<vtkDataArray> make_int_array(const std::string& name, const std::vector<int>& values);
 
+/// The error code a filter sets (vtkAlgorithm::GetErrorCode(), protected SetErrorCode) with
+/// the ErrorEvent of a failure, so that a caller can tell a bad input from a bad parameter and
+/// from a failed computation (the command line maps them to exit codes 3, 2 and 4). NoError
+/// before and after a successful run.
+enum ErrorKind : unsigned long
+{
+  kInvalidInputError = 40000 + 1,     ///< vtkErrorCode::UserError + 1: srmesh::InvalidInput
+  kInvalidParameterError = 40000 + 2, ///< srmesh::InvalidParameter
+  kProcessingError = 40000 + 3,       ///< srmesh::ProcessingError and any other Error
+};
+unsigned long error_code(const srmesh::Error& e);
+
 /// Progress callback for the core that forwards to UpdateProgress on `algorithm` between
 /// `begin` and `end` and stops when the algorithm's AbortExecute flag is set.
 ProgressCallback progress_for(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);

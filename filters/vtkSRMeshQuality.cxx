@@ -4,6 +4,7 @@
 
 #include "quality/quality.h"
 
+#include <vtkErrorCode.h>
 #include <vtkAlgorithmOutput.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -120,6 +121,7 @@ void vtkSRMeshQuality::PrintSelf(ostream& os, vtkIndent indent)
 int vtkSRMeshQuality::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->SetErrorCode(vtkErrorCode::NoError); // set again by a failure (error_code)
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* reference = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -214,6 +216,7 @@ int vtkSRMeshQuality::RequestData(
   }
   catch (const srmesh::Error& e)
   {
+    this->SetErrorCode(srmesh::bridge::error_code(e));
     output->Initialize(); // no partial result
     this->HasDistance = false;
     vtkErrorMacro(<< e.what());

@@ -5,6 +5,7 @@
 
 #include "patch/patch_builder.h"
 
+#include <vtkErrorCode.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -74,6 +75,7 @@ Segmentation segmentation_from_polydata(vtkPolyData* input)
 int vtkSRPatchBuilder::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->SetErrorCode(vtkErrorCode::NoError); // set again by a failure (error_code)
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   try
@@ -90,6 +92,7 @@ int vtkSRPatchBuilder::RequestData(
   }
   catch (const srmesh::Error& e)
   {
+    this->SetErrorCode(srmesh::bridge::error_code(e));
     vtkErrorMacro(<< e.what());
     return 0;
   }

@@ -5,6 +5,7 @@
 
 #include "segment/segmentation.h"
 
+#include <vtkErrorCode.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -86,6 +87,7 @@ void vtkSRSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 int vtkSRSegmentation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->SetErrorCode(vtkErrorCode::NoError); // set again by a failure (error_code)
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   try
@@ -140,6 +142,7 @@ int vtkSRSegmentation::RequestData(
   }
   catch (const srmesh::Error& e)
   {
+    this->SetErrorCode(srmesh::bridge::error_code(e));
     vtkErrorMacro(<< e.what());
     return 0;
   }

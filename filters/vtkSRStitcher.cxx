@@ -6,6 +6,7 @@
 
 #include "stitch/stitch.h"
 
+#include <vtkErrorCode.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -99,6 +100,7 @@ void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
 int vtkSRStitcher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->SetErrorCode(vtkErrorCode::NoError); // set again by a failure (error_code)
   vtkPolyData* subs = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* patches = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* surface = vtkPolyData::GetData(inputVector[2], 0);
@@ -136,6 +138,7 @@ int vtkSRStitcher::RequestData(
   }
   catch (const srmesh::Error& e)
   {
+    this->SetErrorCode(srmesh::bridge::error_code(e));
     vtkErrorMacro(<< e.what());
     return 0;
   }

@@ -5,6 +5,7 @@
 
 #include "fit/subdivision_fit.h"
 
+#include <vtkErrorCode.h>
 #include <vtkAlgorithm.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -47,6 +48,7 @@ int vtkSRSubdivisionFit::FillInputPortInformation(int port, vtkInformation* info
 int vtkSRSubdivisionFit::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->SetErrorCode(vtkErrorCode::NoError); // set again by a failure (error_code)
   vtkPolyData* patches = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* segmented = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -72,6 +74,7 @@ int vtkSRSubdivisionFit::RequestData(
   }
   catch (const srmesh::Error& e)
   {
+    this->SetErrorCode(srmesh::bridge::error_code(e));
     vtkErrorMacro(<< e.what());
     return 0;
   }

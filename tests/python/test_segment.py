@@ -53,8 +53,9 @@ class SegmentCommand(unittest.TestCase):
             self.assertIn("--sites M is required", r.stderr)
             r = run(os.path.join(DATA, "eight.ply"), "-o", out, "--sites", "0")
             self.assertEqual(r.returncode, 2)
+            # More sites than vertices is a bad parameter for this mesh: exit 2, as in remesh.
             r = run(os.path.join(DATA, "eight.ply"), "-o", out, "--sites", "1000")
-            self.assertEqual(r.returncode, 4)
+            self.assertEqual(r.returncode, 2)
             self.assertEqual(r.stderr.strip().splitlines()[-1],
                              "srmesh: error: segmentation: 1000 sites requested but the mesh "
                              "has only 315 used vertices")
