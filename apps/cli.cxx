@@ -11,26 +11,25 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
 #include <vtkOBJReader.h>
-#include <vtkOBJWriter.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
-#include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLReader.h>
-#include <vtkSTLWriter.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -53,43 +52,7 @@ std::vector<std::string>& output_paths()
   return paths;
 }
 
-// The input files named on the command line (positional words).
-std::vector<std::string>& input_paths()
-{
-  static std::vector<std::string> paths;
-  return paths;
-}
-
-// The files this run put in place (renamed over their path), with the file they are.
-struct Written
-{
-  std::string path;
-  dev_t dev;
-  ino_t ino;
-};
-std::vector<Written>& written_files()
-{
-  static std::vector<Written> files;
-  return files;
-}
-
-bool same_file(const std::string& a, const std::string& b)
-{
-  struct stat sa, sb;
-  return a == b ||
-    (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
-      sa.st_ino == sb.st_ino);
-}
 } // namespace
-
-void note_written(const std::string& path)
-{
-  struct stat st;
-  if (::stat(path.c_str(), &st) == 0)
-  {
-    written_files().push_back({ path, st.st_dev, st.st_ino });
-  }
-}
 
 // ---------------------------------------------------------------------------------------------
 Args::Args(const std::string& command, int argc, char** argv, const std::vector<std::string>& flags)
@@ -138,6 +101,10 @@ Args::Args(const std::string& command, int argc, char** argv, const std::vector<
         {
           output_paths().push_back(value);
         }
+        if (name == "ref")
+        {
+          note_input(value); // stats --ref: an input no output may overwrite
+        }
         options_[name] = value;
       }
       continue;
@@ -157,7 +124,7 @@ Args::Args(const std::string& command, int argc, char** argv, const std::vector<
       throw usage_error("unknown option '" + a + "' (see srmesh " + command_ + " --help)");
     }
     positionals_.push_back(a);
-    input_paths().push_back(a);
+    note_input(a);
   }
 }
 
@@ -791,46 +758,191 @@ TriMesh read_trimesh(const std::string& path)
   return bridge::to_trimesh(read_mesh(path), false);
 }
 
+namespace
+{
+// PLY, OBJ and STL are written here: VTK 9.1's writers for them write straight into the file
+// and do not report a full disk (a truncated file came out with exit 0), and none of them can
+// write into memory. The mesh's polygons are
+// written as they are (OBJ) or fan-triangulated (STL); lines and vertices are left out, as
+// by VTK's writers. Coordinates keep every digit of their type.
+std::string obj_bytes(vtkPolyData* mesh)
+{
+  std::string out = "# written by srmesh\n";
+  char line[160];
+  const bool single = mesh->GetPoints() && mesh->GetPoints()->GetDataType() == VTK_FLOAT;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    std::snprintf(line, sizeof line, single ? "v %.9g %.9g %.9g\n" : "v %.17g %.17g %.17g\n",
+      p[0], p[1], p[2]);
+    out += line;
+  }
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    out += 'f';
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      out += ' ' + std::to_string(ids[k] + 1);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+// Binary little-endian PLY as vtkPLYWriter writes it for a mesh without colours, normals or
+// texture coordinates: float x, y, z per vertex, a uchar-counted int list per face.
+// (vtkPLYWriter 9.1's WriteToOutputString returns an empty string.)
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the PLY and STL writers copy "
+                                                         "little-endian values as they are");
+std::string ply_bytes(vtkPolyData* mesh, const std::string& path)
+{
+  const vtkIdType nv = mesh->GetNumberOfPoints(), nf = mesh->GetNumberOfPolys();
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by srmesh\n"
+                    "element vertex " + std::to_string(nv) +
+    "\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face " + std::to_string(nf) +
+    "\nproperty list uchar int vertex_indices\nend_header\n";
+  out.reserve(out.size() + 12 * nv + 13 * nf);
+  for (vtkIdType i = 0; i < nv; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    const float f[3] = { static_cast<float>(p[0]), static_cast<float>(p[1]),
+      static_cast<float>(p[2]) };
+    out.append(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n > 255)
+    {
+      throw processing_error("cannot write '" + path + "': a polygon of more than 255 corners");
+    }
+    out += static_cast<char>(static_cast<unsigned char>(n));
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const int32_t id = static_cast<int32_t>(ids[k]);
+      out.append(reinterpret_cast<const char*>(&id), 4);
+    }
+  }
+  return out;
+}
+
+std::string stl_bytes(vtkPolyData* mesh, const std::string& path)
+{
+  std::vector<std::array<vtkIdType, 3>> triangles;
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      triangles.push_back({ ids[0], ids[k], ids[k + 1] });
+    }
+  }
+  if (triangles.size() > 0xffffffffu)
+  {
+    throw processing_error("cannot write '" + path + "': too many triangles for binary STL");
+  }
+  // Binary STL, little endian: an 80-byte header, the count, then per triangle its unit normal,
+  // its three corners (float) and a zero attribute word.
+  std::string out(80, ' ');
+  out.replace(0, 24, "binary STL by srmesh    ");
+  const auto put = [&out](const void* data, std::size_t size) {
+    out.append(static_cast<const char*>(data), size);
+  };
+  const uint32_t count = static_cast<uint32_t>(triangles.size());
+  put(&count, 4);
+  out.reserve(out.size() + 50 * triangles.size());
+  for (const auto& t : triangles)
+  {
+    double p[3][3];
+    for (int c = 0; c < 3; ++c)
+    {
+      mesh->GetPoint(t[c], p[c]);
+    }
+    double u[3], v[3], nrm[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      u[d] = p[1][d] - p[0][d];
+      v[d] = p[2][d] - p[0][d];
+    }
+    nrm[0] = u[1] * v[2] - u[2] * v[1];
+    nrm[1] = u[2] * v[0] - u[0] * v[2];
+    nrm[2] = u[0] * v[1] - u[1] * v[0];
+    const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    float f[12];
+    for (int d = 0; d < 3; ++d)
+    {
+      f[d] = len > 0 ? static_cast<float>(nrm[d] / len) : 0.0f;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        f[3 + 3 * c + d] = static_cast<float>(p[c][d]);
+      }
+    }
+    put(f, sizeof f);
+    const uint16_t attribute = 0;
+    put(&attribute, 2);
+  }
+  return out;
+}
+} // namespace
+
 void write_mesh(vtkPolyData* mesh, const std::string& path)
 {
+  // Every format is made in memory and written by write_output_file(), which checks every
+  // byte reached the disk. The VTK writers write into a string (WriteToOutputString), so none
+  // of them ever sees a write error: vtkXMLPolyDataWriter 9.1 frees a bad pointer after one
+  // (a crash on a full disk).
   const std::string ext = extension(path);
-  // The temporary keeps the extension: some writers look at it.
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "." + ext;
   ErrorCatcher catcher;
   bool ok = true;
   auto write_with = [&](auto writer) {
     watch(writer, catcher);
     writer->SetInputData(mesh);
-    writer->SetFileName(tmp.c_str());
+    writer->WriteToOutputStringOn();
     ok = writer->Write() == 1;
   };
+  std::string bytes;
   if (ext == "vtp")
   {
     auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
     w->SetDataModeToBinary();
     write_with(w);
+    bytes = w->GetOutputString();
   }
   else if (ext == "ply")
   {
-    auto w = vtkSmartPointer<vtkPLYWriter>::New();
-    w->SetFileTypeToBinary();
-    write_with(w);
-  }
-  else if (ext == "obj")
-  {
-    write_with(vtkSmartPointer<vtkOBJWriter>::New());
-  }
-  else if (ext == "stl")
-  {
-    auto w = vtkSmartPointer<vtkSTLWriter>::New();
-    w->SetFileTypeToBinary();
-    write_with(w);
+    bytes = ply_bytes(mesh, path);
   }
   else if (ext == "vtk")
   {
     auto w = vtkSmartPointer<vtkPolyDataWriter>::New();
     w->SetFileTypeToBinary();
     write_with(w);
+    bytes.assign(w->GetOutputString() ? w->GetOutputString() : "",
+      static_cast<std::size_t>(w->GetOutputStringLength()));
+  }
+  else if (ext == "obj")
+  {
+    bytes = obj_bytes(mesh);
+  }
+  else if (ext == "stl")
+  {
+    bytes = stl_bytes(mesh, path);
   }
   else
   {
@@ -838,17 +950,10 @@ void write_mesh(vtkPolyData* mesh, const std::string& path)
   }
   if (!ok || catcher.error)
   {
-    std::remove(tmp.c_str());
     throw processing_error("cannot write '" + path + "'" +
       (catcher.message.empty() ? std::string() : ": " + catcher.message));
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-  {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw processing_error("cannot write '" + path + "': " + why);
-  }
-  note_written(path);
+  write_output_file(path, bytes);
 }
 
 namespace
@@ -900,44 +1005,36 @@ void claim_output(const std::string& path, const std::vector<std::string>& exten
   {
     throw usage_error("cannot write '" + path + "': directory '" + dir + "' is not writable");
   }
-  for (const std::string& in : input_paths())
+  const std::string input = input_named_by(path);
+  if (!input.empty())
   {
-    if (same_file(in, path))
-    {
-      throw usage_error("cannot write '" + path + "': it is the input '" + in +
-        "' (choose another output path)");
-    }
+    throw usage_error("cannot write '" + path + "': it is the input '" + input +
+      "' (choose another output path)");
   }
   output_paths().push_back(path);
 }
 
 std::string discard_outputs()
 {
-  // Only what this run put in place, and only while it is still the file this run wrote: a
-  // file that was there before, or that another run wrote since, stays.
-  for (const Written& w : written_files())
-  {
-    struct stat st;
-    if (::lstat(w.path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_dev == w.dev &&
-      st.st_ino == w.ino)
-    {
-      std::remove(w.path.c_str());
-    }
-  }
+  // Nothing of this run was renamed over an output path (main commits only after success):
+  // removing the temporaries is all it takes to leave every existing file as it was.
+  discard_held_outputs();
   std::string kept;
   std::vector<std::string> seen;
   for (const std::string& path : output_paths())
   {
     struct stat st;
     if (path.empty() || std::find(seen.begin(), seen.end(), path) != seen.end() ||
-      ::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+      output_committed(path) || !input_named_by(path).empty() || ::stat(path.c_str(), &st) != 0 ||
+      !S_ISREG(st.st_mode))
     {
       continue;
     }
     seen.push_back(path);
     kept += (kept.empty() ? "" : ", ") + ("'" + path + "'");
   }
-  return kept.empty() ? kept : " (the existing " + kept + " kept as it was)";
+  return kept.empty() ? kept
+                      : " (the existing " + kept + (seen.size() > 1 ? " kept as they were)" : " kept as it was)");
 }
 
 std::string one_line(const std::string& message)

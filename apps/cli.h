@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mesh/tri_mesh.h"
+#include "output_files.h"
 
 #include <vtkSmartPointer.h>
 
@@ -82,21 +83,20 @@ private:
 vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path);
 /// read_mesh() as a core TriMesh (points and triangles).
 TriMesh read_trimesh(const std::string& path);
-/// Writes by extension (.vtp, .ply, .obj, .stl, .vtk), atomically (temporary file + rename).
+/// Writes by extension (.vtp, .ply, .obj, .stl, .vtk) through write_output_file(): made in
+/// memory, written to a temporary with every write checked, renamed into place (by
+/// commit_outputs() in the program, at once in the library).
 void write_mesh(vtkPolyData* mesh, const std::string& path);
 
-/// Declares a file this run will write (the main output, --stats, --render) and checks it before
-/// any work is done: a known extension (from `extensions`, lower case without the dot), an
-/// existing directory, not a directory itself, not one of the input files named on the command
-/// line. Throws a usage error otherwise.
+/// Declares a file this run will write (the main output, --stats, --render, a --keep-stages
+/// file) and checks it before any work is done: a known extension (from `extensions`, lower
+/// case without the dot), an existing writable directory, not a directory itself, not one of
+/// the input files (under any name: the same path, "./", a symlink, a hard link). Throws a
+/// usage error otherwise.
 void claim_output(const std::string& path,
   const std::vector<std::string>& extensions = { "vtp", "ply", "obj", "stl", "vtk" });
-/// Records a file this run has just put in place at `path` (after the rename of an atomic write).
-void note_written(const std::string& path);
-/// After a failure: removes the files this run put in place (note_written) that are still the
-/// files it wrote, so a failed run leaves no output of its own that could be mistaken for its
-/// result; a file that was at a path before the run, or that another process wrote there since,
-/// is never removed (writes are atomic, so a failed write leaves the old file as it was).
+/// After a failure: removes this run's temporaries (nothing was renamed over an output path
+/// yet, see output_files.h), so every file at an output path is as it was before the run.
 /// Returns the note for the error line naming the files kept at output paths ("" for none).
 std::string discard_outputs();
 

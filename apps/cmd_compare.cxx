@@ -221,10 +221,23 @@ int compare_main(int argc, char** argv)
     throw srmesh::cli::processing_error("--histogram needs an X display (DISPLAY is not set): "
                                         "run under 'xvfb-run -a' (Debian's VTK has no OSMesa/EGL)");
   }
-  if (!out_dir.empty() && ::mkdir(out_dir.c_str(), 0777) != 0 && errno != EEXIST)
+  // Every file this run may write is checked before the work (extension, directory, not an
+  // input).
+  if (!histogram.empty())
   {
-    throw srmesh::cli::processing_error(
-      "cannot create '" + out_dir + "': " + std::strerror(errno));
+    srmesh::cli::claim_output(histogram, { "png" });
+  }
+  if (!out_dir.empty())
+  {
+    const int made = srmesh::cli::make_output_directory(out_dir);
+    if (made != 0 && made != EEXIST)
+    {
+      throw srmesh::cli::usage_error("cannot create '" + out_dir + "': " + std::strerror(made));
+    }
+    for (const std::string& m : methods)
+    {
+      srmesh::cli::claim_output(out_dir + "/" + m + ".vtp");
+    }
   }
 
   auto input = srmesh::cli::read_mesh(in_path);
@@ -507,8 +520,9 @@ int compare_main(int argc, char** argv)
   }
   if (failed)
   {
-    std::cerr << "srmesh: error: compare: at least one method failed (see its row)\n";
-    return srmesh::cli::kProcessing;
+    // Thrown, not printed: main then writes no file of this failed run (and says which
+    // existing ones were kept).
+    throw srmesh::cli::processing_error("compare: at least one method failed (see its row)");
   }
   return 0;
 }

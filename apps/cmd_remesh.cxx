@@ -191,21 +191,8 @@ int remesh_main(int argc, char** argv)
     quality->SetInputData(result);
     quality->SetReferenceData(input);
     srmesh::cli::run(quality);
-    const std::string tmp = stats_path + ".tmp-" + std::to_string(::getpid());
-    {
-      std::ofstream f(tmp);
-      f << srmesh::cli::stats_json(srmesh::cli::stats_rows(quality)) << "\n";
-      if (!f)
-      {
-        throw srmesh::cli::processing_error("cannot write '" + stats_path + "'");
-      }
-    }
-    if (std::rename(tmp.c_str(), stats_path.c_str()) != 0)
-    {
-      std::remove(tmp.c_str());
-      throw srmesh::cli::processing_error("cannot write '" + stats_path + "': " + std::strerror(errno));
-    }
-    srmesh::cli::note_written(stats_path);
+    srmesh::cli::write_output_file(
+      stats_path, srmesh::cli::stats_json(srmesh::cli::stats_rows(quality)) + "\n");
   }
   if (!render_path.empty())
   {

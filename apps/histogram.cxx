@@ -1,12 +1,13 @@
 #include "histogram.h"
 
+#include "render.h"
+
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
 #include <vtkFloatArray.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkRenderWindow.h>
@@ -101,15 +102,7 @@ void render_quality_histogram(const std::vector<HistogramSeries>& series, const 
   grab->SetInput(view->GetRenderWindow());
   grab->ReadFrontBufferOff();
   grab->Update();
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetFileName(png.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  std::ifstream check(png, std::ios::binary | std::ios::ate);
-  if (!check || check.tellg() <= 0)
-  {
-    throw std::runtime_error("cannot write '" + png + "'");
-  }
+  write_png(grab->GetOutputPort(), png);
 }
 
 } // namespace cli

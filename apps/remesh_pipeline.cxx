@@ -13,8 +13,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace srmesh
 {
@@ -72,22 +72,30 @@ const std::vector<std::string>& stage_file_names()
 
 void prepare_stage_directory(const std::string& dir)
 {
-  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+  // Made now, before the work (a failed or stopped run removes it again while it is empty).
+  const int made = make_output_directory(dir);
+  if (made != 0 && made != EEXIST)
   {
-    throw usage_error("--keep-stages: cannot create '" + dir + "': " + std::strerror(errno));
+    throw usage_error("--keep-stages: cannot create '" + dir + "': " + std::strerror(made));
   }
   struct stat st;
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
   {
     throw usage_error("--keep-stages: '" + dir + "' is not a directory");
   }
-  if (::access(dir.c_str(), W_OK) != 0)
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
   {
     throw usage_error("--keep-stages: '" + dir + "' is not writable");
   }
   for (const std::string& name : stage_file_names())
   {
-    if (::lstat((dir + "/" + name).c_str(), &st) == 0)
+    const std::string path = dir + "/" + name;
+    if (!input_named_by(path).empty())
+    {
+      throw usage_error("--keep-stages: cannot write '" + path + "': it is the input '" +
+        input_named_by(path) + "' (choose another directory)");
+    }
+    if (::lstat(path.c_str(), &st) == 0)
     {
       throw usage_error("--keep-stages: '" + dir + "' already holds " + name +
         " (choose a new or empty directory; nothing is overwritten)");
@@ -102,21 +110,19 @@ namespace
 void write_stitch_passes(const StitchResult& stitch, const std::string& dir)
 {
   const std::string sub = dir + "/stitch-passes";
-  if (::mkdir(sub.c_str(), 0777) != 0)
+  const int made = make_output_directory(sub);
+  if (made != 0)
   {
-    throw processing_error("cannot create '" + sub + "': " + std::strerror(errno));
+    throw processing_error("cannot create '" + sub + "': " + std::strerror(made));
   }
-  std::ofstream table(sub + "/passes.tsv");
+  std::ostringstream table;
   table << "pass\tname\tcount\tfolded\n";
   for (std::size_t i = 0; i < stitch.passes.size(); ++i)
   {
     table << i + 1 << "\t" << stitch.passes[i].name << "\t" << stitch.passes[i].count << "\t"
           << stitch.passes[i].folded << "\n";
   }
-  if (!table)
-  {
-    throw processing_error("cannot write '" + sub + "/passes.tsv'");
-  }
+  write_output_file(sub + "/passes.tsv", table.str());
   for (std::size_t i = 0; i < stitch.pass_meshes.size() && i < stitch.passes.size(); ++i)
   {
     char number[16];

@@ -36,8 +36,9 @@ RemeshRun run_remesh(vtkPolyData* input, RemeshOptions options, bool bars = fals
 /// The files write_stages() writes, in order.
 const std::vector<std::string>& stage_file_names();
 /// Checks `directory` for write_stages() before any work: creates it when missing (its parent
-/// must exist), and throws a usage error when it cannot be made or written, or already holds
-/// one of the stage files (nothing is overwritten).
+/// must exist; a failed run removes it again while empty), and throws a usage error when it
+/// cannot be made or written, or already holds one of the stage files or an input file
+/// (nothing is overwritten).
 void prepare_stage_directory(const std::string& directory);
 /// Writes clean.vtp, curvature.vtp, segments.vtp, patches.vtp, submeshes.vtp, remeshed.vtp,
 /// stitch-passes/NN-<pass>.vtp (the mesh after each stitching pass) and stitch-passes/passes.tsv

@@ -19,6 +19,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
@@ -93,6 +94,20 @@ void colour_range(vtkDataArray* a, const RenderOptions& o, double range[2])
   }
 }
 } // namespace
+
+void write_png(vtkAlgorithmOutput* image, const std::string& png)
+{
+  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+  writer->SetInputConnection(image);
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
+  {
+    throw processing_error("cannot write '" + png + "': PNG encoding failed");
+  }
+  write_output_file(png, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()));
+}
 
 void render_to_png(vtkPolyData* mesh, const RenderOptions& options, const std::string& png)
 {
@@ -253,23 +268,7 @@ void render_to_png(vtkPolyData* mesh, const RenderOptions& options, const std::s
   grab->ReadFrontBufferOff();
   grab->Update();
 
-  const std::string tmp = png + ".tmp-" + std::to_string(::getpid()) + ".png";
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(tmp.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    std::remove(tmp.c_str());
-    throw processing_error("cannot write '" + png + "'");
-  }
-  if (std::rename(tmp.c_str(), png.c_str()) != 0)
-  {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw processing_error("cannot write '" + png + "': " + why);
-  }
-  note_written(png);
+  write_png(grab->GetOutputPort(), png);
 }
 
 } // namespace cli

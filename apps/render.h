@@ -4,6 +4,7 @@
 
 #include <string>
 
+class vtkAlgorithmOutput;
 class vtkPolyData;
 class vtkRenderWindow;
 
@@ -34,6 +35,10 @@ struct RenderOptions
 /// no X display (run under `xvfb-run -a`: Debian's VTK has no OSMesa/EGL) or the PNG cannot be
 /// written.
 void render_to_png(vtkPolyData* mesh, const RenderOptions& options, const std::string& png);
+
+/// Encodes the image at `image` as PNG in memory and writes it to `png` through
+/// write_output_file() (checked writes, renamed into place). Processing error on failure.
+void write_png(vtkAlgorithmOutput* image, const std::string& png);
 
 } // namespace cli
 } // namespace srmesh

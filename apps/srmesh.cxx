@@ -36,6 +36,10 @@ int main(int argc, char** argv)
   // Filters report errors through events the commands turn into one line of their own; VTK's
   // console output is silenced (not GlobalWarningDisplayOff: that would disable the events).
   srmesh::cli::quiet_vtk_output();
+  // A stopped run removes its temporaries; a file over `ulimit -f` is a write error, not a kill.
+  srmesh::cli::install_signal_handlers();
+  // Outputs are renamed into place only once the whole command has succeeded.
+  srmesh::cli::hold_outputs();
   if (argc < 2)
   {
     print_help();
@@ -57,7 +61,12 @@ int main(int argc, char** argv)
       using srmesh::cli::one_line;
       try
       {
-        return c.run(argc - 1, argv + 1);
+        const int code = c.run(argc - 1, argv + 1);
+        // Standard output first: when the results printed there were lost (a full disk, a
+        // closed pipe), the run failed and no file is put in place either.
+        srmesh::cli::flush_stdout();
+        srmesh::cli::commit_outputs();
+        return code;
       }
       catch (const srmesh::cli::Failure& f)
       {
@@ -68,7 +77,7 @@ int main(int argc, char** argv)
       catch (const std::bad_alloc&)
       {
         const std::string kept = srmesh::cli::discard_outputs();
-        std::cerr << "srmesh: error: out of memory" << one_line(kept) << std::endl;
+        std::cerr << "srmesh: error: " << one_line("out of memory" + kept) << std::endl;
         return srmesh::cli::kProcessing;
       }
       catch (const std::exception& e)
@@ -80,7 +89,7 @@ int main(int argc, char** argv)
       catch (...)
       {
         const std::string kept = srmesh::cli::discard_outputs();
-        std::cerr << "srmesh: error: unknown failure" << one_line(kept) << std::endl;
+        std::cerr << "srmesh: error: " << one_line("unknown failure" + kept) << std::endl;
         return srmesh::cli::kProcessing;
       }
     }
