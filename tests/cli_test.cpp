@@ -11,6 +11,7 @@
 
 #include <vtkImageData.h>
 #include <vtkPNGReader.h>
+#include <vtkSphereSource.h>
 #include <vtkSmartPointer.h>
 
 #include <gtest/gtest.h>
@@ -20,9 +21,15 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <csignal>
 #include <dirent.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <unistd.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+
+extern char** environ;
 
 namespace
 {
@@ -285,7 +292,8 @@ TEST(Cli, FilterErrorsBecomeFailures)
   }
   catch (const srmesh::cli::Failure& f)
   {
-    EXPECT_EQ(f.code, srmesh::cli::kProcessing);
+    // The filter says its input was bad (ErrorCode): an input error, exit 3, in every command.
+    EXPECT_EQ(f.code, srmesh::cli::kInput);
     EXPECT_STREQ(f.what(), "the mesh is empty (0 points, 0 triangles)");
   }
 }
@@ -393,4 +401,296 @@ TEST(Cli, KeepStagesIsCheckedBeforeTheWorkAndOverwritesNothing)
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("already holds segments.vtp"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(stages + "/segments.vtp"), "mine\n");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Never losing a user's file (issue 17): outputs that are inputs, failed runs, full disks,
+// signals, out of memory, exit codes.
+namespace
+{
+// The files in `dir` (and one level below) whose name holds ".tmp-": temporaries left behind.
+std::vector<std::string> temporaries_in(const std::string& dir)
+{
+  std::vector<std::string> found;
+  if (DIR* d = ::opendir(dir.c_str()))
+  {
+    while (const dirent* e = ::readdir(d))
+    {
+      const std::string name = e->d_name;
+      if (name == "." || name == "..")
+      {
+        continue;
+      }
+      if (name.find(".tmp-") != std::string::npos)
+      {
+        found.push_back(dir + "/" + name);
+      }
+      else if (e->d_type == DT_DIR)
+      {
+        for (const std::string& f : temporaries_in(dir + "/" + name))
+        {
+          found.push_back(f);
+        }
+      }
+    }
+    ::closedir(d);
+  }
+  return found;
+}
+
+bool exists(const std::string& path)
+{
+  struct stat st;
+  return ::lstat(path.c_str(), &st) == 0;
+}
+} // namespace
+
+TEST(Cli, NoOutputPathMayBeAnInput)
+{
+  const std::string dir = temp_dir();
+  const std::string in = dir + "/in.obj";
+  write_file(in, slurp(srmesh::test::data_path("cow.obj")));
+  const std::string before = slurp(in);
+  std::remove((dir + "/link.obj").c_str());
+  std::remove((dir + "/hard.obj").c_str());
+  ASSERT_EQ(::symlink(in.c_str(), (dir + "/link.obj").c_str()), 0);
+  ASSERT_EQ(::link(in.c_str(), (dir + "/hard.obj").c_str()), 0);
+  const std::string ply = dir + "/ref.ply";
+  write_file(ply, slurp(srmesh::test::data_path("eight.ply")));
+  // Every way of naming an output: -o, --output X, --output=X, "./", a symlink, a hard link;
+  // every command that writes; stats --ref is an input too.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    { "remesh " + q(in) + " -o " + q(in), in },
+    { "remesh " + q(in) + " --output " + q(in), in },
+    { "remesh " + q(in) + " --output=" + q(in), in },
+    { "remesh " + q(in) + " -o " + q(dir + "/./in.obj"), dir + "/./in.obj" },
+    { "clean " + q(in) + " -o " + q(dir + "/link.obj"), dir + "/link.obj" },
+    { "curvature " + q(in) + " --output=" + q(dir + "/hard.obj"), dir + "/hard.obj" },
+    { "segment " + q(in) + " --sites 4 -o " + q(in), in },
+    { "stats " + q(in) + " --ref " + q(ply) + " -o " + q(ply), ply },
+  };
+  for (const auto& c : cases)
+  {
+    const CliRun r = run_srmesh(c.first);
+    EXPECT_EQ(r.code, 2) << c.first;
+    const std::string input = c.second == ply ? ply : in;
+    EXPECT_EQ(r.err, "srmesh: error: cannot write '" + c.second + "': it is the input '" + input +
+        "' (choose another output path)\n") << c.first;
+  }
+  // A --keep-stages directory holding the input under a stage file's name.
+  const std::string stages = dir + "/stages";
+  ASSERT_EQ(std::system(("rm -rf " + q(stages)).c_str()), 0);
+  ::mkdir(stages.c_str(), 0755);
+  write_file(stages + "/segments.vtp", slurp(srmesh::test::data_path("eight.ply")));
+  const std::string staged = stages + "/segments.vtp";
+  const CliRun k = run_srmesh("remesh " + q(staged) + " -o " + q(dir + "/out.vtp") +
+    " --keep-stages " + q(stages));
+  EXPECT_EQ(k.code, 2);
+  EXPECT_EQ(k.err, "srmesh: error: --keep-stages: cannot write '" + staged + "': it is the input '" +
+      staged + "' (choose another directory)\n");
+  // compare --out-dir writes METHOD.vtp: the input may not be one of them.
+  const std::string qem = dir + "/qem.vtp";
+  ASSERT_EQ(run_srmesh("clean " + q(ply) + " -o " + q(qem)).code, 0);
+  const CliRun c = run_srmesh("compare " + q(qem) + " --methods qem --out-dir " + q(dir));
+  EXPECT_EQ(c.code, 2);
+  EXPECT_EQ(c.err, "srmesh: error: cannot write '" + dir + "/qem.vtp': it is the input '" + qem +
+      "' (choose another output path)\n");
+  EXPECT_EQ(slurp(in), before);
+}
+
+TEST(Cli, KeepStagesDirectoryIsCheckedFirstAndRemovedWhenTheRunFails)
+{
+  const std::string dir = temp_dir();
+  const std::string mesh = q(srmesh::test::data_path("eight.ply"));
+  const std::string file = dir + "/a_file";
+  write_file(file, "x\n");
+  CliRun r = run_srmesh("remesh " + mesh + " -o " + q(dir + "/a.vtp") + " --keep-stages " + q(file));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "srmesh: error: --keep-stages: '" + file + "' is not a directory\n");
+  r = run_srmesh("remesh " + mesh + " -o " + q(dir + "/a.vtp") + " --keep-stages " +
+    q(dir + "/missing/deeper"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "srmesh: error: --keep-stages: cannot create '" + dir +
+      "/missing/deeper': No such file or directory\n");
+  // The directory is made before the work; a run that fails later removes it again.
+  const std::string stages = dir + "/stages";
+  ASSERT_EQ(std::system(("rm -rf " + q(stages)).c_str()), 0);
+  r = run_srmesh("remesh " + mesh + " -o " + q(dir + "/a.vtp") + " --keep-stages " + q(stages) +
+    " --target-vertices 100000000");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(exists(stages)) << "an empty directory of a failed run is removed";
+}
+
+TEST(Cli, AFailedRunLeavesEveryExistingOutputAsItWas)
+{
+  // Run A writes the mesh and its statistics; run B fails on its last write (the mesh is over
+  // the file size limit, the statistics are not): both files are still run A's.
+  const std::string dir = temp_dir();
+  const std::string out = dir + "/out.vtp", stats = dir + "/out.json";
+  const std::string args = "remesh " + q(srmesh::test::data_path("eight.ply")) + " -o " + q(out) +
+    " --stats " + q(stats) + " --quiet";
+  ASSERT_EQ(run_srmesh(args).code, 0);
+  const std::string mesh_a = slurp(out), stats_a = slurp(stats);
+  ASSERT_GT(mesh_a.size(), 8192u);
+  const CliRun b = run_srmesh(args + " --seed 7", "ulimit -f 8;");
+  EXPECT_EQ(b.code, 4);
+  EXPECT_EQ(b.err.substr(b.err.rfind("srmesh: error:")), "srmesh: error: cannot write '" + out +
+      "': File too large (the existing '" + out + "', '" + stats + "' kept as they were)\n");
+  EXPECT_EQ(slurp(out), mesh_a);
+  EXPECT_EQ(slurp(stats), stats_a);
+  EXPECT_EQ(temporaries_in(dir), std::vector<std::string>());
+}
+
+TEST(Cli, AFullDiskIsAnErrorInEveryFormat)
+{
+  // ulimit -f: every write past 4 KB fails (SIGXFSZ is ignored, the write says EFBIG), as on a
+  // full disk. No format may end with exit 0 or a truncated file in place of the old one.
+  const std::string dir = temp_dir();
+  for (const char* ext : { "vtp", "ply", "obj", "stl", "vtk" })
+  {
+    const std::string out = dir + "/big." + ext;
+    write_file(out, "old\n");
+    const CliRun r = run_srmesh(
+      "clean " + q(srmesh::test::data_path("kitten.ply")) + " -o " + q(out), "ulimit -f 4;");
+    EXPECT_EQ(r.code, 4) << ext;
+    EXPECT_EQ(r.err.substr(r.err.rfind("srmesh: error:")), "srmesh: error: cannot write '" +
+        out + "': File too large (the existing '" + out + "' kept as it was)\n");
+    EXPECT_EQ(slurp(out), "old\n") << ext;
+    // And the same file written without the limit is a mesh again.
+    ASSERT_EQ(run_srmesh("clean " + q(srmesh::test::data_path("kitten.ply")) + " -o " + q(out)).code, 0);
+    EXPECT_GT(srmesh::cli::read_mesh(out)->GetNumberOfPolys(), 1000) << ext;
+  }
+  const std::string json = dir + "/s.json";
+  write_file(json, "old\n");
+  const CliRun s = run_srmesh("remesh " + q(srmesh::test::data_path("eight.ply")) + " -o " +
+    q(dir + "/small.vtp") + " --stats " + q(json) + " --quiet", "ulimit -f 0;");
+  EXPECT_EQ(s.code, 4);
+  EXPECT_EQ(slurp(json), "old\n");
+  EXPECT_EQ(temporaries_in(dir), std::vector<std::string>());
+  // Standard output is checked too: the statistics that never arrived are a failure.
+  const std::string err = dir + "/stderr.txt";
+  const int status = std::system(("'" + kBinary + "' stats " +
+    q(srmesh::test::data_path("eight.ply")) + " --json > /dev/full 2>" + q(err)).c_str());
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 4);
+  EXPECT_EQ(slurp(err), "srmesh: error: cannot write the standard output: No space left on device\n");
+}
+
+TEST(Cli, StopSignalsRemoveTheTemporaries)
+{
+  // SIGINT, SIGTERM, SIGHUP while the run holds its temporaries (the stage files are written,
+  // the statistics are being computed): exit 128 + N, one error line, no temporary left, the
+  // stage directory it made removed, the old output kept.
+  const std::string dir = temp_dir();
+  const std::string out = dir + "/k.vtp", stages = dir + "/stages", err = dir + "/err.txt";
+  const std::string kitten = srmesh::test::data_path("kitten.ply");
+  const std::pair<int, std::string> signals[] = { { SIGINT, "interrupted (SIGINT)" },
+    { SIGTERM, "terminated (SIGTERM)" }, { SIGHUP, "hung up (SIGHUP)" } };
+  for (const auto& s : signals)
+  {
+    ASSERT_EQ(std::system(("rm -rf " + q(stages)).c_str()), 0);
+    write_file(out, "old\n");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<std::string> words = { kBinary, "remesh", kitten, "-o", out, "--keep-stages",
+      stages, "--stats", dir + "/k.json", "--quiet" };
+    std::vector<char*> argv;
+    for (std::string& w : words)
+    {
+      argv.push_back(&w[0]);
+    }
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, kBinary.c_str(), &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    bool sent = false;
+    int status = 0;
+    for (int i = 0; i < 120000 && !sent; ++i) // up to 2 minutes
+    {
+      if (::waitpid(pid, &status, WNOHANG) == pid)
+      {
+        break;
+      }
+      if (!temporaries_in(stages).empty())
+      {
+        ::kill(pid, s.first);
+        sent = true;
+      }
+      ::usleep(1000);
+    }
+    if (sent)
+    {
+      ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    }
+    ASSERT_TRUE(sent) << "the run ended before its temporaries were seen: " << slurp(err);
+    ASSERT_TRUE(WIFEXITED(status)) << s.second;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + s.first) << s.second;
+    const std::string text = slurp(err);
+    EXPECT_EQ(text.substr(text.rfind("srmesh: error:")),
+      "srmesh: error: " + s.second + ", no output written\n");
+    EXPECT_EQ(temporaries_in(dir), std::vector<std::string>()) << s.second;
+    EXPECT_FALSE(exists(stages)) << s.second;
+    EXPECT_EQ(slurp(out), "old\n") << s.second;
+  }
+}
+
+TEST(Cli, OutOfMemoryIsOneLineInWorkerThreadsToo)
+{
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ulimit -v and AddressSanitizer's shadow memory do not mix";
+#endif
+  // stats --ref on 477600 triangles builds both closest-point trees in parallel (a helper thread,
+  // and the right half of each tree on a thread of its own): under a virtual memory limit the
+  // allocation that fails is often a worker's, which used to end in std::terminate (exit 134).
+  const std::string dir = temp_dir();
+  const std::string big = dir + "/sphere.ply";
+  if (!exists(big))
+  {
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetThetaResolution(600);
+    sphere->SetPhiResolution(400);
+    sphere->Update();
+    srmesh::cli::write_mesh(sphere->GetOutput(), big);
+  }
+  for (const char* limit : { "300000", "400000", "500000" })
+  {
+    const CliRun r = run_srmesh("stats " + q(big) + " --ref " + q(big) + " --json",
+      std::string("ulimit -v ") + limit + ";");
+    EXPECT_TRUE(r.code == 0 || r.code == 4) << limit << ": exit " << r.code << " " << r.err;
+    if (r.code == 4)
+    {
+      EXPECT_EQ(r.err, "srmesh: error: out of memory\n") << limit;
+    }
+  }
+}
+
+TEST(Cli, ABadInputIsExit3InEveryCommand)
+{
+  const std::string dir = temp_dir();
+  const std::string index = dir + "/index.obj", flat = dir + "/flat.obj", out = dir + "/x.vtp";
+  write_file(index, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 8\n");
+  write_file(flat, "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3\nf 2 3 4\n");
+  std::remove(out.c_str());
+  for (const std::string& command : { "remesh " + q(index) + " -o " + q(out),
+         "clean " + q(index) + " -o " + q(out), "curvature " + q(index) + " -o " + q(out),
+         "segment " + q(index) + " --sites 2 -o " + q(out), "stats " + q(index) })
+  {
+    const CliRun r = run_srmesh(command);
+    EXPECT_EQ(r.code, 3) << command;
+    EXPECT_EQ(r.err, "srmesh: error: triangle 0 refers to point 7 of 3\n") << command;
+  }
+  const CliRun ref = run_srmesh("stats " + q(srmesh::test::data_path("eight.ply")) + " --ref " + q(index));
+  EXPECT_EQ(ref.code, 3);
+  EXPECT_EQ(ref.err, "srmesh: error: reference: triangle 0 refers to point 7 of 3\n");
+  const std::string nothing = "srmesh: error: nothing left after cleaning: all 2 triangles are "
+                              "degenerate or duplicated (0 with a repeated corner, 2 of zero area, "
+                              "0 duplicated)\n";
+  for (const std::string& command :
+    { "remesh " + q(flat) + " -o " + q(out), "clean " + q(flat) + " -o " + q(out) })
+  {
+    const CliRun r = run_srmesh(command);
+    EXPECT_EQ(r.code, 3) << command;
+    EXPECT_EQ(r.err.substr(r.err.rfind("srmesh: error:")), nothing) << command;
+  }
 }
