@@ -22,7 +22,9 @@ default 120).
 import concurrent.futures
 import json
 import math
+import hashlib
 import os
+import resource
 import shutil
 import struct
 import subprocess
@@ -319,17 +321,19 @@ STALE = "stale output of an earlier run\n"
 
 class Case:
     def __init__(self, name, make, args=None, expect="any", code=None, topology=None,
-                 output="out.vtp", stale=False, command="remesh", note=""):
+                 output="out.vtp", stale=False, command="remesh", note="", fsize=None):
         self.name = name
         self.make = make          # make(dir) -> input path (or None)
         self.args = args if args is not None else FAST
         self.expect = expect      # "ok", "error" or "any"
         self.code = code          # expected exit code of an error
         self.topology = topology  # (euler, boundary loops) the output must have
-        self.output = output      # output file name inside the case directory, or an absolute path
+        self.output = output      # output file name inside the case directory, or an absolute
+                                  # path, or "INPUT" (the input file itself)
         self.stale = stale        # pre-create a stale output file
         self.command = command
         self.note = note
+        self.fsize = fsize        # file size limit of the run in bytes (a full disk), or None
 
 
 def data(name):
@@ -507,6 +511,16 @@ def make_cases():
     cases.append(Case("output without an extension", small, output="out", expect="error", code=2))
     cases.append(Case("--stats into a missing directory", small,
                       args=FAST + ["--stats", "/nonexistent/dir/s.json"], expect="error", code=2))
+    # Outputs that are the input, a full disk (a file size limit: every write must be checked,
+    # the stale output kept, no temporary left).
+    cases.append(Case("output is the input (-o IN)", small, output="INPUT", expect="error", code=2))
+    cases.append(Case("output is the input (--output=IN)", small, output=None,
+                      args=FAST + ["--output={input}"], expect="error", code=2))
+    for ext in ("vtp", "ply", "obj", "stl", "vtk"):
+        cases.append(Case("full disk (file size limit 2 KB) writing .%s" % ext, small,
+                          output="out." + ext, stale=True, fsize=2048, expect="error", code=4))
+    cases.append(Case("full disk (file size limit 0) writing --stats", small, stale=True,
+                      args=FAST + ["--stats", "{dir}/s.json"], fsize=0, expect="error", code=4))
     # stats on bad files.
     for label, maker in (("truncated binary PLY", truncated(write_ply_binary, "t.ply", 0.5)),
                          ("garbage .stl", raw("g.stl", garbage)),
@@ -516,13 +530,22 @@ def make_cases():
     return cases
 
 
+def file_hash(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
 def run_case(case, root):
     d = tempfile.mkdtemp(prefix="case-", dir=root)
     inp = case.make(d)
     before = set(os.listdir(d))
-    cmd = [BINARY, case.command, inp] + list(case.args)
+    # {input} and {dir} in the arguments: the input's path, the case directory.
+    cmd = [BINARY, case.command, inp] + [a.replace("{input}", inp).replace("{dir}", d)
+                                         for a in case.args]
     out = None
-    if case.output == "DIR":
+    if case.output == "INPUT":
+        out = inp
+    elif case.output == "DIR":
         out = os.path.join(d, "outdir.vtp")
         os.mkdir(out)
     elif case.output is not None:
@@ -533,16 +556,23 @@ def run_case(case, root):
             with open(out, "w") as f:
                 f.write(STALE)
     before = set(os.listdir(d))
+    # The input is never changed, whatever the arguments (an output path naming it included).
+    input_hash = file_hash(inp) if inp and os.path.isfile(inp) else None
+    limit = None
+    if case.fsize is not None:
+        limit = lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (case.fsize, case.fsize))
     t0 = time.time()
     res = {"case": case, "dir": d, "out": out, "problems": [], "cmd": cmd}
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=TIMEOUT,
-                           env=dict(os.environ, DISPLAY=""))
+                           env=dict(os.environ, DISPLAY=""), preexec_fn=limit)
     except subprocess.TimeoutExpired:
         res.update(code=None, seconds=TIMEOUT, stderr="", outcome="TIMEOUT")
         res["problems"].append("did not end within %d s" % TIMEOUT)
         return res
     res["seconds"] = time.time() - t0
+    if input_hash is not None and file_hash(inp) != input_hash:
+        res["problems"].append("the input file was changed")
     res["code"] = p.returncode
     res["stderr"] = p.stderr
     res["stdout"] = p.stdout
@@ -596,7 +626,9 @@ def run_case(case, root):
         res["outcome"] = "exit %d: %s" % (p.returncode, errors[0][len("srmesh: error: "):] if errors else "?")
         # No output of its own and no temporary left behind; a file that was at the output path
         # before the run (the stale one) is the user's and stays as it was.
-        if out is not None and os.path.isfile(out):
+        if case.output == "INPUT":
+            pass  # the input is checked above
+        elif out is not None and os.path.isfile(out):
             if not case.stale:
                 problems.append("a failed run left a file at the output path")
             else:
