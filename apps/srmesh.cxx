@@ -20,7 +20,8 @@ void print_help()
               << c.summary << "\n";
   }
   std::cout << "\nexit codes: 0 success, 2 usage error, 3 unreadable or invalid input, "
-               "4 processing failure\n";
+               "4 processing failure\n(or an output that could not be written), 130/143/129 "
+               "stopped by SIGINT/SIGTERM/SIGHUP\n";
 }
 } // namespace
 
