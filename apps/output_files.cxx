@@ -88,6 +88,7 @@ extern "C" void on_stop_signal(int sig)
   }
   const char* what = sig == SIGINT ? "srmesh: error: interrupted (SIGINT)"
     : sig == SIGTERM               ? "srmesh: error: terminated (SIGTERM)"
+    : sig == SIGPIPE               ? "srmesh: error: standard output closed (SIGPIPE)"
                                    : "srmesh: error: hung up (SIGHUP)";
   const char* note = g_committing ? ", some outputs may be in place already\n"
                                   : ", no output written\n";
@@ -155,11 +156,12 @@ void install_signal_handlers()
   std::memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
-  for (int sig : { SIGINT, SIGTERM, SIGHUP })
+  // SIGPIPE too: "srmesh stats M -o OUT --json | head -c1" must not leave OUT's temporary.
+  for (int sig : { SIGINT, SIGTERM, SIGHUP, SIGPIPE })
   {
     sigaddset(&sa.sa_mask, sig); // one handler at a time
   }
-  for (int sig : { SIGINT, SIGTERM, SIGHUP })
+  for (int sig : { SIGINT, SIGTERM, SIGHUP, SIGPIPE })
   {
     ::sigaction(sig, &sa, nullptr);
   }

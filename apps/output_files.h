@@ -8,7 +8,7 @@
 // paths (commit_outputs()): a run that fails at any point, even after its first file was
 // complete, leaves every existing file at an output path as it was and removes its temporaries
 // (discard_outputs() in cli.h). The temporaries are also removed when the run is stopped by
-// SIGINT, SIGTERM or SIGHUP (install_signal_handlers()).
+// SIGINT, SIGTERM, SIGHUP or SIGPIPE (install_signal_handlers()).
 #pragma once
 
 #include <cstddef>
@@ -19,9 +19,9 @@ namespace srmesh
 namespace cli
 {
 
-/// SIGINT, SIGTERM and SIGHUP remove the temporaries of this run (and the directories it
-/// created for them, when empty), print one "srmesh: error:" line and exit with 128 + the
-/// signal number (130, 143, 129). SIGXFSZ is ignored, so a file over `ulimit -f` fails its
+/// SIGINT, SIGTERM, SIGHUP and SIGPIPE remove the temporaries of this run (and the directories
+/// it created for them, when empty), print one "srmesh: error:" line and exit with 128 + the
+/// signal number (130, 143, 129, 141). SIGXFSZ is ignored, so a file over `ulimit -f` fails its
 /// write (EFBIG, exit 4) instead of killing the program.
 void install_signal_handlers();
 
