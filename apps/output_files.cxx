@@ -156,7 +156,7 @@ void install_signal_handlers()
   std::memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
-  // SIGPIPE too: "srmesh stats M -o OUT --json | head -c1" must not leave OUT's temporary.
+  // SIGPIPE too: "srmesh stats M -o OUT | true" must not leave OUT's temporary.
   for (int sig : { SIGINT, SIGTERM, SIGHUP, SIGPIPE })
   {
     sigaddset(&sa.sa_mask, sig); // one handler at a time
@@ -252,7 +252,8 @@ void write_output_file(const std::string& path, const void* data, std::size_t si
   }
   // The bytes must be on the disk before the rename makes them the output (a crash between
   // the two must not leave an empty file at the output path).
-  if (::fsync(fd) != 0)
+  // EINVAL: a file system without fsync (then close is the last check).
+  if (::fsync(fd) != 0 && errno != EINVAL)
   {
     fail(errno);
   }
