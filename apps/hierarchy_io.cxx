@@ -1,6 +1,7 @@
 #include "hierarchy_io.h"
 
 #include "cli.h"
+#include "output_files.h"
 #include "stats_report.h"
 
 #include "vtkSRMeshConvertInternal.h"
@@ -13,9 +14,7 @@
 #include <vtkPointData.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -55,22 +54,30 @@ bool read_level(const std::string& path, TriMesh& mesh, std::vector<std::array<i
 
 void prepare_hierarchy_directory(const std::string& dir)
 {
-  if (::mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+  // Made now, before the work (a failed or stopped run removes it again while it is empty).
+  const int made = make_output_directory(dir);
+  if (made != 0 && made != EEXIST)
   {
-    throw usage_error("--hierarchy: cannot create '" + dir + "': " + std::strerror(errno));
+    throw usage_error("--hierarchy: cannot create '" + dir + "': " + std::strerror(made));
   }
   struct stat st;
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
   {
     throw usage_error("--hierarchy: '" + dir + "' is not a directory");
   }
-  if (::access(dir.c_str(), W_OK) != 0)
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
   {
     throw usage_error("--hierarchy: '" + dir + "' is not writable");
   }
   for (const std::string name : { std::string("levels.json"), std::string("level0.vtp") })
   {
-    if (::lstat((dir + "/" + name).c_str(), &st) == 0)
+    const std::string path = dir + "/" + name;
+    if (!input_named_by(path).empty())
+    {
+      throw usage_error("--hierarchy: cannot write '" + path + "': it is the input '" +
+        input_named_by(path) + "' (choose another directory)");
+    }
+    if (::lstat(path.c_str(), &st) == 0)
     {
       throw usage_error("--hierarchy: '" + dir + "' already holds " + name +
         " (choose a new or empty directory; nothing is overwritten)");
@@ -94,25 +101,7 @@ void write_hierarchy(const SemiRegularHierarchy& h, vtkPolyData* reference, cons
     write_mesh(level, level_path(dir, k));
   }
   json += "]\n";
-  const std::string path = dir + "/levels.json";
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp);
-    f << json;
-    f.flush();
-    if (!f)
-    {
-      f.close();
-      std::remove(tmp.c_str());
-      throw processing_error("cannot write '" + path + "'");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-  {
-    std::remove(tmp.c_str());
-    throw processing_error("cannot write '" + path + "': " + std::strerror(errno));
-  }
-  note_written(path);
+  write_output_file(dir + "/levels.json", json);
 }
 
 HierarchyCheck check_hierarchy_directory(const std::string& dir, vtkPolyData* mesh)
