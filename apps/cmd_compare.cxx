@@ -57,7 +57,8 @@ void print_help()
 {
   std::cout
     << "usage: srmesh compare IN [--target-vertices N] [--json] [--histogram PNG]\n"
-       "                      [--out-dir DIR] [--levels L] [--seed S] [--methods LIST]\n\n"
+       "                      [--out-dir DIR] [--levels L] [--seed S] [--methods LIST]\n"
+       "                      [--connectivity free|semi-regular]\n\n"
        "Runs, in this process, on the same cleaned input (srmesh's cleaning stage) and at the\n"
        "same vertex count, the remeshers users compare srmesh with, and measures every result\n"
        "with the code of `srmesh stats OUT --ref IN` (the paper's Table 2; Figure 10 with\n"
@@ -83,6 +84,8 @@ void print_help()
        "  --target-vertices N  vertices wanted (default: 30% of the cleaned input's)\n"
        "  --levels L           srmesh's Loop levels per patch, 0..5 (default 1)\n"
        "  --seed S             seed of srmesh's and cvt_clustering's initial sites (default 1)\n"
+       "  --connectivity C     srmesh's output connectivity, free (default) or semi-regular\n"
+       "                       (as `srmesh remesh --connectivity`)\n"
        "  --methods LIST       comma-separated subset of srmesh,qem,cgal_isotropic,\n"
        "                       cvt_clustering (default all); without srmesh the peers get N\n"
        "  --json               print a JSON list, one object per method that ran, with exactly\n"
@@ -197,6 +200,12 @@ int compare_main(int argc, char** argv)
   const long target_arg = args.get_int("target-vertices", 0, 4, 100000000);
   const int levels = static_cast<int>(args.get_int("levels", 1, 0, 5));
   const int seed = static_cast<int>(args.get_int("seed", 1, 0, INT_MAX));
+  const std::string connectivity = args.get("connectivity", "free");
+  if (connectivity != "free" && connectivity != "semi-regular")
+  {
+    throw srmesh::cli::usage_error(
+      "--connectivity must be 'free' or 'semi-regular', got '" + connectivity + "'");
+  }
   const std::vector<std::string> methods = split_methods(
     args.get("methods", "srmesh,qem,cgal_isotropic,cvt_clustering"));
   const bool json = args.flag("json");
@@ -257,6 +266,8 @@ int compare_main(int argc, char** argv)
     s.target_vertices = has_target ? target_arg : 0;
     s.fit.levels = levels;
     s.segmentation.seed = static_cast<std::uint64_t>(seed);
+    s.connectivity = connectivity == "semi-regular" ? srmesh::Connectivity::SemiRegular
+                                                    : srmesh::Connectivity::Free;
     Row r;
     r.method = "srmesh";
     try
