@@ -69,7 +69,12 @@ void prepare_hierarchy_directory(const std::string& dir)
   {
     throw usage_error("--hierarchy: '" + dir + "' is not writable");
   }
-  for (const std::string name : { std::string("levels.json"), std::string("level0.vtp") })
+  std::vector<std::string> names = { "levels.json" };
+  for (int k = 0; k <= 6; ++k)
+  {
+    names.push_back("level" + std::to_string(k) + ".vtp");
+  }
+  for (const std::string& name : names)
   {
     const std::string path = dir + "/" + name;
     if (!input_named_by(path).empty())
@@ -146,11 +151,20 @@ HierarchyCheck check_hierarchy_directory(const std::string& dir, vtkPolyData* me
     c.problem = "'" + dir + "' holds no level0.vtp";
     return c;
   }
+  // The mesh as written (float or double coordinates): the same points in the same order, to
+  // a millionth of the diagonal, and the same triangles.
   const TriMesh m = bridge::to_trimesh(mesh, false);
-  if (m.num_vertices() != coarse.num_vertices() || m.faces != coarse.faces)
+  bool same = m.num_vertices() == coarse.num_vertices() && m.faces == coarse.faces;
+  const double tolerance = 1e-6 * bounding_box_diagonal(coarse.points);
+  for (int v = 0; same && v < m.num_vertices(); ++v)
+  {
+    same = (m.points[v] - coarse.points[v]).norm() <= tolerance;
+  }
+  if (!same)
   {
     c.problem = "the mesh does not have the points and triangles of level" +
-      std::to_string(c.levels) + ".vtp";
+      std::to_string(c.levels) + ".vtp (in their order: check a .vtp, .vtk, .ply or .obj output; "
+      "an STL file does not keep the point order)";
   }
   return c;
 }

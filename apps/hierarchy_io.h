@@ -16,7 +16,8 @@ namespace cli
 {
 
 /// Checks `directory` before any work: creates it when missing (its parent must exist); a
-/// usage error when it cannot be made or written, or already holds level*.vtp or levels.json.
+/// usage error when it cannot be made or written, or already holds level0.vtp .. level6.vtp
+/// (the levels allowed) or levels.json.
 void prepare_hierarchy_directory(const std::string& directory);
 
 /// Writes every level (ParentEdge as a vtkIntArray of 2 components) and levels.json (one
@@ -29,7 +30,8 @@ struct HierarchyCheck
 {
   int levels = -1;     ///< L (level0 .. levelL read); -1 when no level file was found
   std::string problem; ///< "" when every level is the 1-to-4 split of the one below and MESH
-                       ///< has the connectivity of the finest level
+                       ///< has the finest level's points (in order, to 1e-6 of the diagonal)
+                       ///< and triangles
 };
 
 /// Reads DIR/level0.vtp, level1.vtp, ... (up to the first missing one) and checks every pair

@@ -57,9 +57,8 @@ std::size_t edge_count(const TriMesh& m)
   return e.size();
 }
 
-RemeshResult semi_regular(const std::string& name, long target, int levels)
+RemeshResult semi_regular(const std::string& name, long target, int levels, RemeshOptions o = {})
 {
-  RemeshOptions o;
   o.target_vertices = target;
   o.fit.levels = levels;
   o.connectivity = Connectivity::SemiRegular;
@@ -175,6 +174,24 @@ TEST(Hierarchy, SemiRegularRemeshWithBoundary)
   EXPECT_EQ(Topology(r.mesh).boundary_loops().size(), 1u);
 }
 
+TEST(Hierarchy, SemiRegularCadKeepsItsConnectivityThroughTheFeatureFinish)
+{
+  // check_invariants: every stitching pass must leave the faces as they were.
+  RemeshOptions o;
+  o.stitch.check_invariants = true;
+  const RemeshResult r = semi_regular("fandisk.obj", 2000, 1, o);
+  expect_hierarchy(r, 1);
+  EXPECT_GT(r.stitch.feature_chains, 0);
+  EXPECT_GT(r.stitch.invariant_checks, 0);
+}
+
+TEST(Hierarchy, ZeroLevelsIsTheBaseMeshItself)
+{
+  const RemeshResult r = semi_regular("bunny_lowres.ply", 300, 0);
+  expect_hierarchy(r, 0);
+  EXPECT_EQ(r.hierarchy.levels[0].faces.size(), r.mesh.faces.size());
+}
+
 TEST(Hierarchy, CliWritesTheLevelsAndStatsChecksThem)
 {
   const std::string dir = temp_dir();
@@ -201,6 +218,29 @@ TEST(Hierarchy, CliWritesTheLevelsAndStatsChecksThem)
   EXPECT_NE(bad.out.find("\"subdivision_connectivity\": false"), std::string::npos) << bad.out;
   EXPECT_NE(bad.err.find("stats: no subdivision connectivity: level2.vtp over level1.vtp: the "
                          "finer level has fewer points"), std::string::npos) << bad.err;
+}
+
+TEST(Hierarchy, StatsNeedsAFormatThatKeepsThePointOrder)
+{
+  const std::string dir = temp_dir();
+  const std::string in = test::data_path("eight.ply");
+  for (const std::string ext : { "ply", "stl" })
+  {
+    const std::string h = dir + "/h_" + ext, out = dir + "/out." + ext;
+    ASSERT_EQ(srmesh_run(dir, "remesh '" + in + "' -o '" + out + "' --target-vertices 300 "
+      "--connectivity semi-regular --hierarchy '" + h + "'").code, 0);
+    const CliRun s = srmesh_run(dir, "stats '" + out + "' --json --hierarchy '" + h + "'");
+    ASSERT_EQ(s.code, 0) << s.err;
+    if (ext == "ply")
+    {
+      EXPECT_NE(s.out.find("\"subdivision_connectivity\": true"), std::string::npos) << s.err;
+    }
+    else
+    {
+      EXPECT_NE(s.out.find("\"subdivision_connectivity\": false"), std::string::npos);
+      EXPECT_NE(s.err.find("an STL file does not keep the point order"), std::string::npos) << s.err;
+    }
+  }
 }
 
 TEST(Hierarchy, CliUsageErrors)

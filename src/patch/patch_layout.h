@@ -71,10 +71,11 @@ struct PatchLayout
 /// Where a refined vertex sits on the base mesh (the control mesh of the layout): up to three
 /// control-mesh vertices (PatchLayout::center_vertex / corner_vertex, ascending, -1 unused) with
 /// integer weights summing to 2^L, the vertex's dyadic barycentric coordinates on its fan
-/// triangle. A vertex inside a fan triangle (three weights) also names its patch, so that two
-/// triangles on the same three control vertices cannot meet; one on a base edge or vertex does
-/// not (both patches of an arc give it the same coordinate). This is what identifies a vertex
-/// across the levels of the semi-regular hierarchy (remesh/hierarchy.h).
+/// triangle. A vertex inside a fan triangle (three weights) also names its patch (redundant
+/// while the centre is one of its vertices, which only that patch has; it keeps the key unique
+/// should a base triangle ever lack a centre); one on a base edge or vertex does not (both
+/// patches of an arc give it the same coordinate). This is what identifies a vertex across the
+/// levels of the semi-regular hierarchy (remesh/hierarchy.h).
 struct BaseCoordinate
 {
   std::array<int, 3> vertex{ { -1, -1, -1 } };

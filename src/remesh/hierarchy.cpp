@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <iterator>
+#include <unordered_map>
 
 namespace srmesh
 {
@@ -71,6 +73,36 @@ int level_of(const BaseCoordinate& b, int levels)
   return level;
 }
 
+struct CoordinateHash
+{
+  std::size_t operator()(const BaseCoordinate& b) const
+  {
+    std::size_t h = static_cast<std::size_t>(b.segment) * 0x9e3779b97f4a7c15ULL;
+    for (int j = 0; j < 3; ++j)
+    {
+      h = (h ^ static_cast<std::size_t>(b.vertex[j] + 1)) * 0x100000001b3ULL;
+      h = (h ^ static_cast<std::size_t>(b.weight[j])) * 0x100000001b3ULL;
+    }
+    return h;
+  }
+};
+
+// The triangles as sorted canonical triples (a multiset, compared with ==).
+std::vector<std::array<int, 3>> sorted_triangles(const std::vector<Face>& faces,
+  const std::vector<int>* renumber = nullptr)
+{
+  std::vector<std::array<int, 3>> t;
+  t.reserve(faces.size());
+  for (const Face& f : faces)
+  {
+    t.push_back(renumber
+        ? canonical((*renumber)[f[0]], (*renumber)[f[1]], (*renumber)[f[2]])
+        : canonical(f[0], f[1], f[2]));
+  }
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
 std::string describe(const BaseCoordinate& b)
 {
   std::string s;
@@ -96,11 +128,16 @@ SemiRegularHierarchy build_hierarchy(const TriMesh& mesh, const std::vector<Base
   const int N = 1 << levels;
 
   // 1. Every vertex by its place on the base mesh, and its level.
-  std::map<BaseCoordinate, int> vertex_at;
+  std::unordered_map<BaseCoordinate, int, CoordinateHash> vertex_at;
+  vertex_at.reserve(nv);
   std::vector<int> level(nv);
   for (int v = 0; v < nv; ++v)
   {
-    if (base[v].vertex[0] < 0 || !vertex_at.emplace(base[v], v).second)
+    if (base[v].vertex[0] < 0)
+    {
+      throw ProcessingError("hierarchy: vertex " + std::to_string(v) + " has no base coordinate");
+    }
+    if (!vertex_at.emplace(base[v], v).second)
     {
       throw ProcessingError("hierarchy: two vertices at " + describe(base[v]));
     }
@@ -180,22 +217,14 @@ SemiRegularHierarchy build_hierarchy(const TriMesh& mesh, const std::vector<Base
   }
 
   // 4. The finest level must be the mesh itself.
-  std::multiset<std::array<int, 3>> expected, actual;
-  for (const Face& f : h.levels[levels].faces)
-  {
-    expected.insert(canonical(f[0], f[1], f[2]));
-  }
-  for (const Face& f : mesh.faces)
-  {
-    actual.insert(canonical(h.new_id[f[0]], h.new_id[f[1]], h.new_id[f[2]]));
-  }
+  const std::vector<std::array<int, 3>> expected = sorted_triangles(h.levels[levels].faces);
+  const std::vector<std::array<int, 3>> actual = sorted_triangles(mesh.faces, &h.new_id);
   if (expected != actual)
   {
-    std::size_t missing = 0;
-    for (const auto& t : expected)
-    {
-      missing += actual.count(t) == 0 ? 1 : 0;
-    }
+    std::vector<std::array<int, 3>> absent;
+    std::set_difference(expected.begin(), expected.end(), actual.begin(), actual.end(),
+      std::back_inserter(absent));
+    const std::size_t missing = absent.size();
     throw ProcessingError("hierarchy: the mesh is not the " + std::to_string(levels) +
       "-fold split of its base mesh (" + std::to_string(missing) + " of " +
       std::to_string(expected.size()) + " triangles of the split missing)");
@@ -289,25 +318,24 @@ std::string check_subdivision_connectivity(const TriMesh& coarse, const TriMesh&
     return std::to_string(coarse_edges.size() - mid.size()) +
       " edges of the coarser level have no midpoint";
   }
-  std::multiset<std::array<int, 3>> expected, actual;
+  std::vector<Face> children;
+  children.reserve(4 * coarse.faces.size());
   for (const Face& f : coarse.faces)
   {
     const int a = f[0], b = f[1], c = f[2];
     const int ab = mid[std::minmax(a, b)], bc = mid[std::minmax(b, c)], ca = mid[std::minmax(c, a)];
-    expected.insert(canonical(a, ab, ca));
-    expected.insert(canonical(b, bc, ab));
-    expected.insert(canonical(c, ca, bc));
-    expected.insert(canonical(ab, bc, ca));
+    children.push_back({ a, ab, ca });
+    children.push_back({ b, bc, ab });
+    children.push_back({ c, ca, bc });
+    children.push_back({ ab, bc, ca });
   }
-  for (const Face& f : fine.faces)
-  {
-    actual.insert(canonical(f[0], f[1], f[2]));
-  }
+  const std::vector<std::array<int, 3>> expected = sorted_triangles(children);
+  const std::vector<std::array<int, 3>> actual = sorted_triangles(fine.faces);
   if (expected != actual)
   {
     for (const auto& t : actual)
     {
-      if (expected.count(t) == 0)
+      if (!std::binary_search(expected.begin(), expected.end(), t))
       {
         return "triangle " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " +
           std::to_string(t[2]) + " of the finer level is not a child of a coarser triangle";

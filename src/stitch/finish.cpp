@@ -35,10 +35,15 @@ public:
     , check_(options.check_invariants || kDebugBuild)
     , fold_(options.count_folded || options.check_invariants)
     , keep_(options.keep_pass_meshes)
+    , same_faces_(check_ && options.keep_connectivity)
   {
     if (check_)
     {
       expected_ = measure_invariants(r_.mesh);
+    }
+    if (same_faces_)
+    {
+      faces_ = r_.mesh.faces;
     }
   }
   // Pass `name` changed `count` elements; returns `count`.
@@ -54,6 +59,11 @@ public:
       check_invariants(r_.mesh, expected_, name);
       ++r_.invariant_checks;
     }
+    if (same_faces_ && r_.mesh.faces != faces_)
+    {
+      throw ProcessingError(std::string("stitching pass ") + name +
+        " changed the connectivity it must keep (keep_connectivity)");
+    }
     return count;
   }
 
@@ -63,7 +73,9 @@ private:
   bool check_;
   bool fold_;
   bool keep_;
+  bool same_faces_; ///< with keep_connectivity, every pass must leave `faces_` as they are
   MeshInvariants expected_;
+  std::vector<Face> faces_;
 };
 
 // The face data a pass that adds or drops faces can keep up to date (none when it is stale).

@@ -125,7 +125,8 @@ std::pair<int, int> directed_edge(const std::vector<Face>& faces, int u, int v)
 void check_submesh(const Submesh& s)
 {
   const std::size_t n = s.mesh.points.size();
-  if (s.corner.size() != n || s.arc.size() != n || s.arc_param.size() != n)
+  if (s.corner.size() != n || s.arc.size() != n || s.arc_param.size() != n ||
+    (!s.base.empty() && s.base.size() != n))
   {
     throw ProcessingError("submesh of segment " + std::to_string(s.segment) +
       " has per-vertex tags of the wrong size");
