@@ -168,6 +168,39 @@ TEST(Clean, ZeroAreaTriangleRemoved)
   expect_clean(r, keep_all());
 }
 
+// Zero area is relative to the triangle's own longest edge, not to the whole mesh's diagonal:
+// a unit sphere next to one stray triangle 1e12 away keeps all its triangles (with the old
+// |cross| <= 1e-12 diag^2 rule all 320 were "zero area"), and a needle whose height is 1e-13 of
+// its length is still removed however small the mesh.
+TEST(Clean, ZeroAreaIsRelativeToTheTriangle)
+{
+  TriMesh m = test::icosphere(2);
+  const int faces = m.num_faces();
+  const int a = m.num_vertices();
+  m.points.push_back({ 1e12, 0, 0 });
+  m.points.push_back({ 1e12 + 1, 0, 0 });
+  m.points.push_back({ 1e12, 1, 0 });
+  m.faces.push_back({ a, a + 1, a + 2 });
+  const CleanResult r = clean_mesh(m);
+  EXPECT_EQ(r.zero_area_faces_removed, 0);
+  EXPECT_EQ(r.small_components_removed, 1);
+  EXPECT_EQ(r.mesh.num_faces(), faces);
+
+  TriMesh tiny = test::grid(2, 2);
+  for (Vec3& p : tiny.points)
+  {
+    p *= 1e-30;
+  }
+  const int b = tiny.num_vertices();
+  tiny.points.push_back({ 3e-30, 0, 0 });
+  tiny.points.push_back({ 4e-30, 1e-43, 0 });
+  tiny.points.push_back({ 5e-30, 0, 0 });
+  tiny.faces.push_back({ b, b + 1, b + 2 });
+  const CleanResult t = clean_mesh(tiny, keep_all());
+  EXPECT_EQ(t.zero_area_faces_removed, 1);
+  EXPECT_EQ(t.mesh.num_faces(), 8);
+}
+
 TEST(Clean, DuplicatedFaceRemoved)
 {
   TriMesh m = test::icosahedron();

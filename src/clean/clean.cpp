@@ -1,6 +1,8 @@
 // clean_mesh: the driver of the cleaning, one step per file (see clean_internal.h).
 #include "clean/clean.h"
 
+#include <cmath>
+
 #include "clean/clean_internal.h"
 
 #include <string>
@@ -23,7 +25,7 @@ void check_options(const CleanOptions& o)
   if (!(o.area_tolerance >= 0.0 && o.area_tolerance <= 1e-2))
   {
     throw InvalidParameter(
-      "area tolerance must be in [0, 0.01] (relative to the squared diagonal), got " +
+      "area tolerance must be in [0, 0.01] (relative to the squared longest edge), got " +
       std::to_string(o.area_tolerance));
   }
   if (o.min_component_faces < 1)
@@ -99,10 +101,12 @@ CleanResult clean_mesh(const TriMesh& in, const CleanOptions& options)
   // 3. Degenerate triangles, 4. duplicated triangles, and the cracks removed slivers leave.
   std::vector<int> fmap;
   std::vector<int> sliver_vertex; // corners of the zero-area triangles removed
-  const double area_limit = options.area_tolerance * diag * diag;
-  TriMesh m = remove_degenerate_faces(in, rep, area_limit, fmap, sliver_vertex, r);
+  // Zero area is relative to each triangle's own longest edge (degenerate.cpp); the crack
+  // search window stays the old global one, sqrt(tolerance) * diag.
+  TriMesh m = remove_degenerate_faces(in, rep, options.area_tolerance, fmap, sliver_vertex, r);
   remove_duplicate_faces(m, fmap, r);
-  close_sliver_cracks(m, fmap, sliver_vertex, area_limit, r);
+  close_sliver_cracks(m, fmap, sliver_vertex, options.area_tolerance,
+    std::sqrt(options.area_tolerance) * diag, r);
   check_faces_left(m, r);
   report_progress(options.progress, 0.35);
 

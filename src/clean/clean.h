@@ -15,8 +15,11 @@ struct CleanOptions
   /// (the lowest input index keeps its position; chains are welded transitively).
   /// 0 (default) welds only exactly equal positions. Range [0, 0.1].
   double weld_tolerance = 0.0;
-  /// A triangle is degenerate (zero area) when |(b - a) x (c - a)| <= area_tolerance * diag^2,
-  /// diag the bounding-box diagonal of the used vertices. Default 1e-12. Range [0, 1e-2].
+  /// A triangle is degenerate (zero area) when |(b - a) x (c - a)| <= area_tolerance * L^2, L
+  /// its own longest edge (its height over that edge is at most area_tolerance * L). Relative
+  /// to the triangle, not to the mesh's diagonal, so small parts of a large scene are kept; L
+  /// is at most the diagonal, so this removes no triangle the old diag^2 rule kept. Default
+  /// 1e-12. Range [0, 1e-2].
   double area_tolerance = 1e-12;
   /// Connected components (through shared edges, after splitting) with fewer triangles than
   /// this are dropped, except that the largest component is always kept. Default 10 (fewer

@@ -68,17 +68,19 @@ std::vector<int> weld(const std::vector<Vec3>& p, const std::vector<char>& used,
 // degenerate.cpp
 
 /// The input's faces on the welded points (`rep`) without those with a repeated corner or of
-/// area <= area_limit; `fmap` gets the input face of each, `sliver_vertex` the corners of the
-/// zero-area faces removed. Counts the removals in `r`.
+/// zero area (|(b - a) x (c - a)| <= area_tolerance * L^2, L the face's longest edge); `fmap`
+/// gets the input face of each, `sliver_vertex` the corners of the zero-area faces removed.
+/// Counts the removals in `r`.
 TriMesh remove_degenerate_faces(const TriMesh& in, const std::vector<int>& rep,
-  double area_limit, std::vector<int>& fmap, std::vector<int>& sliver_vertex, CleanResult& r);
+  double area_tolerance, std::vector<int>& fmap, std::vector<int>& sliver_vertex, CleanResult& r);
 
 /// Removes every face with the same three corners as an earlier one (whatever their order).
 void remove_duplicate_faces(TriMesh& m, std::vector<int>& fmap, CleanResult& r);
 
-/// Closes the cracks that removed zero-area triangles leave (see degenerate.cpp).
+/// Closes the cracks that removed zero-area triangles leave (see degenerate.cpp); corners are
+/// looked for within `slack` (a length) of an edge's x range.
 void close_sliver_cracks(TriMesh& m, std::vector<int>& fmap, std::vector<int> corners,
-  double area_limit, CleanResult& r);
+  double area_tolerance, double slack, CleanResult& r);
 
 // nonmanifold.cpp
 

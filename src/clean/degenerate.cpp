@@ -13,8 +13,22 @@ namespace srmesh
 namespace clean_internal
 {
 
+namespace
+{
+// Zero area relative to the triangle's own size: |(b - a) x (c - a)| <= tolerance * L^2, L the
+// longest edge, i.e. the height over the longest edge is at most tolerance * L. Relative to
+// the triangle rather than to the whole mesh's diagonal, so a small but well-shaped part next to
+// a far-away one (a sphere and a triangle 1e12 away) is not taken for zero area.
+bool zero_area(const Vec3& a, const Vec3& b, const Vec3& c, double tolerance)
+{
+  const double longest2 =
+    std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+  return !((b - a).cross(c - a).norm() > tolerance * longest2);
+}
+} // namespace
+
 TriMesh remove_degenerate_faces(const TriMesh& in, const std::vector<int>& rep,
-  double area_limit, std::vector<int>& fmap, std::vector<int>& sliver_vertex, CleanResult& r)
+  double area_tolerance, std::vector<int>& fmap, std::vector<int>& sliver_vertex, CleanResult& r)
 {
   TriMesh m;
   m.points = in.points;
@@ -26,8 +40,7 @@ TriMesh remove_degenerate_faces(const TriMesh& in, const std::vector<int>& rep,
       ++r.repeated_index_faces_removed;
       continue;
     }
-    const Vec3 n = (m.points[f[1]] - m.points[f[0]]).cross(m.points[f[2]] - m.points[f[0]]);
-    if (!(n.norm() > area_limit))
+    if (zero_area(m.points[f[0]], m.points[f[1]], m.points[f[2]], area_tolerance))
     {
       ++r.zero_area_faces_removed;
       for (int v : f)
@@ -107,11 +120,11 @@ void remove_duplicate_faces(TriMesh& m, std::vector<int>& fmap, CleanResult& r)
 namespace
 {
 
-// The corner of `by_x` (sorted by x, `xs` their x) strictly inside edge (a, b) and within
-// area_limit of its line that is nearest a, other than c; -1 when there is none or when a split
-// there would leave a triangle (a, p, c) or (p, b, c) of zero area.
+// The corner of `by_x` (sorted by x, `xs` their x) strictly inside edge (a, b) and on its line
+// (|(b - a) x (p - a)| <= area_tolerance * |b - a|^2) that is nearest a, other than c; -1 when
+// there is none or when a split there would leave a triangle (a, p, c) or (p, b, c) of zero area.
 int corner_inside_edge(const TriMesh& m, const std::vector<int>& by_x,
-  const std::vector<double>& xs, double slack, double area_limit, int a, int b, int c)
+  const std::vector<double>& xs, double slack, double area_tolerance, int a, int b, int c)
 {
   const Vec3 ab = m.points[b] - m.points[a];
   const double x0 = std::min(m.points[a][0], m.points[b][0]) - slack;
@@ -128,7 +141,8 @@ int corner_inside_edge(const TriMesh& m, const std::vector<int>& by_x,
     }
     const Vec3 ap = m.points[p] - m.points[a];
     const double t = ap.dot(ab) / ab.squaredNorm();
-    if (t > 0.0 && t < 1.0 && ab.cross(ap).norm() <= area_limit && t < best_t)
+    if (t > 0.0 && t < 1.0 && ab.cross(ap).norm() <= area_tolerance * ab.squaredNorm() &&
+      t < best_t)
     {
       best = p;
       best_t = t;
@@ -138,9 +152,9 @@ int corner_inside_edge(const TriMesh& m, const std::vector<int>& by_x,
   {
     return -1;
   }
-  const Vec3 n1 = (m.points[best] - m.points[a]).cross(m.points[c] - m.points[a]);
-  const Vec3 n2 = (m.points[b] - m.points[best]).cross(m.points[c] - m.points[best]);
-  return n1.norm() > area_limit && n2.norm() > area_limit ? best : -1;
+  const bool zero = zero_area(m.points[a], m.points[best], m.points[c], area_tolerance) ||
+    zero_area(m.points[best], m.points[b], m.points[c], area_tolerance);
+  return zero ? -1 : best;
 }
 
 } // namespace
@@ -148,10 +162,10 @@ int corner_inside_edge(const TriMesh& m, const std::vector<int>& by_x,
 // A zero-area triangle whose corner lies inside its opposite edge leaves a crack when removed:
 // the faces on either side meet the line in different vertices (T-junctions). Such a crack is
 // closed by splitting every boundary edge between corners of removed triangles at the corners
-// lying on it (|(b - a) x (p - a)| <= area_limit, strictly between a and b), repeated until no
-// edge changes.
+// lying on it (|(b - a) x (p - a)| <= area_tolerance * |b - a|^2, strictly between a and b),
+// repeated until no edge changes. `slack` widens the x range searched for such corners.
 void close_sliver_cracks(TriMesh& m, std::vector<int>& fmap, std::vector<int> corners,
-  double area_limit, CleanResult& r)
+  double area_tolerance, double slack_length, CleanResult& r)
 {
   if (corners.empty())
   {
@@ -173,7 +187,7 @@ void close_sliver_cracks(TriMesh& m, std::vector<int>& fmap, std::vector<int> co
   {
     xs[i] = m.points[by_x[i]][0];
   }
-  const double slack = std::sqrt(area_limit) + 1e-300;
+  const double slack = slack_length + 1e-300;
   std::unordered_map<std::uint64_t, int> count;
   for (const Face& f : m.faces)
   {
@@ -202,7 +216,7 @@ void close_sliver_cracks(TriMesh& m, std::vector<int>& fmap, std::vector<int> co
         ++k;
         continue;
       }
-      const int best = corner_inside_edge(m, by_x, xs, slack, area_limit, a, b, c);
+      const int best = corner_inside_edge(m, by_x, xs, slack, area_tolerance, a, b, c);
       if (best < 0)
       {
         ++k;
