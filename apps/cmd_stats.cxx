@@ -48,7 +48,8 @@ int stats_main(int argc, char** argv)
          "  --ref REF      reference surface for the distances and folded triangles\n"
          "  --json         print one JSON object with exactly the keys above\n"
          "  --samples N    sample points per surface besides the vertices (default 0 = automatic:\n"
-         "                 4 x triangles of the larger mesh, clamped to [50000, 1000000])\n"
+         "                 4 x triangles of the larger mesh, clamped to [50000, 1000000];\n"
+         "                 at most 10000000)\n"
          "  -o OUT         also write MESH with the cell arrays Quality, MinAngle and (with --ref)\n"
          "                 Folded (.vtp)\n";
     return 0;
@@ -60,7 +61,7 @@ int stats_main(int argc, char** argv)
     throw srmesh::cli::usage_error("--ref needs a file name (see srmesh stats --help)");
   }
   const bool json = args.flag("json");
-  const long samples = args.get_int("samples", 0, 0, 100000000);
+  const long samples = args.get_int("samples", 0, 0, 10000000);
   const std::string out = args.get("output", "");
   if (!out.empty())
   {

@@ -65,7 +65,8 @@ public:
   ///@{
   /**
    * Area-weighted sample points per surface for the distances, in addition to the vertices.
-   * Default 0 = automatic: clamp(4 * triangles of the larger mesh, 50000, 1000000).
+   * Default 0 = automatic: clamp(4 * triangles of the larger mesh, 50000, 1000000). More than
+   * 10 million (about 0.5 GB per surface) is refused: the filter reports an error.
    */
   vtkSetClampMacro(NumberOfSamples, int, 0, 100000000);
   vtkGetMacro(NumberOfSamples, int);

@@ -44,6 +44,11 @@ int vtkSRSubdivisionFit::FillInputPortInformation(int port, vtkInformation* info
   return 1;
 }
 
+namespace
+{
+constexpr long long kMaxOutputTriangles = 10000000;
+}
+
 int vtkSRSubdivisionFit::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -67,6 +72,10 @@ int vtkSRSubdivisionFit::RequestData(
     options.fairness = this->Fairness;
     options.threads = this->NumberOfThreads;
     options.progress = srmesh::bridge::progress_for(this);
+    // The same bound as the command line's memory guard (10 million output triangles, several
+    // GB), checked by fit_submeshes before it allocates: Levels goes up to 6 (4096 triangles
+    // per patch side), so a large layout at a high level is refused with an error, not run.
+    options.max_triangles = kMaxOutputTriangles;
     const auto submeshes = srmesh::fit_submeshes(mesh, seg, layout, options);
     output->ShallowCopy(srmesh::bridge::submeshes_to_polydata(submeshes));
   }

@@ -38,7 +38,11 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Loop subdivision levels of every patch (paper: 1). Range 0..6, default 1. */
+  /**
+   * Loop subdivision levels of every patch (paper: 1). Range 0..6 (larger values are clamped),
+   * default 1. An output of more than 10 million triangles (sum over the patches of their
+   * sides x 4^Levels) is refused before anything is allocated: the filter reports an error.
+   */
   vtkSetClampMacro(Levels, int, 0, 6);
   vtkGetMacro(Levels, int);
   ///@}

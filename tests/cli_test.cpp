@@ -159,7 +159,7 @@ TEST(Cli, BadUsage)
   EXPECT_EQ(bogus.err, "srmesh: error: unknown option --bogus (see srmesh stats --help)\n");
   const CliRun samples = run_srmesh("stats " + mesh + " --samples -4");
   EXPECT_EQ(samples.code, 2);
-  EXPECT_EQ(samples.err, "srmesh: error: --samples must be in [0, 100000000], got -4\n");
+  EXPECT_EQ(samples.err, "srmesh: error: --samples must be in [0, 10000000], got -4\n");
   const CliRun no_out = run_srmesh("render " + mesh);
   EXPECT_EQ(no_out.code, 2);
   EXPECT_EQ(no_out.err, "srmesh: error: missing -o OUTPUT (see srmesh render --help)\n");

@@ -287,10 +287,13 @@ DistanceResult compute_distance(const TriMesh& mesh, const TriMesh& reference,
 {
   validate_mesh(mesh);
   validate_mesh(reference);
-  if (options.samples < 0)
+  // Each sample is a point (24 bytes) on each surface plus its closest-point query: 10 million
+  // per surface is about 0.5 GB and minutes; more is refused rather than allocated.
+  constexpr int kMaxSamples = 10000000;
+  if (options.samples < 0 || options.samples > kMaxSamples)
   {
-    throw InvalidParameter("the number of distance samples must be >= 0, got " +
-      std::to_string(options.samples));
+    throw InvalidParameter("the number of distance samples must be in [0, " +
+      std::to_string(kMaxSamples) + "], got " + std::to_string(options.samples));
   }
   if (options.threads < 0)
   {
