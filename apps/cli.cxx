@@ -1,6 +1,8 @@
 #include "cli.h"
 
 #include "io/off.h"
+#include "io/vtk_legacy.h"
+#include "mesh/coordinate_range.h"
 #include "vtkSRMeshConvertInternal.h"
 
 #include <vtkAlgorithm.h>
@@ -10,6 +12,7 @@
 #include <vtkCommand.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
 #include <vtkObjectFactory.h>
@@ -19,7 +22,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataReader.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLReader.h>
 #include <vtkSTLWriter.h>
@@ -328,15 +330,32 @@ void watch(vtkObject* object, ErrorCatcher& catcher)
   object->AddObserver(vtkCommand::WarningEvent, vtkSmartPointer<vtkCallbackCommand>::New());
 }
 
-// vtkOBJReader 9.1 parses "nan" and "inf" as 0: scan the vertex lines ourselves.
-void check_obj_coordinates(const std::string& path)
+// Polygons and triangle strips of more points are refused (see read_mesh).
+constexpr vtkIdType kMaxPolygonPoints = 1000;
+
+// vtkOBJReader 9.1 parses "nan" and "inf" as 0 and trusts the indices of faces, lines and
+// points (an index past the end reads outside its arrays, or reaches vtkTriangleFilter, which
+// crashes): scan the file ourselves first. Vertex lines must have finite coordinates; every
+// index of an f, l or p line (v, v/vt, v//vn, v/vt/vn) must be a number in 1..count of its
+// list (relative, negative indices are not supported by vtkOBJReader and are refused).
+void check_obj_file(const std::string& path)
 {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::string line;
+  long long counts[3] = { 0, 0, 0 }; // v, vt, vn
   long index = 0;
   while (std::getline(in, line))
   {
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t'))
+    if (line.size() < 2 || line[0] != 'v')
+    {
+      continue;
+    }
+    if (line[1] == 't' || line[1] == 'n')
+    {
+      ++counts[line[1] == 't' ? 1 : 2];
+      continue;
+    }
+    if (line[1] != ' ' && line[1] != '\t')
     {
       continue;
     }
@@ -357,6 +376,56 @@ void check_obj_coordinates(const std::string& path)
       p = end;
     }
     ++index;
+  }
+  counts[0] = index;
+  in.clear();
+  in.seekg(0);
+  long number = 0;
+  const char* const lists[3] = { "point", "texture coordinate", "normal" };
+  while (std::getline(in, line))
+  {
+    ++number;
+    if (line.size() < 2 || (line[0] != 'f' && line[0] != 'l' && line[0] != 'p') ||
+      (line[1] != ' ' && line[1] != '\t'))
+    {
+      continue;
+    }
+    std::istringstream words(line.substr(2));
+    std::string word;
+    while (words >> word)
+    {
+      // v, v/vt, v//vn or v/vt/vn
+      std::size_t pos = 0;
+      for (int k = 0; k < 3 && pos <= word.size(); ++k)
+      {
+        const std::size_t slash = std::min(word.find('/', pos), word.size());
+        const std::string field = word.substr(pos, slash - pos);
+        pos = slash + 1;
+        if (field.empty() && k > 0)
+        {
+          continue;
+        }
+        char* end = nullptr;
+        errno = 0;
+        const long long id = std::strtoll(field.c_str(), &end, 10);
+        if (field.empty() || *end != '\0' || errno != 0)
+        {
+          throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
+            ": bad index '" + word + "'");
+        }
+        if (id < 1 || id > counts[k])
+        {
+          throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
+            ": " + word + " refers to " + lists[k] + " " + std::to_string(id) + " of " +
+            std::to_string(counts[k]) + (id < 0 ? " (relative indices are not supported)" : ""));
+        }
+      }
+      if (pos <= word.size())
+      {
+        throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
+          ": bad index '" + word + "'");
+      }
+    }
   }
 }
 
@@ -484,12 +553,36 @@ void check_ply_file(const std::string& path)
   {
     throw bad("unknown PLY format '" + format + "'");
   }
+  // vtkPLYReader reads x, y, z without checking they exist (segfault on a vertex element
+  // without them), and trusts the face indices, which are checked against the vertex count.
   long long vertices = -1;
   for (const Element& e : elements)
   {
     if (e.name == "vertex")
     {
       vertices = e.count;
+      for (const char* axis : { "x", "y", "z" })
+      {
+        if (std::none_of(e.properties.begin(), e.properties.end(),
+              [&](const Property& p) { return p.name == axis && p.count_size == 0; }))
+        {
+          throw bad(std::string("the PLY vertex element has no property '") + axis + "'");
+        }
+      }
+    }
+  }
+  if (vertices < 0)
+  {
+    throw bad("the PLY file has no vertex element");
+  }
+  // ... and reads the face element's vertex_indices list without checking it is there.
+  for (const Element& e : elements)
+  {
+    if (e.name == "face" &&
+      std::none_of(e.properties.begin(), e.properties.end(),
+        [](const Property& p) { return p.name == "vertex_indices" && p.count_size > 0; }))
+    {
+      throw bad("the PLY face element has no list property 'vertex_indices'");
     }
   }
   const auto truncated = [&](const Element& e, long long i) {
@@ -534,7 +627,7 @@ void check_ply_file(const std::string& path)
             {
               throw in ? bad("bad PLY number '" + token + "'") : truncated(e, i);
             }
-            if (e.name == "face" && p.count_size > 0 && vertices >= 0 && (v < 0 || v >= vertices))
+            if (e.name == "face" && p.name == "vertex_indices" && (v < 0 || v >= vertices))
             {
               throw bad("face " + std::to_string(i) + " refers to vertex " + token + " of " +
                 std::to_string(vertices));
@@ -652,7 +745,7 @@ void check_ply_file(const std::string& path)
           {
             throw truncated(e, i);
           }
-          if (check_indices && p.count_size > 0 && (!(v >= 0) || v >= vertices))
+          if (check_indices && p.name == "vertex_indices" && (!(v >= 0) || v >= vertices))
           {
             throw bad("face " + std::to_string(i) + " refers to vertex " +
               std::to_string(static_cast<long long>(v)) + " of " + std::to_string(vertices));
@@ -661,6 +754,46 @@ void check_ply_file(const std::string& path)
       }
     }
   }
+}
+
+// Legacy .vtk through srmesh's own reader (src/io/vtk_legacy.h): vtkPolyDataReader 9.1
+// crashes on truncated and random-bodied files. Only the geometry is read.
+vtkSmartPointer<vtkPolyData> read_vtk_as_polydata(const std::string& path)
+{
+  LegacyPolyData in;
+  try
+  {
+    in = read_vtk_legacy(path);
+  }
+  catch (const Error& e)
+  {
+    throw input_error(e.what());
+  }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(in.points.size() / 3));
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, &in.points[3 * i]);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  const auto cells = [](const PolyCells& c) {
+    auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+    auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+    offsets->SetNumberOfValues(static_cast<vtkIdType>(c.offsets.size()));
+    std::copy(c.offsets.begin(), c.offsets.end(), offsets->GetPointer(0));
+    connectivity->SetNumberOfValues(static_cast<vtkIdType>(c.connectivity.size()));
+    std::copy(c.connectivity.begin(), c.connectivity.end(), connectivity->GetPointer(0));
+    auto array = vtkSmartPointer<vtkCellArray>::New();
+    array->SetData(offsets, connectivity);
+    return array;
+  };
+  out->SetVerts(cells(in.verts));
+  out->SetLines(cells(in.lines));
+  out->SetPolys(cells(in.polys));
+  out->SetStrips(cells(in.strips));
+  return out;
 }
 
 vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
@@ -681,10 +814,19 @@ vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
 vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
 {
   {
+    // Only regular files: a FIFO or a character device would block the reader forever (or
+    // stream without end). Checked with stat, before anything opens the path.
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     {
       throw input_error("cannot read '" + path + "': it is a directory");
+    }
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    {
+      throw input_error("cannot read '" + path + "': not a regular file (" +
+        (S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) ? "a character device"
+          : S_ISBLK(st.st_mode) ? "a block device" : S_ISSOCK(st.st_mode) ? "a socket" : "special") +
+        ")");
     }
     std::ifstream probe(path, std::ios::binary);
     if (!probe)
@@ -720,7 +862,7 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   }
   else if (ext == "obj")
   {
-    check_obj_coordinates(path);
+    check_obj_file(path);
     read_with(vtkSmartPointer<vtkOBJReader>::New());
   }
   else if (ext == "stl")
@@ -733,7 +875,7 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   }
   else if (ext == "vtk")
   {
-    read_with(vtkSmartPointer<vtkPolyDataReader>::New());
+    raw = read_vtk_as_polydata(path);
   }
   else if (ext == "off")
   {
@@ -759,6 +901,56 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
       throw input_error("'" + path + "': point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  {
+    std::vector<Vec3> points(static_cast<std::size_t>(raw->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < raw->GetNumberOfPoints(); ++i)
+    {
+      raw->GetPoint(i, points[i].data());
+    }
+    const std::string range = coordinate_range_error(points);
+    if (!range.empty())
+    {
+      throw input_error("'" + path + "': " + range);
+    }
+  }
+  // Every cell's point indices in range, and polygons and strips of a bounded size, before
+  // vtkTriangleFilter sees them: it reads through any index it is given (segfault) and its
+  // ear-cutting triangulation grows quadratically with the polygon size (20000 random points in
+  // one polygon: ~14 s; 1000: 0.04 s).
+  {
+    const vtkIdType n = raw->GetNumberOfPoints();
+    vtkIdType cell = 0;
+    for (vtkCellArray* cells : { raw->GetVerts(), raw->GetLines(), raw->GetPolys(), raw->GetStrips() })
+    {
+      const bool surface = cells == raw->GetPolys() || cells == raw->GetStrips();
+      // Offsets from 0 to the connectivity's size, never decreasing (a .vtp can say anything).
+      if (!cells->IsValid())
+      {
+        throw input_error("'" + path + "': the cell offsets are not consistent");
+      }
+      auto it = vtk::TakeSmartPointer(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+      {
+        vtkIdType size;
+        const vtkIdType* ids;
+        it->GetCurrentCell(size, ids);
+        if (surface && size > kMaxPolygonPoints)
+        {
+          throw input_error("'" + path + "': cell " + std::to_string(cell) + " is a polygon of " +
+            std::to_string(size) + " points (at most " + std::to_string(kMaxPolygonPoints) +
+            " are triangulated)");
+        }
+        for (vtkIdType k = 0; k < size; ++k)
+        {
+          if (ids[k] < 0 || ids[k] >= n)
+          {
+            throw input_error("'" + path + "': cell " + std::to_string(cell) + " refers to point " +
+              std::to_string(ids[k]) + " of " + std::to_string(n));
+          }
+        }
+      }
     }
   }
   // Polygons and strips become triangles; lines and vertices are dropped. A mesh of triangles

@@ -48,3 +48,9 @@ add_test(NAME install.prefix_consumer_python
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh" "${CMAKE_BINARY_DIR}"
   "${PROJECT_SOURCE_DIR}")
 set_tests_properties(install.prefix_consumer_python PROPERTIES TIMEOUT 600)
+
+# Every crasher, hang or wrong answer kept from fuzzing (bench/fuzz.sh) and from the hostile
+# tests of issue 17, replayed through `srmesh stats`: exit 3 and one error line each.
+add_test(NAME fuzz_regressions COMMAND ${SRMESH_SYSTEM_PYTHON}
+  "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions/replay.py" "$<TARGET_FILE:srmesh>"
+  "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
