@@ -185,6 +185,24 @@ TEST(MeshQualityFilter, EmptyReferenceReportsAnError)
   EXPECT_FALSE(f->GetHasDistance());
 }
 
+// 1e8 samples per surface would be about 5 GB: refused before anything is allocated.
+TEST(MeshQualityFilter, TooManySamplesReportAnError)
+{
+  auto observer = vtkSmartPointer<vtkTest::ErrorObserver>::New();
+  auto f = vtkSmartPointer<vtkSRMeshQuality>::New();
+  f->AddObserver(vtkCommand::ErrorEvent, observer);
+  f->SetInputConnection(sphere()->GetOutputPort());
+  f->SetReferenceConnection(sphere()->GetOutputPort());
+  f->SetNumberOfSamples(100000000);
+  f->Update();
+  ASSERT_TRUE(observer->GetError());
+  EXPECT_NE(observer->GetErrorMessage().find(
+              "the number of distance samples must be in [0, 10000000], got 100000000"),
+    std::string::npos)
+    << observer->GetErrorMessage();
+  EXPECT_FALSE(f->GetHasDistance());
+}
+
 TEST(MeshQualityFilter, ProgressAndAbort)
 {
   auto f = vtkSmartPointer<vtkSRMeshQuality>::New();

@@ -277,6 +277,45 @@ TEST(LayoutEncoding, RoundTrip)
   }
 }
 
+// Levels 6 on 450 patches would be about 11 million triangles: refused like the command line's
+// memory guard (10 million), before the fit allocates anything.
+TEST(Filters, SubdivisionFitRefusesHugeOutputs)
+{
+  const TriMesh m = read_ply("bunny_lowres.ply");
+  const Segmentation seg = test::dijkstra_segmentation(m, 450);
+  auto pd = bridge::to_polydata(m);
+  pd->GetPointData()->AddArray(bridge::make_int_array("SegmentId", seg.label));
+  pd->GetFieldData()->AddArray(bridge::make_int_array("SiteVertexId", seg.sites));
+  vtkNew<vtkSRPatchBuilder> patches;
+  patches->SetInputData(pd);
+  patches->Update();
+  const PatchLayout layout = bridge::layout_from_polydata(patches->GetOutput());
+  long long sides = 0;
+  for (const Patch& p : layout.patches)
+  {
+    sides += static_cast<long long>(p.sides.size());
+  }
+  ASSERT_GT(sides * 4096, 10000000);
+  vtkNew<vtkSRSubdivisionFit> fit;
+  std::string message;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&message);
+  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    *static_cast<std::string*>(client) = static_cast<const char*>(call);
+  });
+  fit->AddObserver(vtkCommand::ErrorEvent, observer);
+  fit->SetInputConnection(0, patches->GetOutputPort());
+  fit->SetInputData(1, pd);
+  fit->SetLevels(100);
+  EXPECT_EQ(fit->GetLevels(), 6);
+  fit->Update();
+  EXPECT_EQ(fit->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_NE(message.find("fit_submeshes: " + std::to_string(sides * 4096) +
+              " triangles at this level exceed the limit of 10000000"),
+    std::string::npos)
+    << message;
+}
+
 TEST(Filters, PatchBuilderAndFitPipeline)
 {
   const TriMesh m = read_ply("bunny_lowres.ply");
