@@ -343,23 +343,37 @@ void check_obj_file(const std::string& path)
   std::ifstream in(path, std::ios::binary);
   std::string line;
   long long counts[3] = { 0, 0, 0 }; // v, vt, vn
-  long index = 0;
+  // The command word of a line and where its arguments start: vtkOBJReader skips leading
+  // white space ("  f 1 2 3" is a face).
+  const auto command = [](const std::string& l, std::size_t& args) {
+    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    std::size_t b = 0;
+    while (b < l.size() && space(l[b]))
+    {
+      ++b;
+    }
+    std::size_t e = b;
+    while (e < l.size() && !space(l[e]))
+    {
+      ++e;
+    }
+    args = e;
+    return l.substr(b, e - b);
+  };
+  std::size_t args = 0;
   while (std::getline(in, line))
   {
-    if (line.size() < 2 || line[0] != 'v')
+    const std::string c = command(line, args);
+    if (c == "vt" || c == "vn")
+    {
+      ++counts[c == "vt" ? 1 : 2];
+      continue;
+    }
+    if (c != "v")
     {
       continue;
     }
-    if (line[1] == 't' || line[1] == 'n')
-    {
-      ++counts[line[1] == 't' ? 1 : 2];
-      continue;
-    }
-    if (line[1] != ' ' && line[1] != '\t')
-    {
-      continue;
-    }
-    const char* p = line.c_str() + 2;
+    const char* p = line.c_str() + args;
     for (int k = 0; k < 3; ++k)
     {
       char* end = nullptr;
@@ -370,14 +384,13 @@ void check_obj_file(const std::string& path)
       }
       if (!std::isfinite(x))
       {
-        throw input_error("'" + path + "': point " + std::to_string(index) +
+        throw input_error("'" + path + "': point " + std::to_string(counts[0]) +
           " has a non-finite coordinate");
       }
       p = end;
     }
-    ++index;
+    ++counts[0];
   }
-  counts[0] = index;
   in.clear();
   in.seekg(0);
   long number = 0;
@@ -385,12 +398,12 @@ void check_obj_file(const std::string& path)
   while (std::getline(in, line))
   {
     ++number;
-    if (line.size() < 2 || (line[0] != 'f' && line[0] != 'l' && line[0] != 'p') ||
-      (line[1] != ' ' && line[1] != '\t'))
+    const std::string c = command(line, args);
+    if (c != "f" && c != "l" && c != "p")
     {
       continue;
     }
-    std::istringstream words(line.substr(2));
+    std::istringstream words(line.substr(args));
     std::string word;
     while (words >> word)
     {
@@ -426,6 +439,44 @@ void check_obj_file(const std::string& path)
           ": bad index '" + word + "'");
       }
     }
+  }
+}
+
+// vtkSTLReader 9.1 takes a file for binary when at least 5% of its first 256 bytes are not
+// text (vtksys::SystemTools::DetectFileType), and then allocates the triangle count of the
+// binary header before reading: a bogus count asks for gigabytes. The count must fit in the file
+// (84 bytes of header and count, 50 per triangle).
+void check_stl_file(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  char head[256];
+  in.read(head, sizeof head);
+  const std::streamsize n = in.gcount();
+  std::streamsize text = 0;
+  for (std::streamsize i = 0; i < n; ++i)
+  {
+    const char c = head[i]; // signed, as vtksys compares it: bytes >= 0x80 are not text
+    text += (c >= 0x20 && c <= 0x7F) || c == '\n' || c == '\r' || c == '\t';
+  }
+  if (n == 0 || static_cast<double>(n - text) / static_cast<double>(n) < 0.05)
+  {
+    return; // ASCII
+  }
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const long long size = static_cast<long long>(in.tellg());
+  if (size < 84)
+  {
+    throw input_error("cannot read '" + path + "': a binary STL file of " + std::to_string(size) +
+      " bytes (the header alone is 84)");
+  }
+  uint32_t count = 0;
+  std::memcpy(&count, head + 80, 4); // little-endian, as this machine
+  if (count > (size - 84) / 50)
+  {
+    throw input_error("cannot read '" + path + "': the binary STL header declares " +
+      std::to_string(count) + " triangles, the file holds at most " +
+      std::to_string((size - 84) / 50));
   }
 }
 
@@ -591,20 +642,43 @@ void check_ply_file(const std::string& path)
   };
   if (ascii)
   {
-    std::string token;
+    // vtkPLYReader reads one line per element (vtkPLY::get_words, into a 4096-byte buffer that
+    // cuts longer lines) and reads past its word list when a line has too few values
+    // (segfault): every element must be one line of at most 4000 characters with all its values.
+    std::string line, token;
+    std::istringstream words;
     const auto next = [&](double& v) {
-      if (!(in >> token))
+      if (!(words >> token))
       {
         return false;
       }
       char* end = nullptr;
       v = std::strtod(token.c_str(), &end);
-      return *end == '\0';
+      if (*end != '\0')
+      {
+        throw bad("bad PLY number '" + token + "'");
+      }
+      return true;
     };
     for (const Element& e : elements)
     {
       for (long long i = 0; i < e.count; ++i)
       {
+        if (!std::getline(in, line))
+        {
+          throw truncated(e, i);
+        }
+        if (line.size() > 4000)
+        {
+          throw bad("PLY element '" + e.name + "' " + std::to_string(i) +
+            " is a line of more than 4000 characters");
+        }
+        words.clear();
+        words.str(line);
+        const auto too_few = [&] {
+          return bad("PLY element '" + e.name + "' " + std::to_string(i) +
+            " has too few values on its line");
+        };
         for (const Property& p : e.properties)
         {
           double v = 0;
@@ -613,7 +687,7 @@ void check_ply_file(const std::string& path)
           {
             if (!next(v))
             {
-              throw in ? bad("bad PLY number '" + token + "'") : truncated(e, i);
+              throw too_few();
             }
             if (v < 0 || v > 1e6 || v != std::floor(v))
             {
@@ -625,7 +699,7 @@ void check_ply_file(const std::string& path)
           {
             if (!next(v))
             {
-              throw in ? bad("bad PLY number '" + token + "'") : truncated(e, i);
+              throw too_few();
             }
             if (e.name == "face" && p.name == "vertex_indices" && (v < 0 || v >= vertices))
             {
@@ -867,6 +941,7 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   }
   else if (ext == "stl")
   {
+    check_stl_file(path);
     read_with(vtkSmartPointer<vtkSTLReader>::New());
   }
   else if (ext == "vtp")
