@@ -34,8 +34,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -477,6 +479,178 @@ void check_stl_file(const std::string& path)
     throw input_error("cannot read '" + path + "': the binary STL header declares " +
       std::to_string(count) + " triangles, the file holds at most " +
       std::to_string((size - 84) / 50));
+  }
+}
+
+// vtkXMLPolyDataReader 9.1 trusts the sizes a .vtp declares: the Piece's NumberOfPoints and
+// cell counts are allocated before any data is read, and a compressed array's header (number
+// of blocks, block sizes) is allocated as it says (found by fuzzing: a header of 2^32 blocks
+// took minutes and gigabytes). Checked here against the bytes the file has: every count at most
+// what the file could hold (1100 times its size when compressed: zlib's ratio is at most 1032),
+// every array header (inline base64 or appended, raw or base64) no larger than its data.
+void check_vtp_file(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto bad = [&](const std::string& why) {
+    return input_error("cannot read '" + path + "': " + why);
+  };
+  // The value of attribute `name` in the tag starting at `tag` ("" when absent).
+  const auto attribute = [&](std::size_t tag, const std::string& name) {
+    const std::size_t close = text.find('>', tag);
+    std::size_t at = tag;
+    while (true)
+    {
+      at = text.find(name + "=\"", at);
+      if (at == std::string::npos || at > close)
+      {
+        return std::string();
+      }
+      if (std::isspace(static_cast<unsigned char>(text[at - 1])))
+      {
+        break;
+      }
+      ++at;
+    }
+    const std::size_t start = at + name.size() + 2;
+    const std::size_t end = text.find('"', start);
+    return end == std::string::npos ? std::string() : text.substr(start, end - start);
+  };
+  const std::size_t file = text.find("<VTKFile");
+  if (file == std::string::npos)
+  {
+    return; // left to the reader's own error
+  }
+  const bool compressed = !attribute(file, "compressor").empty();
+  const int word = attribute(file, "header_type") == "UInt64" ? 8 : 4;
+  const bool big_endian = attribute(file, "byte_order") == "BigEndian";
+  const double size = static_cast<double>(text.size());
+  const double capacity = compressed ? 1100.0 * size : size;
+  for (std::size_t piece = text.find("<Piece"); piece != std::string::npos;
+       piece = text.find("<Piece", piece + 1))
+  {
+    for (const char* name :
+      { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+    {
+      const std::string v = attribute(piece, name);
+      char* end = nullptr;
+      const double n = v.empty() ? 0.0 : std::strtod(v.c_str(), &end);
+      if (!v.empty() && (*end != '\0' || !(n >= 0) || n > capacity))
+      {
+        throw bad(std::string("the Piece's ") + name + " " + v + " does not fit in the file");
+      }
+    }
+  }
+  // Base64 decoding of the header words at `pos` (stops at the first non-base64 character).
+  const auto decode = [&](std::size_t pos, std::size_t bytes) {
+    static const std::string alphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    unsigned value = 0;
+    int bits = 0;
+    for (; pos < text.size() && out.size() < bytes; ++pos)
+    {
+      const std::size_t d = alphabet.find(text[pos]);
+      if (d == std::string::npos)
+      {
+        break;
+      }
+      value = (value << 6) | static_cast<unsigned>(d);
+      bits += 6;
+      if (bits >= 8)
+      {
+        bits -= 8;
+        out.push_back(static_cast<char>((value >> bits) & 0xFF));
+      }
+    }
+    return out;
+  };
+  const auto word_at = [&](const std::string& bytes, std::size_t k) {
+    unsigned char b[8] = {};
+    std::memcpy(b, bytes.data() + k * word, word);
+    if (big_endian)
+    {
+      std::reverse(b, b + word);
+    }
+    std::uint64_t v = 0;
+    for (int i = word - 1; i >= 0; --i)
+    {
+      v = (v << 8) | b[i];
+    }
+    return static_cast<double>(v);
+  };
+  // A header (its first three words when compressed: blocks, block size, last block size; else
+  // the byte count) checked against `available`, the bytes of data it describes at most.
+  const auto check_header = [&](const std::string& header, double available) {
+    const std::size_t words = compressed ? 3 : 1;
+    if (header.size() < words * word)
+    {
+      return; // too short: the reader reports it
+    }
+    if (!compressed)
+    {
+      if (word_at(header, 0) > available)
+      {
+        throw bad("a DataArray declares " + std::to_string(word_at(header, 0)).substr(0, 20) +
+          " bytes, more than the file holds");
+      }
+      return;
+    }
+    const double blocks = word_at(header, 0), block = word_at(header, 1);
+    if (blocks * word > available || blocks * block > 1100.0 * available + block ||
+      block > 1100.0 * available + 65536.0)
+    {
+      throw bad("a compressed DataArray's header declares " +
+        std::to_string(static_cast<long long>(blocks)) + " blocks of " +
+        std::to_string(static_cast<long long>(block)) + " bytes, more than its data can hold");
+    }
+  };
+  const std::size_t appended = text.find("<AppendedData");
+  std::size_t appended_start = std::string::npos;
+  bool appended_raw = false;
+  if (appended != std::string::npos)
+  {
+    appended_raw = attribute(appended, "encoding") == "raw";
+    appended_start = text.find('_', text.find('>', appended));
+    if (appended_start != std::string::npos)
+    {
+      ++appended_start;
+    }
+  }
+  for (std::size_t array = text.find("<DataArray"); array != std::string::npos;
+       array = text.find("<DataArray", array + 1))
+  {
+    const std::string format = attribute(array, "format");
+    if (format == "binary")
+    {
+      std::size_t start = text.find('>', array);
+      if (start == std::string::npos)
+      {
+        return;
+      }
+      ++start;
+      while (start < text.size() && std::isspace(static_cast<unsigned char>(text[start])))
+      {
+        ++start;
+      }
+      const std::size_t end = std::min(text.find('<', start), text.size());
+      check_header(decode(start, 3 * word), 0.75 * static_cast<double>(end - start));
+    }
+    else if (format == "appended" && appended_start != std::string::npos)
+    {
+      const std::string v = attribute(array, "offset");
+      char* e = nullptr;
+      const double offset = std::strtod(v.c_str(), &e);
+      if (v.empty() || *e != '\0' || !(offset >= 0) ||
+        offset >= static_cast<double>(text.size() - appended_start))
+      {
+        throw bad("a DataArray's offset '" + v + "' is outside the appended data");
+      }
+      const std::size_t at = appended_start + static_cast<std::size_t>(offset);
+      const double left = static_cast<double>(text.size() - at);
+      check_header(appended_raw ? text.substr(at, 3 * word) : decode(at, 3 * word),
+        appended_raw ? left : 0.75 * left);
+    }
   }
 }
 
@@ -946,6 +1120,7 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   }
   else if (ext == "vtp")
   {
+    check_vtp_file(path);
     read_with(vtkSmartPointer<vtkXMLPolyDataReader>::New());
   }
   else if (ext == "vtk")
