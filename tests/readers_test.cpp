@@ -332,3 +332,40 @@ TEST(Readers, SupportedCoordinateRange)
     EXPECT_EQ(stats(dir + "/s.off").code, 0) << scale;
   }
 }
+
+// Bounded work: 1001 components (tiny icosahedra, kept by the cleaning) are refused before the
+// segmentation; 1000 would be remeshed (about 13 s, not run here).
+TEST(Readers, TooManyComponentsAreRefused)
+{
+  const srmesh::TriMesh ico = srmesh::test::icosphere(0);
+  std::ostringstream o;
+  const int n = 1001;
+  o << "OFF\n" << n * ico.points.size() << ' ' << n * ico.faces.size() << " 0\n";
+  for (int c = 0; c < n; ++c)
+  {
+    for (const auto& p : ico.points)
+    {
+      o << p.x() + 3 * c << ' ' << p.y() << ' ' << p.z() << '\n';
+    }
+  }
+  for (int c = 0; c < n; ++c)
+  {
+    const int base = c * static_cast<int>(ico.points.size());
+    for (const auto& f : ico.faces)
+    {
+      o << "3 " << base + f[0] << ' ' << base + f[1] << ' ' << base + f[2] << '\n';
+    }
+  }
+  const std::string dir = temp_dir();
+  write_file(dir + "/many.off", o.str());
+  const std::string err = dir + "/remesh.txt";
+  const int status = std::system(("timeout 60 '" + kBinary + "' remesh '" + dir +
+    "/many.off' -o '" + dir + "/out.vtp' --quiet 2>'" + err + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  const std::string text = slurp(err);
+  EXPECT_NE(text.find("srmesh: error: the cleaned mesh has 1001 components: at most 1000 are "
+                      "remeshed (drop small ones first: srmesh clean --min-component-faces N)\n"),
+    std::string::npos)
+    << text;
+}

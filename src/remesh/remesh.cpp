@@ -124,6 +124,11 @@ ProgressCallback Remesher::pass_progress(const char* stage, double begin, double
   return stage_progress(stage, b, e);
 }
 
+namespace
+{
+constexpr std::size_t kMaxComponents = 1000;
+}
+
 void Remesher::clean_input()
 {
   const auto t = Clock::now();
@@ -134,6 +139,16 @@ void Remesher::clean_input()
   if (o_.cleaned)
   {
     o_.cleaned(r_.clean);
+  }
+  // Bounded work: the segmentation, patches, fit and stitching each cost more than linearly
+  // in the number of components (measured on tiny closed icosahedra: 500 in 8 s, 1000 in 13 s,
+  // 5000 over 100 s; 100000 would take hours), so more are refused up front.
+  const std::size_t components = r_.clean.component_sizes.size();
+  if (components > kMaxComponents)
+  {
+    throw InvalidInput("the cleaned mesh has " + std::to_string(components) +
+      " components: at most " + std::to_string(kMaxComponents) +
+      " are remeshed (drop small ones first: srmesh clean --min-component-faces N)");
   }
   diag_ = bounding_box_diagonal(r_.clean.mesh.points);
 }
