@@ -847,6 +847,18 @@ void check_ply_file(const std::string& path)
           throw bad("PLY element '" + e.name + "' " + std::to_string(i) +
             " is a line of more than 4000 characters");
         }
+        // vtkPLY::get_words splits on spaces and tabs of a C string: a NUL, a vertical tab or
+        // a carriage return inside the line gives it fewer words than the values counted here.
+        if (!line.empty() && line.back() == '\r')
+        {
+          line.pop_back();
+        }
+        if (std::any_of(line.begin(), line.end(),
+              [](char c) { return (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7F; }))
+        {
+          throw bad("PLY element '" + e.name + "' " + std::to_string(i) +
+            " has a control character on its line");
+        }
         words.clear();
         words.str(line);
         const auto too_few = [&] {
