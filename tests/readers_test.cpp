@@ -150,7 +150,8 @@ TEST(Readers, NonRegularFilesAreRefusedWithoutBlocking)
 // SRMESH_TESTING_DATA=/work/shared/meshes runs it on the shared meshes.
 TEST(Readers, LegacyVtkReadsWhatVtkRead)
 {
-  const std::string data = srmesh::test::data_path("");
+  const char* env = std::getenv("SRMESH_TESTING_DATA");
+  const std::string data = env ? env : srmesh::test::data_path("");
   DIR* dir = ::opendir(data.c_str());
   ASSERT_TRUE(dir);
   int compared = 0;
