@@ -1,5 +1,6 @@
 #include "io/off.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -77,8 +78,15 @@ TriMesh read_off(const std::string& path)
   {
     throw fail("invalid vertex or face count");
   }
+  // The counts are only trusted as far as the file can hold them (a vertex line takes at least
+  // 5 bytes, a face line 2): reserving a bogus count of 1e8 vertices asked for gigabytes (fuzz
+  // finding). A file shorter than its counts fails below at its end.
+  const auto here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const long size = static_cast<long>(in.tellg());
+  in.seekg(here);
   TriMesh mesh;
-  mesh.points.reserve(nv);
+  mesh.points.reserve(static_cast<std::size_t>(std::min(nv, size / 5 + 1)));
   for (long i = 0; i < nv; ++i)
   {
     if (!next_line(in, line, number))
@@ -93,7 +101,7 @@ TriMesh read_off(const std::string& path)
     }
     mesh.points.emplace_back(x, y, z);
   }
-  mesh.faces.reserve(nf);
+  mesh.faces.reserve(static_cast<std::size_t>(std::min(nf, size / 2 + 1)));
   for (long i = 0; i < nf; ++i)
   {
     if (!next_line(in, line, number))
