@@ -591,8 +591,9 @@ void check_vtp_file(const std::string& path)
     {
       if (word_at(header, 0) > available)
       {
-        throw bad("a DataArray declares " + std::to_string(word_at(header, 0)).substr(0, 20) +
-          " bytes, more than the file holds");
+        char t[32];
+        std::snprintf(t, sizeof t, "%.0f", word_at(header, 0));
+        throw bad(std::string("a DataArray declares ") + t + " bytes, more than the file holds");
       }
       return;
     }
@@ -600,9 +601,14 @@ void check_vtp_file(const std::string& path)
     if (blocks * word > available || blocks * block > 1100.0 * available + block ||
       block > 1100.0 * available + 65536.0)
     {
-      throw bad("a compressed DataArray's header declares " +
-        std::to_string(static_cast<long long>(blocks)) + " blocks of " +
-        std::to_string(static_cast<long long>(block)) + " bytes, more than its data can hold");
+      // Header words are up to 2^64: printed from the double, never cast to an integer type.
+      const auto integer = [](double v) {
+        char t[32];
+        std::snprintf(t, sizeof t, "%.0f", v);
+        return std::string(t);
+      };
+      throw bad("a compressed DataArray's header declares " + integer(blocks) + " blocks of " +
+        integer(block) + " bytes, more than its data can hold");
     }
   };
   const std::size_t appended = text.find("<AppendedData");
@@ -1007,8 +1013,10 @@ void check_ply_file(const std::string& path)
           }
           if (check_indices && p.name == "vertex_indices" && (!(v >= 0) || v >= vertices))
           {
-            throw bad("face " + std::to_string(i) + " refers to vertex " +
-              std::to_string(static_cast<long long>(v)) + " of " + std::to_string(vertices));
+            char t[32]; // v may be any double (a float list): printed, never cast
+            std::snprintf(t, sizeof t, "%.0f", v);
+            throw bad("face " + std::to_string(i) + " refers to vertex " + t + " of " +
+              std::to_string(vertices));
           }
         }
       }
