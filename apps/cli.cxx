@@ -806,6 +806,17 @@ void check_ply_file(const std::string& path)
   {
     throw bad("the PLY file has no vertex element");
   }
+  // vtkPLYReader reads the vertex and face elements correctly only as the first two: another
+  // element before them gave an empty mesh, and a face element before the vertex element a
+  // segfault (fuzz finding).
+  for (std::size_t k = 0; k < elements.size(); ++k)
+  {
+    if ((elements[k].name == "vertex" && k != 0) || (elements[k].name == "face" && k != 1))
+    {
+      throw bad("the PLY element '" + elements[k].name + "' must be the " +
+        (elements[k].name == "vertex" ? "first" : "second") + " element");
+    }
+  }
   // ... and reads the face element's vertex_indices list without checking it is there.
   for (const Element& e : elements)
   {
