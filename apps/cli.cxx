@@ -721,6 +721,13 @@ void check_ply_file(const std::string& path)
     {
       line.pop_back();
     }
+    // vtkPLY splits header lines on spaces and tabs only: a vertical tab or a NUL inside a line
+    // hides words from one reader or the other (fuzz finding: "z\velement face 1", segfault).
+    if (std::any_of(line.begin(), line.end(),
+          [](char c) { return (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7F; }))
+    {
+      throw bad("the PLY header has a control character in the line '" + line + "'");
+    }
     std::istringstream words(line);
     std::string key;
     words >> key;
