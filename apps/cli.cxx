@@ -1,6 +1,8 @@
 #include "cli.h"
 
 #include "io/off.h"
+#include "io/vtk_legacy.h"
+#include "mesh/coordinate_range.h"
 #include "vtkSRMeshConvertInternal.h"
 
 #include <vtkAlgorithm.h>
@@ -10,6 +12,7 @@
 #include <vtkCommand.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -17,7 +20,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataReader.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -31,8 +33,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -295,19 +299,50 @@ void watch(vtkObject* object, ErrorCatcher& catcher)
   object->AddObserver(vtkCommand::WarningEvent, vtkSmartPointer<vtkCallbackCommand>::New());
 }
 
-// vtkOBJReader 9.1 parses "nan" and "inf" as 0: scan the vertex lines ourselves.
-void check_obj_coordinates(const std::string& path)
+// Polygons and triangle strips of more points are refused (see read_mesh).
+constexpr vtkIdType kMaxPolygonPoints = 1000;
+
+// vtkOBJReader 9.1 parses "nan" and "inf" as 0 and trusts the indices of faces, lines and
+// points (an index past the end reads outside its arrays, or reaches vtkTriangleFilter, which
+// crashes): scan the file ourselves first. Vertex lines must have finite coordinates; every
+// index of an f, l or p line (v, v/vt, v//vn, v/vt/vn) must be a number in 1..count of its
+// list (relative, negative indices are not supported by vtkOBJReader and are refused).
+void check_obj_file(const std::string& path)
 {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::string line;
-  long index = 0;
+  long long counts[3] = { 0, 0, 0 }; // v, vt, vn
+  // The command word of a line and where its arguments start: vtkOBJReader skips leading
+  // white space ("  f 1 2 3" is a face).
+  const auto command = [](const std::string& l, std::size_t& args) {
+    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    std::size_t b = 0;
+    while (b < l.size() && space(l[b]))
+    {
+      ++b;
+    }
+    std::size_t e = b;
+    while (e < l.size() && !space(l[e]))
+    {
+      ++e;
+    }
+    args = e;
+    return l.substr(b, e - b);
+  };
+  std::size_t args = 0;
   while (std::getline(in, line))
   {
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t'))
+    const std::string c = command(line, args);
+    if (c == "vt" || c == "vn")
+    {
+      ++counts[c == "vt" ? 1 : 2];
+      continue;
+    }
+    if (c != "v")
     {
       continue;
     }
-    const char* p = line.c_str() + 2;
+    const char* p = line.c_str() + args;
     for (int k = 0; k < 3; ++k)
     {
       char* end = nullptr;
@@ -318,12 +353,277 @@ void check_obj_coordinates(const std::string& path)
       }
       if (!std::isfinite(x))
       {
-        throw input_error("'" + path + "': point " + std::to_string(index) +
+        throw input_error("'" + path + "': point " + std::to_string(counts[0]) +
           " has a non-finite coordinate");
       }
       p = end;
     }
-    ++index;
+    ++counts[0];
+  }
+  in.clear();
+  in.seekg(0);
+  long number = 0;
+  const char* const lists[3] = { "point", "texture coordinate", "normal" };
+  while (std::getline(in, line))
+  {
+    ++number;
+    const std::string c = command(line, args);
+    if (c != "f" && c != "l" && c != "p")
+    {
+      continue;
+    }
+    std::istringstream words(line.substr(args));
+    std::string word;
+    while (words >> word)
+    {
+      // v, v/vt, v//vn or v/vt/vn
+      std::size_t pos = 0;
+      for (int k = 0; k < 3 && pos <= word.size(); ++k)
+      {
+        const std::size_t slash = std::min(word.find('/', pos), word.size());
+        const std::string field = word.substr(pos, slash - pos);
+        pos = slash + 1;
+        if (field.empty() && k > 0)
+        {
+          continue;
+        }
+        char* end = nullptr;
+        errno = 0;
+        const long long id = std::strtoll(field.c_str(), &end, 10);
+        if (field.empty() || *end != '\0' || errno != 0)
+        {
+          throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
+            ": bad index '" + word + "'");
+        }
+        if (id < 1 || id > counts[k])
+        {
+          throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
+            ": " + word + " refers to " + lists[k] + " " + std::to_string(id) + " of " +
+            std::to_string(counts[k]) + (id < 0 ? " (relative indices are not supported)" : ""));
+        }
+      }
+      if (pos <= word.size())
+      {
+        throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
+          ": bad index '" + word + "'");
+      }
+    }
+  }
+}
+
+// vtkSTLReader 9.1 takes a file for binary when at least 5% of its first 256 bytes are not
+// text (vtksys::SystemTools::DetectFileType), and then allocates the triangle count of the
+// binary header before reading: a bogus count asks for gigabytes. The count must fit in the file
+// (84 bytes of header and count, 50 per triangle).
+void check_stl_file(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  char head[256];
+  in.read(head, sizeof head);
+  const std::streamsize n = in.gcount();
+  std::streamsize text = 0;
+  for (std::streamsize i = 0; i < n; ++i)
+  {
+    const char c = head[i]; // signed, as vtksys compares it: bytes >= 0x80 are not text
+    text += (c >= 0x20 && c <= 0x7F) || c == '\n' || c == '\r' || c == '\t';
+  }
+  if (n == 0 || static_cast<double>(n - text) / static_cast<double>(n) < 0.05)
+  {
+    return; // ASCII
+  }
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const long long size = static_cast<long long>(in.tellg());
+  if (size < 84)
+  {
+    throw input_error("cannot read '" + path + "': a binary STL file of " + std::to_string(size) +
+      " bytes (the header alone is 84)");
+  }
+  uint32_t count = 0;
+  std::memcpy(&count, head + 80, 4); // little-endian, as this machine
+  if (count > (size - 84) / 50)
+  {
+    throw input_error("cannot read '" + path + "': the binary STL header declares " +
+      std::to_string(count) + " triangles, the file holds at most " +
+      std::to_string((size - 84) / 50));
+  }
+}
+
+// vtkXMLPolyDataReader 9.1 trusts the sizes a .vtp declares: the Piece's NumberOfPoints and
+// cell counts are allocated before any data is read, and a compressed array's header (number
+// of blocks, block sizes) is allocated as it says (found by fuzzing: a header of 2^32 blocks
+// took minutes and gigabytes). Checked here against the bytes the file has: every count at most
+// what the file could hold (1100 times its size when compressed: zlib's ratio is at most 1032),
+// every array header (inline base64 or appended, raw or base64) no larger than its data.
+void check_vtp_file(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto bad = [&](const std::string& why) {
+    return input_error("cannot read '" + path + "': " + why);
+  };
+  // The value of attribute `name` in the tag starting at `tag` ("" when absent).
+  const auto attribute = [&](std::size_t tag, const std::string& name) {
+    const std::size_t close = text.find('>', tag);
+    std::size_t at = tag;
+    while (true)
+    {
+      at = text.find(name + "=\"", at);
+      if (at == std::string::npos || at > close)
+      {
+        return std::string();
+      }
+      if (std::isspace(static_cast<unsigned char>(text[at - 1])))
+      {
+        break;
+      }
+      ++at;
+    }
+    const std::size_t start = at + name.size() + 2;
+    const std::size_t end = text.find('"', start);
+    return end == std::string::npos ? std::string() : text.substr(start, end - start);
+  };
+  const std::size_t file = text.find("<VTKFile");
+  if (file == std::string::npos)
+  {
+    return; // left to the reader's own error
+  }
+  const bool compressed = !attribute(file, "compressor").empty();
+  const int word = attribute(file, "header_type") == "UInt64" ? 8 : 4;
+  const bool big_endian = attribute(file, "byte_order") == "BigEndian";
+  const double size = static_cast<double>(text.size());
+  const double capacity = compressed ? 1100.0 * size : size;
+  for (std::size_t piece = text.find("<Piece"); piece != std::string::npos;
+       piece = text.find("<Piece", piece + 1))
+  {
+    for (const char* name :
+      { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+    {
+      const std::string v = attribute(piece, name);
+      char* end = nullptr;
+      const double n = v.empty() ? 0.0 : std::strtod(v.c_str(), &end);
+      if (!v.empty() && (*end != '\0' || !(n >= 0) || n > capacity))
+      {
+        throw bad(std::string("the Piece's ") + name + " " + v + " does not fit in the file");
+      }
+    }
+  }
+  // Base64 decoding of the header words at `pos` (stops at the first non-base64 character).
+  const auto decode = [&](std::size_t pos, std::size_t bytes) {
+    static const std::string alphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    unsigned value = 0;
+    int bits = 0;
+    for (; pos < text.size() && out.size() < bytes; ++pos)
+    {
+      const std::size_t d = alphabet.find(text[pos]);
+      if (d == std::string::npos)
+      {
+        break;
+      }
+      value = (value << 6) | static_cast<unsigned>(d);
+      bits += 6;
+      if (bits >= 8)
+      {
+        bits -= 8;
+        out.push_back(static_cast<char>((value >> bits) & 0xFF));
+      }
+    }
+    return out;
+  };
+  const auto word_at = [&](const std::string& bytes, std::size_t k) {
+    unsigned char b[8] = {};
+    std::memcpy(b, bytes.data() + k * word, word);
+    if (big_endian)
+    {
+      std::reverse(b, b + word);
+    }
+    std::uint64_t v = 0;
+    for (int i = word - 1; i >= 0; --i)
+    {
+      v = (v << 8) | b[i];
+    }
+    return static_cast<double>(v);
+  };
+  // A header (its first three words when compressed: blocks, block size, last block size; else
+  // the byte count) checked against `available`, the bytes of data it describes at most.
+  const auto check_header = [&](const std::string& header, double available) {
+    const std::size_t words = compressed ? 3 : 1;
+    if (header.size() < words * word)
+    {
+      return; // too short: the reader reports it
+    }
+    if (!compressed)
+    {
+      if (word_at(header, 0) > available)
+      {
+        char t[32];
+        std::snprintf(t, sizeof t, "%.0f", word_at(header, 0));
+        throw bad(std::string("a DataArray declares ") + t + " bytes, more than the file holds");
+      }
+      return;
+    }
+    const double blocks = word_at(header, 0), block = word_at(header, 1);
+    if (blocks * word > available || blocks * block > 1100.0 * available + block ||
+      block > 1100.0 * available + 65536.0)
+    {
+      // Header words are up to 2^64: printed from the double, never cast to an integer type.
+      const auto integer = [](double v) {
+        char t[32];
+        std::snprintf(t, sizeof t, "%.0f", v);
+        return std::string(t);
+      };
+      throw bad("a compressed DataArray's header declares " + integer(blocks) + " blocks of " +
+        integer(block) + " bytes, more than its data can hold");
+    }
+  };
+  const std::size_t appended = text.find("<AppendedData");
+  std::size_t appended_start = std::string::npos;
+  bool appended_raw = false;
+  if (appended != std::string::npos)
+  {
+    appended_raw = attribute(appended, "encoding") == "raw";
+    appended_start = text.find('_', text.find('>', appended));
+    if (appended_start != std::string::npos)
+    {
+      ++appended_start;
+    }
+  }
+  for (std::size_t array = text.find("<DataArray"); array != std::string::npos;
+       array = text.find("<DataArray", array + 1))
+  {
+    const std::string format = attribute(array, "format");
+    if (format == "binary")
+    {
+      std::size_t start = text.find('>', array);
+      if (start == std::string::npos)
+      {
+        return;
+      }
+      ++start;
+      while (start < text.size() && std::isspace(static_cast<unsigned char>(text[start])))
+      {
+        ++start;
+      }
+      const std::size_t end = std::min(text.find('<', start), text.size());
+      check_header(decode(start, 3 * word), 0.75 * static_cast<double>(end - start));
+    }
+    else if (format == "appended" && appended_start != std::string::npos)
+    {
+      const std::string v = attribute(array, "offset");
+      char* e = nullptr;
+      const double offset = std::strtod(v.c_str(), &e);
+      if (v.empty() || *e != '\0' || !(offset >= 0) ||
+        offset >= static_cast<double>(text.size() - appended_start))
+      {
+        throw bad("a DataArray's offset '" + v + "' is outside the appended data");
+      }
+      const std::size_t at = appended_start + static_cast<std::size_t>(offset);
+      const double left = static_cast<double>(text.size() - at);
+      check_header(appended_raw ? text.substr(at, 3 * word) : decode(at, 3 * word),
+        appended_raw ? left : 0.75 * left);
+    }
   }
 }
 
@@ -388,6 +688,13 @@ void check_ply_file(const std::string& path)
     {
       line.pop_back();
     }
+    // vtkPLY splits header lines on spaces and tabs only: a vertical tab or a NUL inside a line
+    // hides words from one reader or the other (fuzz finding: "z\velement face 1", segfault).
+    if (std::any_of(line.begin(), line.end(),
+          [](char c) { return (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7F; }))
+    {
+      throw bad("the PLY header has a control character in the line '" + line + "'");
+    }
     std::istringstream words(line);
     std::string key;
     words >> key;
@@ -451,12 +758,47 @@ void check_ply_file(const std::string& path)
   {
     throw bad("unknown PLY format '" + format + "'");
   }
+  // vtkPLYReader reads x, y, z without checking they exist (segfault on a vertex element
+  // without them), and trusts the face indices, which are checked against the vertex count.
   long long vertices = -1;
   for (const Element& e : elements)
   {
     if (e.name == "vertex")
     {
       vertices = e.count;
+      for (const char* axis : { "x", "y", "z" })
+      {
+        if (std::none_of(e.properties.begin(), e.properties.end(),
+              [&](const Property& p) { return p.name == axis && p.count_size == 0; }))
+        {
+          throw bad(std::string("the PLY vertex element has no property '") + axis + "'");
+        }
+      }
+    }
+  }
+  if (vertices < 0)
+  {
+    throw bad("the PLY file has no vertex element");
+  }
+  // vtkPLYReader reads the vertex and face elements correctly only as the first two: another
+  // element before them gave an empty mesh, and a face element before the vertex element a
+  // segfault (fuzz finding).
+  for (std::size_t k = 0; k < elements.size(); ++k)
+  {
+    if ((elements[k].name == "vertex" && k != 0) || (elements[k].name == "face" && k != 1))
+    {
+      throw bad("the PLY element '" + elements[k].name + "' must be the " +
+        (elements[k].name == "vertex" ? "first" : "second") + " element");
+    }
+  }
+  // ... and reads the face element's vertex_indices list without checking it is there.
+  for (const Element& e : elements)
+  {
+    if (e.name == "face" &&
+      std::none_of(e.properties.begin(), e.properties.end(),
+        [](const Property& p) { return p.name == "vertex_indices" && p.count_size > 0; }))
+    {
+      throw bad("the PLY face element has no list property 'vertex_indices'");
     }
   }
   const auto truncated = [&](const Element& e, long long i) {
@@ -465,20 +807,55 @@ void check_ply_file(const std::string& path)
   };
   if (ascii)
   {
-    std::string token;
+    // vtkPLYReader reads one line per element (vtkPLY::get_words, into a 4096-byte buffer that
+    // cuts longer lines) and reads past its word list when a line has too few values
+    // (segfault): every element must be one line of at most 4000 characters with all its values.
+    std::string line, token;
+    std::istringstream words;
     const auto next = [&](double& v) {
-      if (!(in >> token))
+      if (!(words >> token))
       {
         return false;
       }
       char* end = nullptr;
       v = std::strtod(token.c_str(), &end);
-      return *end == '\0';
+      if (*end != '\0')
+      {
+        throw bad("bad PLY number '" + token + "'");
+      }
+      return true;
     };
     for (const Element& e : elements)
     {
       for (long long i = 0; i < e.count; ++i)
       {
+        if (!std::getline(in, line))
+        {
+          throw truncated(e, i);
+        }
+        if (line.size() > 4000)
+        {
+          throw bad("PLY element '" + e.name + "' " + std::to_string(i) +
+            " is a line of more than 4000 characters");
+        }
+        // vtkPLY::get_words splits on spaces and tabs of a C string: a NUL, a vertical tab or
+        // a carriage return inside the line gives it fewer words than the values counted here.
+        if (!line.empty() && line.back() == '\r')
+        {
+          line.pop_back();
+        }
+        if (std::any_of(line.begin(), line.end(),
+              [](char c) { return (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7F; }))
+        {
+          throw bad("PLY element '" + e.name + "' " + std::to_string(i) +
+            " has a control character on its line");
+        }
+        words.clear();
+        words.str(line);
+        const auto too_few = [&] {
+          return bad("PLY element '" + e.name + "' " + std::to_string(i) +
+            " has too few values on its line");
+        };
         for (const Property& p : e.properties)
         {
           double v = 0;
@@ -487,7 +864,7 @@ void check_ply_file(const std::string& path)
           {
             if (!next(v))
             {
-              throw in ? bad("bad PLY number '" + token + "'") : truncated(e, i);
+              throw too_few();
             }
             if (v < 0 || v > 1e6 || v != std::floor(v))
             {
@@ -499,9 +876,9 @@ void check_ply_file(const std::string& path)
           {
             if (!next(v))
             {
-              throw in ? bad("bad PLY number '" + token + "'") : truncated(e, i);
+              throw too_few();
             }
-            if (e.name == "face" && p.count_size > 0 && vertices >= 0 && (v < 0 || v >= vertices))
+            if (e.name == "face" && p.name == "vertex_indices" && (v < 0 || v >= vertices))
             {
               throw bad("face " + std::to_string(i) + " refers to vertex " + token + " of " +
                 std::to_string(vertices));
@@ -619,15 +996,57 @@ void check_ply_file(const std::string& path)
           {
             throw truncated(e, i);
           }
-          if (check_indices && p.count_size > 0 && (!(v >= 0) || v >= vertices))
+          if (check_indices && p.name == "vertex_indices" && (!(v >= 0) || v >= vertices))
           {
-            throw bad("face " + std::to_string(i) + " refers to vertex " +
-              std::to_string(static_cast<long long>(v)) + " of " + std::to_string(vertices));
+            char t[32]; // v may be any double (a float list): printed, never cast
+            std::snprintf(t, sizeof t, "%.0f", v);
+            throw bad("face " + std::to_string(i) + " refers to vertex " + t + " of " +
+              std::to_string(vertices));
           }
         }
       }
     }
   }
+}
+
+// Legacy .vtk through srmesh's own reader (src/io/vtk_legacy.h): vtkPolyDataReader 9.1
+// crashes on truncated and random-bodied files. Only the geometry is read.
+vtkSmartPointer<vtkPolyData> read_vtk_as_polydata(const std::string& path)
+{
+  LegacyPolyData in;
+  try
+  {
+    in = read_vtk_legacy(path);
+  }
+  catch (const Error& e)
+  {
+    throw input_error(e.what());
+  }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(in.points.size() / 3));
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, &in.points[3 * i]);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  const auto cells = [](const PolyCells& c) {
+    auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+    auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+    offsets->SetNumberOfValues(static_cast<vtkIdType>(c.offsets.size()));
+    std::copy(c.offsets.begin(), c.offsets.end(), offsets->GetPointer(0));
+    connectivity->SetNumberOfValues(static_cast<vtkIdType>(c.connectivity.size()));
+    std::copy(c.connectivity.begin(), c.connectivity.end(), connectivity->GetPointer(0));
+    auto array = vtkSmartPointer<vtkCellArray>::New();
+    array->SetData(offsets, connectivity);
+    return array;
+  };
+  out->SetVerts(cells(in.verts));
+  out->SetLines(cells(in.lines));
+  out->SetPolys(cells(in.polys));
+  out->SetStrips(cells(in.strips));
+  return out;
 }
 
 vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
@@ -648,10 +1067,19 @@ vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
 vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
 {
   {
+    // Only regular files: a FIFO or a character device would block the reader forever (or
+    // stream without end). Checked with stat, before anything opens the path.
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     {
       throw input_error("cannot read '" + path + "': it is a directory");
+    }
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    {
+      throw input_error("cannot read '" + path + "': not a regular file (" +
+        (S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) ? "a character device"
+          : S_ISBLK(st.st_mode) ? "a block device" : S_ISSOCK(st.st_mode) ? "a socket" : "special") +
+        ")");
     }
     std::ifstream probe(path, std::ios::binary);
     if (!probe)
@@ -687,20 +1115,22 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   }
   else if (ext == "obj")
   {
-    check_obj_coordinates(path);
+    check_obj_file(path);
     read_with(vtkSmartPointer<vtkOBJReader>::New());
   }
   else if (ext == "stl")
   {
+    check_stl_file(path);
     read_with(vtkSmartPointer<vtkSTLReader>::New());
   }
   else if (ext == "vtp")
   {
+    check_vtp_file(path);
     read_with(vtkSmartPointer<vtkXMLPolyDataReader>::New());
   }
   else if (ext == "vtk")
   {
-    read_with(vtkSmartPointer<vtkPolyDataReader>::New());
+    raw = read_vtk_as_polydata(path);
   }
   else if (ext == "off")
   {
@@ -726,6 +1156,56 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
       throw input_error("'" + path + "': point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  {
+    std::vector<Vec3> points(static_cast<std::size_t>(raw->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < raw->GetNumberOfPoints(); ++i)
+    {
+      raw->GetPoint(i, points[i].data());
+    }
+    const std::string range = coordinate_range_error(points);
+    if (!range.empty())
+    {
+      throw input_error("'" + path + "': " + range);
+    }
+  }
+  // Every cell's point indices in range, and polygons and strips of a bounded size, before
+  // vtkTriangleFilter sees them: it reads through any index it is given (segfault) and its
+  // ear-cutting triangulation grows quadratically with the polygon size (20000 random points in
+  // one polygon: ~14 s; 1000: 0.04 s).
+  {
+    const vtkIdType n = raw->GetNumberOfPoints();
+    vtkIdType cell = 0;
+    for (vtkCellArray* cells : { raw->GetVerts(), raw->GetLines(), raw->GetPolys(), raw->GetStrips() })
+    {
+      const bool surface = cells == raw->GetPolys() || cells == raw->GetStrips();
+      // Offsets from 0 to the connectivity's size, never decreasing (a .vtp can say anything).
+      if (!cells->IsValid())
+      {
+        throw input_error("'" + path + "': the cell offsets are not consistent");
+      }
+      auto it = vtk::TakeSmartPointer(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+      {
+        vtkIdType size;
+        const vtkIdType* ids;
+        it->GetCurrentCell(size, ids);
+        if (surface && size > kMaxPolygonPoints)
+        {
+          throw input_error("'" + path + "': cell " + std::to_string(cell) + " is a polygon of " +
+            std::to_string(size) + " points (at most " + std::to_string(kMaxPolygonPoints) +
+            " are triangulated)");
+        }
+        for (vtkIdType k = 0; k < size; ++k)
+        {
+          if (ids[k] < 0 || ids[k] >= n)
+          {
+            throw input_error("'" + path + "': cell " + std::to_string(cell) + " refers to point " +
+              std::to_string(ids[k]) + " of " + std::to_string(n));
+          }
+        }
+      }
     }
   }
   // Polygons and strips become triangles; lines and vertices are dropped. A mesh of triangles

@@ -166,7 +166,7 @@ TEST(Cli, BadUsage)
   EXPECT_EQ(bogus.err, "srmesh: error: unknown option --bogus (see srmesh stats --help)\n");
   const CliRun samples = run_srmesh("stats " + mesh + " --samples -4");
   EXPECT_EQ(samples.code, 2);
-  EXPECT_EQ(samples.err, "srmesh: error: --samples must be in [0, 100000000], got -4\n");
+  EXPECT_EQ(samples.err, "srmesh: error: --samples must be in [0, 10000000], got -4\n");
   const CliRun no_out = run_srmesh("render " + mesh);
   EXPECT_EQ(no_out.code, 2);
   EXPECT_EQ(no_out.err, "srmesh: error: missing -o OUTPUT (see srmesh render --help)\n");
@@ -678,11 +678,12 @@ TEST(Cli, ABadInputIsExit3InEveryCommand)
   {
     const CliRun r = run_srmesh(command);
     EXPECT_EQ(r.code, 3) << command;
-    EXPECT_EQ(r.err, "srmesh: error: triangle 0 refers to point 7 of 3\n") << command;
+    EXPECT_EQ(r.err, "srmesh: error: cannot read " + q(index) + ": line 4: 8 refers to point 8 of 3\n")
+      << command;
   }
   const CliRun ref = run_srmesh("stats " + q(srmesh::test::data_path("eight.ply")) + " --ref " + q(index));
   EXPECT_EQ(ref.code, 3);
-  EXPECT_EQ(ref.err, "srmesh: error: reference: triangle 0 refers to point 7 of 3\n");
+  EXPECT_EQ(ref.err, "srmesh: error: cannot read " + q(index) + ": line 4: 8 refers to point 8 of 3\n");
   const std::string nothing = "srmesh: error: nothing left after cleaning: all 2 triangles are "
                               "degenerate or duplicated (0 with a repeated corner, 2 of zero area, "
                               "0 duplicated)\n";
