@@ -98,22 +98,16 @@ std::vector<BaseCoordinate> base_coordinates(
   std::vector<BaseCoordinate> base(w.size());
   for (std::size_t v = 0; v < w.size(); ++v)
   {
-    std::array<std::pair<int, int>, 3> c{ { { -1, 0 }, { -1, 0 }, { -1, 0 } } };
-    int k = 0;
-    for (const auto& [fan_vertex, weight] : w[v])
+    std::array<int, 3> vertex{ { -1, -1, -1 } }, weight{ { 0, 0, 0 } };
+    for (int j = 0; j < 3; ++j)
     {
-      if (fan_vertex >= 0 && weight > 0)
+      if (w[v][j].first >= 0)
       {
-        c[k++] = { control[fan_vertex], weight };
+        vertex[j] = control[w[v][j].first];
+        weight[j] = w[v][j].second;
       }
     }
-    std::sort(c.begin(), c.begin() + k);
-    for (int j = 0; j < k; ++j)
-    {
-      base[v].vertex[j] = c[j].first;
-      base[v].weight[j] = c[j].second;
-    }
-    base[v].segment = k == 3 ? s : -1;
+    base[v] = make_base_coordinate(vertex, weight, s);
   }
   return base;
 }

@@ -91,6 +91,32 @@ struct BaseCoordinate
   }
 };
 
+/// The coordinate of weights `weight` on control vertices `vertex`: zero weights dropped, the
+/// rest by ascending vertex; `segment` kept only when three weights remain.
+inline BaseCoordinate make_base_coordinate(
+  const std::array<int, 3>& vertex, const std::array<int, 3>& weight, int segment)
+{
+  BaseCoordinate b;
+  int k = 0;
+  for (int j = 0; j < 3; ++j)
+  {
+    if (weight[j] > 0)
+    {
+      // Insertion into the sorted prefix (three entries at most).
+      int i = k++;
+      for (; i > 0 && b.vertex[i - 1] > vertex[j]; --i)
+      {
+        b.vertex[i] = b.vertex[i - 1];
+        b.weight[i] = b.weight[i - 1];
+      }
+      b.vertex[i] = vertex[j];
+      b.weight[i] = weight[j];
+    }
+  }
+  b.segment = k == 3 ? segment : -1;
+  return b;
+}
+
 /// One fitted, refined patch (paper 3.2): the patch fan Loop-subdivided L times, at its fitted
 /// limit positions. Boundary vertices carry where they sit on the layout, so the stitcher can
 /// match them with the neighbour's.

@@ -32,24 +32,7 @@ std::array<int, 3> canonical(int a, int b, int c)
 BaseCoordinate coordinate(const std::array<int, 3>& vertex, const std::array<int, 3>& weight,
   int segment)
 {
-  std::array<std::pair<int, int>, 3> c{};
-  int k = 0;
-  for (int j = 0; j < 3; ++j)
-  {
-    if (weight[j] > 0)
-    {
-      c[k++] = { vertex[j], weight[j] };
-    }
-  }
-  std::sort(c.begin(), c.begin() + k);
-  BaseCoordinate b;
-  for (int j = 0; j < k; ++j)
-  {
-    b.vertex[j] = c[j].first;
-    b.weight[j] = c[j].second;
-  }
-  b.segment = k == 3 ? segment : -1;
-  return b;
+  return make_base_coordinate(vertex, weight, segment);
 }
 
 // The level at which a point of this coordinate appears: every weight is a multiple of
