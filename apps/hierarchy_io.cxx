@@ -54,40 +54,12 @@ bool read_level(const std::string& path, TriMesh& mesh, std::vector<std::array<i
 
 void prepare_hierarchy_directory(const std::string& dir)
 {
-  // Made now, before the work (a failed or stopped run removes it again while it is empty).
-  const int made = make_output_directory(dir);
-  if (made != 0 && made != EEXIST)
-  {
-    throw usage_error("--hierarchy: cannot create '" + dir + "': " + std::strerror(made));
-  }
-  struct stat st;
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-  {
-    throw usage_error("--hierarchy: '" + dir + "' is not a directory");
-  }
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-  {
-    throw usage_error("--hierarchy: '" + dir + "' is not writable");
-  }
   std::vector<std::string> names = { "levels.json" };
   for (int k = 0; k <= 6; ++k)
   {
     names.push_back("level" + std::to_string(k) + ".vtp");
   }
-  for (const std::string& name : names)
-  {
-    const std::string path = dir + "/" + name;
-    if (!input_named_by(path).empty())
-    {
-      throw usage_error("--hierarchy: cannot write '" + path + "': it is the input '" +
-        input_named_by(path) + "' (choose another directory)");
-    }
-    if (::lstat(path.c_str(), &st) == 0)
-    {
-      throw usage_error("--hierarchy: '" + dir + "' already holds " + name +
-        " (choose a new or empty directory; nothing is overwritten)");
-    }
-  }
+  prepare_output_directory("--hierarchy", dir, names);
 }
 
 void write_hierarchy(const SemiRegularHierarchy& h, vtkPolyData* reference, const std::string& dir)

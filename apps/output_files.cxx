@@ -293,6 +293,40 @@ int make_output_directory(const std::string& dir)
   return 0;
 }
 
+void prepare_output_directory(
+  const std::string& option, const std::string& dir, const std::vector<std::string>& names)
+{
+  // Made now, before the work (a failed or stopped run removes it again while it is empty).
+  const int made = make_output_directory(dir);
+  if (made != 0 && made != EEXIST)
+  {
+    throw usage_error(option + ": cannot create '" + dir + "': " + std::strerror(made));
+  }
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+  {
+    throw usage_error(option + ": '" + dir + "' is not a directory");
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+  {
+    throw usage_error(option + ": '" + dir + "' is not writable");
+  }
+  for (const std::string& name : names)
+  {
+    const std::string path = dir + "/" + name;
+    if (!input_named_by(path).empty())
+    {
+      throw usage_error(option + ": cannot write '" + path + "': it is the input '" +
+        input_named_by(path) + "' (choose another directory)");
+    }
+    if (::lstat(path.c_str(), &st) == 0)
+    {
+      throw usage_error(option + ": '" + dir + "' already holds " + name +
+        " (choose a new or empty directory; nothing is overwritten)");
+    }
+  }
+}
+
 void commit_outputs()
 {
   // Taken off the list one by one: what discard_held_outputs() finds after a failed rename is

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace srmesh
 {
@@ -43,6 +44,14 @@ inline void write_output_file(const std::string& path, const std::string& bytes)
 /// removes it again when it is still empty. Returns 0, or the errno of mkdir (EEXIST: it was
 /// there already and is left alone).
 int make_output_directory(const std::string& dir);
+
+/// Checks, before the work, a directory an option (`option`, e.g. "--keep-stages") writes the
+/// files `names` into: it is created when missing (make_output_directory), must be a writable
+/// directory, and none of `names` may exist in it or be an input. Usage errors
+/// ("OPTION: 'DIR' already holds NAME (choose a new or empty directory; nothing is
+/// overwritten)") otherwise.
+void prepare_output_directory(
+  const std::string& option, const std::string& dir, const std::vector<std::string>& names);
 
 /// Renames every held temporary over its path, in the order written. A rename that fails is a
 /// processing error naming the files already replaced.

@@ -72,35 +72,7 @@ const std::vector<std::string>& stage_file_names()
 
 void prepare_stage_directory(const std::string& dir)
 {
-  // Made now, before the work (a failed or stopped run removes it again while it is empty).
-  const int made = make_output_directory(dir);
-  if (made != 0 && made != EEXIST)
-  {
-    throw usage_error("--keep-stages: cannot create '" + dir + "': " + std::strerror(made));
-  }
-  struct stat st;
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-  {
-    throw usage_error("--keep-stages: '" + dir + "' is not a directory");
-  }
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-  {
-    throw usage_error("--keep-stages: '" + dir + "' is not writable");
-  }
-  for (const std::string& name : stage_file_names())
-  {
-    const std::string path = dir + "/" + name;
-    if (!input_named_by(path).empty())
-    {
-      throw usage_error("--keep-stages: cannot write '" + path + "': it is the input '" +
-        input_named_by(path) + "' (choose another directory)");
-    }
-    if (::lstat(path.c_str(), &st) == 0)
-    {
-      throw usage_error("--keep-stages: '" + dir + "' already holds " + name +
-        " (choose a new or empty directory; nothing is overwritten)");
-    }
-  }
+  prepare_output_directory("--keep-stages", dir, stage_file_names());
 }
 
 namespace
