@@ -28,13 +28,6 @@ std::array<int, 3> canonical(int a, int b, int c)
   return { a, b, c };
 }
 
-// The coordinate with weights (wa, wb, wc) on base vertices (a, b, c) of a triangle of patch s.
-BaseCoordinate coordinate(const std::array<int, 3>& vertex, const std::array<int, 3>& weight,
-  int segment)
-{
-  return make_base_coordinate(vertex, weight, segment);
-}
-
 // The level at which a point of this coordinate appears: every weight is a multiple of
 // 2^(L - level), not all of 2^(L - level + 1).
 int level_of(const BaseCoordinate& b, int levels)
@@ -174,7 +167,7 @@ SemiRegularHierarchy build_hierarchy(const TriMesh& mesh, const std::vector<Base
         const std::array<int, 3> abc{ { layout.center_vertex(static_cast<int>(p)),
           layout.corner_vertex(side.corner0), layout.corner_vertex(side.corner1) } };
         const auto at = [&](int i, int j) {
-          return id_at(coordinate(abc, { { N - i - j, i, j } }, static_cast<int>(p)));
+          return id_at(make_base_coordinate(abc, { { N - i - j, i, j } }, static_cast<int>(p)));
         };
         for (int i = 0; i + s <= N; i += s)
         {
@@ -239,8 +232,8 @@ SemiRegularHierarchy build_hierarchy(const TriMesh& mesh, const std::vector<Base
       wa[odd[1]] += half;
       wb[odd[0]] += half;
       wb[odd[1]] -= half;
-      int a = id_at(coordinate(b.vertex, wa, b.segment >= 0 ? b.segment : -1));
-      int c = id_at(coordinate(b.vertex, wb, b.segment >= 0 ? b.segment : -1));
+      int a = id_at(make_base_coordinate(b.vertex, wa, b.segment));
+      int c = id_at(make_base_coordinate(b.vertex, wb, b.segment));
       h.parent_edge[k][i] = { { std::min(a, c), std::max(a, c) } };
     }
   }
