@@ -80,6 +80,18 @@ void check_conforming(const PatchLayout& layout)
     EXPECT_EQ(rev[a], layout.arcs[a].right >= 0 ? 1 : 0);
   }
 }
+
+// The mesh `name` with a geodesic segmentation of `sites` sites as the filters take it: the
+// point array SegmentId and the field array SiteVertexId.
+vtkSmartPointer<vtkPolyData> segmented_polydata(const std::string& name, int sites)
+{
+  const TriMesh m = read_ply(name);
+  const Segmentation seg = test::dijkstra_segmentation(m, sites);
+  auto pd = bridge::to_polydata(m);
+  pd->GetPointData()->AddArray(bridge::make_int_array("SegmentId", seg.label));
+  pd->GetFieldData()->AddArray(bridge::make_int_array("SiteVertexId", seg.sites));
+  return pd;
+}
 } // namespace
 
 TEST(PatchBuilder, IcosphereLayout)
@@ -281,11 +293,7 @@ TEST(LayoutEncoding, RoundTrip)
 // memory guard (10 million), before the fit allocates anything.
 TEST(Filters, SubdivisionFitRefusesHugeOutputs)
 {
-  const TriMesh m = read_ply("bunny_lowres.ply");
-  const Segmentation seg = test::dijkstra_segmentation(m, 450);
-  auto pd = bridge::to_polydata(m);
-  pd->GetPointData()->AddArray(bridge::make_int_array("SegmentId", seg.label));
-  pd->GetFieldData()->AddArray(bridge::make_int_array("SiteVertexId", seg.sites));
+  auto pd = segmented_polydata("bunny_lowres.ply", 450);
   vtkNew<vtkSRPatchBuilder> patches;
   patches->SetInputData(pd);
   patches->Update();
@@ -318,11 +326,7 @@ TEST(Filters, SubdivisionFitRefusesHugeOutputs)
 
 TEST(Filters, PatchBuilderAndFitPipeline)
 {
-  const TriMesh m = read_ply("bunny_lowres.ply");
-  const Segmentation seg = test::dijkstra_segmentation(m, 60);
-  auto pd = bridge::to_polydata(m);
-  pd->GetPointData()->AddArray(bridge::make_int_array("SegmentId", seg.label));
-  pd->GetFieldData()->AddArray(bridge::make_int_array("SiteVertexId", seg.sites));
+  auto pd = segmented_polydata("bunny_lowres.ply", 60);
   vtkNew<vtkSRPatchBuilder> patches;
   patches->SetInputData(pd);
   patches->Update();
@@ -342,6 +346,7 @@ TEST(Filters, PatchBuilderAndFitPipeline)
     EXPECT_EQ(subs[s].mesh.num_faces(), 4 * static_cast<int>(layout.patches[s].sides.size()));
   }
   // Missing arrays: the exact error, and no output.
+  const TriMesh m = read_ply("bunny_lowres.ply");
   vtkNew<vtkSRPatchBuilder> bad;
   std::string message;
   vtkNew<vtkCallbackCommand> observer;
