@@ -18,7 +18,7 @@ root=$out/root
 
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
-installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+source "$src/scripts/apt-packages.sh"
 check_vtk() {
   for p in libvtk9-dev python3-vtk9; do
     installed "$p" || { echo "build-paraview-plugin: $p is not installed" >&2; exit 1; }
@@ -29,19 +29,7 @@ check_vtk() {
 #    but its CMake config fails without them). Refuse anything that would remove a package.
 check_vtk
 packages=(paraview paraview-dev libopenmpi-dev libdouble-conversion-dev python3-pil xvfb xauth)
-missing=()
-for p in "${packages[@]}"; do installed "$p" || missing+=("$p"); done
-if ((${#missing[@]} > 0)); then
-  echo "build-paraview-plugin: installing ${missing[*]}"
-  $SUDO apt-get update -qq
-  plan=$(apt-get install -s -y --no-install-recommends "${missing[@]}")
-  if grep -q '^Remv' <<<"$plan"; then
-    echo "build-paraview-plugin: installing ${missing[*]} would remove packages:" >&2
-    grep '^Remv' <<<"$plan" >&2
-    exit 1
-  fi
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+install_missing build-paraview-plugin "${packages[@]}"
 check_vtk
 
 # 2. The private root, once per ParaView version.
