@@ -37,7 +37,7 @@ for l in IOPLY IOGeometry IOXML IOXMLParser IOLegacy IOCore FiltersCore FiltersG
 done
 libs=(-L"$release/lib" -Wl,-rpath,"$release/lib" -lSRMeshFilters -lsrmesh_core "${vtk_libs[@]}"
   -lpthread)
-sources=("$root/apps/cli.cxx" "$root"/src/io/*.cpp "$root/src/mesh/tri_mesh.cpp")
+sources=("$root/apps/cli.cxx" "$root/apps/output_files.cxx" "$root"/src/io/*.cpp "$root/src/mesh/tri_mesh.cpp")
 
 echo "fuzz.sh: compiling the instrumented reading code"
 objects=()
