@@ -4,10 +4,10 @@ include(GoogleTest)
 set(SRMESH_TESTING_DATA "${PROJECT_SOURCE_DIR}/testing_data")
 set(SRMESH_PYTHONPATH "${CMAKE_BINARY_DIR}/${SRMESH_PYTHON_DIR}")
 
-# Helpers shared by the C++ tests (procedural meshes, file paths).
-add_library(srmesh_testlib STATIC test_meshes.cpp)
+# Helpers shared by the C++ tests (procedural meshes, file paths, runs of the program).
+add_library(srmesh_testlib STATIC test_meshes.cpp test_files.cpp)
 target_include_directories(srmesh_testlib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(srmesh_testlib PUBLIC srmesh_core)
+target_link_libraries(srmesh_testlib PUBLIC srmesh_core GTest::gtest)
 target_compile_definitions(srmesh_testlib PUBLIC
   SRMESH_TESTING_DATA="${SRMESH_TESTING_DATA}"
   SRMESH_BINARY="${CMAKE_BINARY_DIR}/bin/srmesh"

@@ -2,6 +2,7 @@
 // `srmesh stats`, and `srmesh render` writing a non-blank PNG (needs X: ctest runs under
 // xvfb-run -a).
 #include "cli.h"
+#include "test_files.h"
 #include "test_meshes.h"
 #include "vtkSRMeshQuality.h"
 
@@ -35,50 +36,18 @@ namespace
 {
 const std::string kBinary = SRMESH_BINARY;
 
-// One directory per test: ctest runs the tests of this file in parallel processes.
 std::string temp_dir()
 {
-  const std::string base = std::string(SRMESH_BUILD_DIR) + "/Testing/Temporary";
-  ::mkdir((std::string(SRMESH_BUILD_DIR) + "/Testing").c_str(), 0755);
-  ::mkdir(base.c_str(), 0755);
-  ::mkdir((base + "/cli_test").c_str(), 0755);
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = base + "/cli_test/" + (info ? info->name() : "common");
-  ::mkdir(dir.c_str(), 0755);
-  return dir;
+  return srmesh::test::test_directory("cli_test");
 }
 
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using srmesh::test::slurp;
+using srmesh::test::write_file;
+using CliRun = srmesh::test::CommandRun;
 
-void write_file(const std::string& path, const std::string& text)
-{
-  std::ofstream(path) << text;
-}
-
-struct CliRun
-{
-  int code;
-  std::string out, err;
-};
-
-// Runs `srmesh <args>` through the shell.
 CliRun run_srmesh(const std::string& args, const std::string& env = "")
 {
-  const std::string dir = temp_dir();
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  const std::string cmd = env + " '" + kBinary + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return srmesh::test::run_srmesh(temp_dir(), args, env);
 }
 
 std::string q(const std::string& s)

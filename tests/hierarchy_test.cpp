@@ -7,6 +7,7 @@
 #include "remesh/hierarchy.h"
 #include "remesh/remesh.h"
 #include "remesh_pipeline.h"
+#include "test_files.h"
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -90,38 +91,10 @@ void expect_hierarchy(const RemeshResult& r, int levels)
 
 std::string temp_dir()
 {
-  const std::string base = std::string(SRMESH_BUILD_DIR) + "/Testing";
-  ::mkdir(base.c_str(), 0755);
-  ::mkdir((base + "/Temporary").c_str(), 0755);
-  ::mkdir((base + "/Temporary/hierarchy_test").c_str(), 0755);
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = base + "/Temporary/hierarchy_test/" + info->name();
-  std::system(("rm -rf '" + dir + "'").c_str());
-  ::mkdir(dir.c_str(), 0755);
-  return dir;
+  return test::test_directory("hierarchy_test", true);
 }
 
-struct CliRun
-{
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-CliRun srmesh_run(const std::string& dir, const std::string& args)
-{
-  const std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  const int status = std::system(
-    ("'" + std::string(SRMESH_BINARY) + "' " + args + " >'" + out + "' 2>'" + err + "'").c_str());
-  return { WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err) };
-}
+using test::slurp;
 } // namespace
 
 TEST(Hierarchy, TheSplitOfOneTriangleIsRecognised)
@@ -196,7 +169,7 @@ TEST(Hierarchy, CliWritesTheLevelsAndStatsChecksThem)
 {
   const std::string dir = temp_dir();
   const std::string in = test::data_path("bunny_lowres.ply");
-  const CliRun r = srmesh_run(dir, "remesh '" + in + "' -o '" + dir + "/out.vtp' --levels 2 "
+  const test::CommandRun r = test::run_srmesh(dir, "remesh '" + in + "' -o '" + dir + "/out.vtp' --levels 2 "
     "--target-vertices 1200 --connectivity semi-regular --hierarchy '" + dir + "/levels'");
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : { "level0.vtp", "level1.vtp", "level2.vtp", "levels.json" })
@@ -206,14 +179,14 @@ TEST(Hierarchy, CliWritesTheLevelsAndStatsChecksThem)
   }
   EXPECT_NE(slurp(dir + "/levels/levels.json").find("\"level\": 2"), std::string::npos);
 
-  const CliRun ok = srmesh_run(dir, "stats '" + dir + "/out.vtp' --json --hierarchy '" + dir + "/levels'");
+  const test::CommandRun ok = test::run_srmesh(dir, "stats '" + dir + "/out.vtp' --json --hierarchy '" + dir + "/levels'");
   ASSERT_EQ(ok.code, 0) << ok.err;
   EXPECT_NE(ok.out.find("\"hierarchy_levels\": 2"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("\"subdivision_connectivity\": true"), std::string::npos) << ok.out;
 
   // The finest level replaced by the base mesh: no longer a split of level 1.
   std::system(("cp '" + dir + "/levels/level0.vtp' '" + dir + "/levels/level2.vtp'").c_str());
-  const CliRun bad = srmesh_run(dir, "stats '" + dir + "/out.vtp' --json --hierarchy '" + dir + "/levels'");
+  const test::CommandRun bad = test::run_srmesh(dir, "stats '" + dir + "/out.vtp' --json --hierarchy '" + dir + "/levels'");
   ASSERT_EQ(bad.code, 0) << bad.err;
   EXPECT_NE(bad.out.find("\"subdivision_connectivity\": false"), std::string::npos) << bad.out;
   EXPECT_NE(bad.err.find("stats: no subdivision connectivity: level2.vtp over level1.vtp: the "
@@ -227,9 +200,9 @@ TEST(Hierarchy, StatsNeedsAFormatThatKeepsThePointOrder)
   for (const std::string ext : { "ply", "stl" })
   {
     const std::string h = dir + "/h_" + ext, out = dir + "/out." + ext;
-    ASSERT_EQ(srmesh_run(dir, "remesh '" + in + "' -o '" + out + "' --target-vertices 300 "
+    ASSERT_EQ(test::run_srmesh(dir, "remesh '" + in + "' -o '" + out + "' --target-vertices 300 "
       "--connectivity semi-regular --hierarchy '" + h + "'").code, 0);
-    const CliRun s = srmesh_run(dir, "stats '" + out + "' --json --hierarchy '" + h + "'");
+    const test::CommandRun s = test::run_srmesh(dir, "stats '" + out + "' --json --hierarchy '" + h + "'");
     ASSERT_EQ(s.code, 0) << s.err;
     if (ext == "ply")
     {
@@ -247,10 +220,10 @@ TEST(Hierarchy, CliUsageErrors)
 {
   const std::string dir = temp_dir();
   const std::string in = test::data_path("eight.ply");
-  const CliRun plain = srmesh_run(dir, "remesh '" + in + "' -o '" + dir + "/o.vtp' --hierarchy '" + dir + "/h'");
+  const test::CommandRun plain = test::run_srmesh(dir, "remesh '" + in + "' -o '" + dir + "/o.vtp' --hierarchy '" + dir + "/h'");
   EXPECT_EQ(plain.code, 2);
   EXPECT_EQ(plain.err, "srmesh: error: --hierarchy needs --connectivity semi-regular\n");
-  const CliRun bad = srmesh_run(dir, "remesh '" + in + "' -o '" + dir + "/o.vtp' --connectivity loose");
+  const test::CommandRun bad = test::run_srmesh(dir, "remesh '" + in + "' -o '" + dir + "/o.vtp' --connectivity loose");
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.err,
     "srmesh: error: --connectivity must be 'free' or 'semi-regular', got 'loose'\n");
