@@ -1,6 +1,9 @@
 #include "cli.h"
 
+#include "io/obj.h"
 #include "io/off.h"
+#include "io/ply.h"
+#include "io/stl.h"
 #include "io/vtk_legacy.h"
 #include "mesh/coordinate_range.h"
 #include "vtkSRMeshConvertInternal.h"
@@ -13,15 +16,12 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
 #include <vtkIdTypeArray.h>
-#include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
-#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
@@ -302,153 +302,6 @@ void watch(vtkObject* object, ErrorCatcher& catcher)
 // Polygons and triangle strips of more points are refused (see read_mesh).
 constexpr vtkIdType kMaxPolygonPoints = 1000;
 
-// vtkOBJReader 9.1 parses "nan" and "inf" as 0 and trusts the indices of faces, lines and
-// points (an index past the end reads outside its arrays, or reaches vtkTriangleFilter, which
-// crashes): scan the file ourselves first. Vertex lines must have finite coordinates; every
-// index of an f, l or p line (v, v/vt, v//vn, v/vt/vn) must be a number in 1..count of its
-// list (relative, negative indices are not supported by vtkOBJReader and are refused).
-void check_obj_file(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  long long counts[3] = { 0, 0, 0 }; // v, vt, vn
-  // The command word of a line and where its arguments start: vtkOBJReader skips leading
-  // white space ("  f 1 2 3" is a face).
-  const auto command = [](const std::string& l, std::size_t& args) {
-    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
-    std::size_t b = 0;
-    while (b < l.size() && space(l[b]))
-    {
-      ++b;
-    }
-    std::size_t e = b;
-    while (e < l.size() && !space(l[e]))
-    {
-      ++e;
-    }
-    args = e;
-    return l.substr(b, e - b);
-  };
-  std::size_t args = 0;
-  while (std::getline(in, line))
-  {
-    const std::string c = command(line, args);
-    if (c == "vt" || c == "vn")
-    {
-      ++counts[c == "vt" ? 1 : 2];
-      continue;
-    }
-    if (c != "v")
-    {
-      continue;
-    }
-    const char* p = line.c_str() + args;
-    for (int k = 0; k < 3; ++k)
-    {
-      char* end = nullptr;
-      const double x = std::strtod(p, &end);
-      if (end == p)
-      {
-        break; // malformed: left to the reader
-      }
-      if (!std::isfinite(x))
-      {
-        throw input_error("'" + path + "': point " + std::to_string(counts[0]) +
-          " has a non-finite coordinate");
-      }
-      p = end;
-    }
-    ++counts[0];
-  }
-  in.clear();
-  in.seekg(0);
-  long number = 0;
-  const char* const lists[3] = { "point", "texture coordinate", "normal" };
-  while (std::getline(in, line))
-  {
-    ++number;
-    const std::string c = command(line, args);
-    if (c != "f" && c != "l" && c != "p")
-    {
-      continue;
-    }
-    std::istringstream words(line.substr(args));
-    std::string word;
-    while (words >> word)
-    {
-      // v, v/vt, v//vn or v/vt/vn
-      std::size_t pos = 0;
-      for (int k = 0; k < 3 && pos <= word.size(); ++k)
-      {
-        const std::size_t slash = std::min(word.find('/', pos), word.size());
-        const std::string field = word.substr(pos, slash - pos);
-        pos = slash + 1;
-        if (field.empty() && k > 0)
-        {
-          continue;
-        }
-        char* end = nullptr;
-        errno = 0;
-        const long long id = std::strtoll(field.c_str(), &end, 10);
-        if (field.empty() || *end != '\0' || errno != 0)
-        {
-          throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
-            ": bad index '" + word + "'");
-        }
-        if (id < 1 || id > counts[k])
-        {
-          throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
-            ": " + word + " refers to " + lists[k] + " " + std::to_string(id) + " of " +
-            std::to_string(counts[k]) + (id < 0 ? " (relative indices are not supported)" : ""));
-        }
-      }
-      if (pos <= word.size())
-      {
-        throw input_error("cannot read '" + path + "': line " + std::to_string(number) +
-          ": bad index '" + word + "'");
-      }
-    }
-  }
-}
-
-// vtkSTLReader 9.1 takes a file for binary when at least 5% of its first 256 bytes are not
-// text (vtksys::SystemTools::DetectFileType), and then allocates the triangle count of the
-// binary header before reading: a bogus count asks for gigabytes. The count must fit in the file
-// (84 bytes of header and count, 50 per triangle).
-void check_stl_file(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  char head[256];
-  in.read(head, sizeof head);
-  const std::streamsize n = in.gcount();
-  std::streamsize text = 0;
-  for (std::streamsize i = 0; i < n; ++i)
-  {
-    const char c = head[i]; // signed, as vtksys compares it: bytes >= 0x80 are not text
-    text += (c >= 0x20 && c <= 0x7F) || c == '\n' || c == '\r' || c == '\t';
-  }
-  if (n == 0 || static_cast<double>(n - text) / static_cast<double>(n) < 0.05)
-  {
-    return; // ASCII
-  }
-  in.clear();
-  in.seekg(0, std::ios::end);
-  const long long size = static_cast<long long>(in.tellg());
-  if (size < 84)
-  {
-    throw input_error("cannot read '" + path + "': a binary STL file of " + std::to_string(size) +
-      " bytes (the header alone is 84)");
-  }
-  uint32_t count = 0;
-  std::memcpy(&count, head + 80, 4); // little-endian, as this machine
-  if (count > (size - 84) / 50)
-  {
-    throw input_error("cannot read '" + path + "': the binary STL header declares " +
-      std::to_string(count) + " triangles, the file holds at most " +
-      std::to_string((size - 84) / 50));
-  }
-}
-
 // vtkXMLPolyDataReader 9.1 trusts the sizes a .vtp declares: the Piece's NumberOfPoints and
 // cell counts are allocated before any data is read, and a compressed array's header (number
 // of blocks, block sizes) is allocated as it says (found by fuzzing: a header of 2^32 blocks
@@ -627,401 +480,9 @@ void check_vtp_file(const std::string& path)
   }
 }
 
-// vtkPLYReader 9.1 crashes (segfault, double free) on truncated files and trusts the face
-// indices. The whole file is walked here first: header syntax, every element's data present
-// (binary: byte sizes, list counts; ASCII: numeric tokens), face indices in range.
-void check_ply_file(const std::string& path)
+// A mesh of srmesh's own readers (src/io/) as vtkPolyData: double points, the four cell kinds.
+vtkSmartPointer<vtkPolyData> to_polydata(const PolygonSoup& in)
 {
-  std::ifstream in(path, std::ios::binary);
-  const auto bad = [&](const std::string& why) {
-    return input_error("cannot read '" + path + "': " + why);
-  };
-  struct Property
-  {
-    int size = 0;       // fixed size (bytes), or of the list's entries
-    int count_size = 0; // > 0: a list with a count of this size
-    bool is_float = false, count_is_float = false, is_signed = true;
-    std::string name;
-  };
-  struct Element
-  {
-    std::string name;
-    long long count = 0;
-    std::vector<Property> properties;
-  };
-  const auto type_of = [&](const std::string& t, Property& p, bool for_count) {
-    int size = 0;
-    bool fl = false, sg = true;
-    if (t == "char" || t == "int8") size = 1;
-    else if (t == "uchar" || t == "uint8") { size = 1; sg = false; }
-    else if (t == "short" || t == "int16") size = 2;
-    else if (t == "ushort" || t == "uint16") { size = 2; sg = false; }
-    else if (t == "int" || t == "int32") size = 4;
-    else if (t == "uint" || t == "uint32") { size = 4; sg = false; }
-    else if (t == "float" || t == "float32") { size = 4; fl = true; }
-    else if (t == "double" || t == "float64") { size = 8; fl = true; }
-    else throw bad("unknown PLY property type '" + t + "'");
-    if (for_count)
-    {
-      p.count_size = size;
-      p.count_is_float = fl;
-    }
-    else
-    {
-      p.size = size;
-      p.is_float = fl;
-      p.is_signed = sg;
-    }
-  };
-  std::string line;
-  std::getline(in, line);
-  if (line != "ply" && line != "ply\r")
-  {
-    throw bad("not a PLY file (no 'ply' header)");
-  }
-  std::string format;
-  std::vector<Element> elements;
-  bool ended = false;
-  while (std::getline(in, line))
-  {
-    if (!line.empty() && line.back() == '\r')
-    {
-      line.pop_back();
-    }
-    // vtkPLY splits header lines on spaces and tabs only: a vertical tab or a NUL inside a line
-    // hides words from one reader or the other (fuzz finding: "z\velement face 1", segfault).
-    if (std::any_of(line.begin(), line.end(),
-          [](char c) { return (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7F; }))
-    {
-      throw bad("the PLY header has a control character in the line '" + line + "'");
-    }
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "end_header")
-    {
-      ended = true;
-      break;
-    }
-    if (key == "format")
-    {
-      words >> format;
-    }
-    else if (key == "element")
-    {
-      Element e;
-      std::string count;
-      words >> e.name >> count;
-      char* end = nullptr;
-      e.count = std::strtoll(count.c_str(), &end, 10);
-      if (count.empty() || *end != '\0' || e.count < 0)
-      {
-        throw bad("bad PLY element line '" + line + "'");
-      }
-      elements.push_back(e);
-    }
-    else if (key == "property")
-    {
-      if (elements.empty())
-      {
-        throw bad("PLY property before any element");
-      }
-      Property p;
-      std::string t;
-      words >> t;
-      if (t == "list")
-      {
-        std::string ct, it;
-        words >> ct >> it;
-        type_of(ct, p, true);
-        type_of(it, p, false);
-      }
-      else
-      {
-        type_of(t, p, false);
-      }
-      words >> p.name;
-      elements.back().properties.push_back(p);
-    }
-    else if (key != "comment" && key != "obj_info" && !key.empty())
-    {
-      throw bad("bad PLY header line '" + line + "'");
-    }
-  }
-  if (!ended)
-  {
-    throw bad("the PLY header has no end_header");
-  }
-  const bool ascii = format == "ascii";
-  const bool little = format == "binary_little_endian";
-  if (!ascii && !little && format != "binary_big_endian")
-  {
-    throw bad("unknown PLY format '" + format + "'");
-  }
-  // vtkPLYReader reads x, y, z without checking they exist (segfault on a vertex element
-  // without them), and trusts the face indices, which are checked against the vertex count.
-  long long vertices = -1;
-  for (const Element& e : elements)
-  {
-    if (e.name == "vertex")
-    {
-      vertices = e.count;
-      for (const char* axis : { "x", "y", "z" })
-      {
-        if (std::none_of(e.properties.begin(), e.properties.end(),
-              [&](const Property& p) { return p.name == axis && p.count_size == 0; }))
-        {
-          throw bad(std::string("the PLY vertex element has no property '") + axis + "'");
-        }
-      }
-    }
-  }
-  if (vertices < 0)
-  {
-    throw bad("the PLY file has no vertex element");
-  }
-  // vtkPLYReader reads the vertex and face elements correctly only as the first two: another
-  // element before them gave an empty mesh, and a face element before the vertex element a
-  // segfault (fuzz finding).
-  for (std::size_t k = 0; k < elements.size(); ++k)
-  {
-    if ((elements[k].name == "vertex" && k != 0) || (elements[k].name == "face" && k != 1))
-    {
-      throw bad("the PLY element '" + elements[k].name + "' must be the " +
-        (elements[k].name == "vertex" ? "first" : "second") + " element");
-    }
-  }
-  // ... and reads the face element's vertex_indices list without checking it is there.
-  for (const Element& e : elements)
-  {
-    if (e.name == "face" &&
-      std::none_of(e.properties.begin(), e.properties.end(),
-        [](const Property& p) { return p.name == "vertex_indices" && p.count_size > 0; }))
-    {
-      throw bad("the PLY face element has no list property 'vertex_indices'");
-    }
-  }
-  const auto truncated = [&](const Element& e, long long i) {
-    return bad("the file ends early (PLY element '" + e.name + "' " + std::to_string(i) + " of " +
-      std::to_string(e.count) + ")");
-  };
-  if (ascii)
-  {
-    // vtkPLYReader reads one line per element (vtkPLY::get_words, into a 4096-byte buffer that
-    // cuts longer lines) and reads past its word list when a line has too few values
-    // (segfault): every element must be one line of at most 4000 characters with all its values.
-    std::string line, token;
-    std::istringstream words;
-    const auto next = [&](double& v) {
-      if (!(words >> token))
-      {
-        return false;
-      }
-      char* end = nullptr;
-      v = std::strtod(token.c_str(), &end);
-      if (*end != '\0')
-      {
-        throw bad("bad PLY number '" + token + "'");
-      }
-      return true;
-    };
-    for (const Element& e : elements)
-    {
-      for (long long i = 0; i < e.count; ++i)
-      {
-        if (!std::getline(in, line))
-        {
-          throw truncated(e, i);
-        }
-        if (line.size() > 4000)
-        {
-          throw bad("PLY element '" + e.name + "' " + std::to_string(i) +
-            " is a line of more than 4000 characters");
-        }
-        // vtkPLY::get_words splits on spaces and tabs of a C string: a NUL, a vertical tab or
-        // a carriage return inside the line gives it fewer words than the values counted here.
-        if (!line.empty() && line.back() == '\r')
-        {
-          line.pop_back();
-        }
-        if (std::any_of(line.begin(), line.end(),
-              [](char c) { return (static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7F; }))
-        {
-          throw bad("PLY element '" + e.name + "' " + std::to_string(i) +
-            " has a control character on its line");
-        }
-        words.clear();
-        words.str(line);
-        const auto too_few = [&] {
-          return bad("PLY element '" + e.name + "' " + std::to_string(i) +
-            " has too few values on its line");
-        };
-        for (const Property& p : e.properties)
-        {
-          double v = 0;
-          long long n = 1;
-          if (p.count_size > 0)
-          {
-            if (!next(v))
-            {
-              throw too_few();
-            }
-            if (v < 0 || v > 1e6 || v != std::floor(v))
-            {
-              throw bad("bad PLY list size " + token);
-            }
-            n = static_cast<long long>(v);
-          }
-          for (long long k = 0; k < n; ++k)
-          {
-            if (!next(v))
-            {
-              throw too_few();
-            }
-            if (e.name == "face" && p.name == "vertex_indices" && (v < 0 || v >= vertices))
-            {
-              throw bad("face " + std::to_string(i) + " refers to vertex " + token + " of " +
-                std::to_string(vertices));
-            }
-          }
-        }
-      }
-    }
-    return;
-  }
-  const uint16_t probe = 1;
-  unsigned char first;
-  std::memcpy(&first, &probe, 1);
-  const bool swap = little != (first == 1);
-  // Element bodies are read through a buffer of 1 MB (one stream read per value was most of
-  // the check's time on large files); `consumed` counts the bytes taken from it.
-  std::vector<unsigned char> buffer(1 << 20);
-  std::size_t buffer_pos = 0, buffer_len = 0;
-  long long consumed = 0;
-  const auto read_bytes = [&](unsigned char* b, int size) {
-    if (buffer_len - buffer_pos < static_cast<std::size_t>(size))
-    {
-      std::memmove(buffer.data(), buffer.data() + buffer_pos, buffer_len - buffer_pos);
-      buffer_len -= buffer_pos;
-      buffer_pos = 0;
-      in.read(reinterpret_cast<char*>(buffer.data()) + buffer_len,
-        static_cast<std::streamsize>(buffer.size() - buffer_len));
-      buffer_len += static_cast<std::size_t>(in.gcount());
-      if (buffer_len < static_cast<std::size_t>(size))
-      {
-        return false;
-      }
-    }
-    std::memcpy(b, buffer.data() + buffer_pos, size);
-    buffer_pos += size;
-    consumed += size;
-    return true;
-  };
-  const auto read_value = [&](int size, bool fl, bool sg, double& v) {
-    unsigned char b[8];
-    if (!read_bytes(b, size))
-    {
-      return false;
-    }
-    if (swap)
-    {
-      std::reverse(b, b + size);
-    }
-    switch (size)
-    {
-      case 1: v = sg ? double(*reinterpret_cast<int8_t*>(b)) : double(b[0]); break;
-      case 2: { int16_t x; uint16_t u; std::memcpy(&x, b, 2); std::memcpy(&u, b, 2); v = sg ? x : u; break; }
-      case 4:
-        if (fl) { float f; std::memcpy(&f, b, 4); v = f; }
-        else { int32_t x; uint32_t u; std::memcpy(&x, b, 4); std::memcpy(&u, b, 4); v = sg ? double(x) : double(u); }
-        break;
-      default: { double d; std::memcpy(&d, b, 8); v = d; break; }
-    }
-    return true;
-  };
-  std::streamoff element_start = in.tellg();
-  for (const Element& e : elements)
-  {
-    long long fixed = 0;
-    bool has_list = false;
-    for (const Property& p : e.properties)
-    {
-      has_list = has_list || p.count_size > 0;
-      fixed += p.count_size > 0 ? 0 : p.size;
-    }
-    const bool check_indices = e.name == "face" && vertices >= 0;
-    if (buffer_len > 0 || consumed > 0)
-    {
-      // Back to where the previous element's values ended (the buffer read ahead).
-      in.clear();
-      in.seekg(element_start + consumed);
-      buffer_pos = buffer_len = 0;
-    }
-    consumed = 0;
-    element_start = in.tellg();
-    if (!has_list && !check_indices)
-    {
-      // Skip the whole block at once; seekg past the end is caught by the next read or here.
-      const std::streamoff here = in.tellg();
-      in.seekg(0, std::ios::end);
-      const std::streamoff size = in.tellg();
-      if (here < 0 || size - here < fixed * e.count)
-      {
-        throw truncated(e, (size - here) / std::max(1LL, fixed));
-      }
-      in.seekg(here + fixed * e.count);
-      continue;
-    }
-    for (long long i = 0; i < e.count; ++i)
-    {
-      for (const Property& p : e.properties)
-      {
-        double v = 0;
-        long long n = 1;
-        if (p.count_size > 0)
-        {
-          if (!read_value(p.count_size, p.count_is_float, false, v))
-          {
-            throw truncated(e, i);
-          }
-          if (v < 0 || v > 1e6 || v != std::floor(v))
-          {
-            throw bad("bad PLY list size " + std::to_string(v));
-          }
-          n = static_cast<long long>(v);
-        }
-        for (long long k = 0; k < n; ++k)
-        {
-          if (!read_value(p.size, p.is_float, p.is_signed, v))
-          {
-            throw truncated(e, i);
-          }
-          if (check_indices && p.name == "vertex_indices" && (!(v >= 0) || v >= vertices))
-          {
-            char t[32]; // v may be any double (a float list): printed, never cast
-            std::snprintf(t, sizeof t, "%.0f", v);
-            throw bad("face " + std::to_string(i) + " refers to vertex " + t + " of " +
-              std::to_string(vertices));
-          }
-        }
-      }
-    }
-  }
-}
-
-// Legacy .vtk through srmesh's own reader (src/io/vtk_legacy.h): vtkPolyDataReader 9.1
-// crashes on truncated and random-bodied files. Only the geometry is read.
-vtkSmartPointer<vtkPolyData> read_vtk_as_polydata(const std::string& path)
-{
-  LegacyPolyData in;
-  try
-  {
-    in = read_vtk_legacy(path);
-  }
-  catch (const Error& e)
-  {
-    throw input_error(e.what());
-  }
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(in.points.size() / 3));
@@ -1048,6 +509,10 @@ vtkSmartPointer<vtkPolyData> read_vtk_as_polydata(const std::string& path)
   out->SetStrips(cells(in.strips));
   return out;
 }
+
+// What every format's reading ends with: the points finite and in the supported range, every
+// cell's indices in range, polygons of a bounded size, the polygons and strips as triangles.
+vtkSmartPointer<vtkPolyData> finish_mesh(vtkPolyData* raw, const std::string& path);
 
 vtkSmartPointer<vtkPolyData> read_off_as_polydata(const std::string& path)
 {
@@ -1091,46 +556,31 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
     {
       throw input_error("'" + path + "' is empty");
     }
-    // vtkPLYReader reports a file without the PLY magic only through a generic warning.
-    char magic[3] = { c, 0, 0 };
-    probe.read(magic + 1, 2);
-    if (extension(path) == "ply" && std::string(magic, 3) != "ply")
-    {
-      throw input_error("cannot read '" + path + "': not a PLY file (no 'ply' header)");
-    }
   }
   const std::string ext = extension(path);
+  if (ext == "ply" || ext == "obj" || ext == "stl" || ext == "vtk")
+  {
+    std::string bytes;
+    try
+    {
+      bytes = read_whole_file(path);
+    }
+    catch (const Error& e)
+    {
+      throw input_error(e.what());
+    }
+    return parse_mesh(bytes.data(), bytes.size(), ext, path);
+  }
   vtkSmartPointer<vtkPolyData> raw;
   ErrorCatcher catcher;
-  auto read_with = [&](auto reader) {
+  if (ext == "vtp")
+  {
+    check_vtp_file(path);
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     watch(reader, catcher);
     reader->SetFileName(path.c_str());
     reader->Update();
     raw = reader->GetOutput();
-  };
-  if (ext == "ply")
-  {
-    check_ply_file(path);
-    read_with(vtkSmartPointer<vtkPLYReader>::New());
-  }
-  else if (ext == "obj")
-  {
-    check_obj_file(path);
-    read_with(vtkSmartPointer<vtkOBJReader>::New());
-  }
-  else if (ext == "stl")
-  {
-    check_stl_file(path);
-    read_with(vtkSmartPointer<vtkSTLReader>::New());
-  }
-  else if (ext == "vtp")
-  {
-    check_vtp_file(path);
-    read_with(vtkSmartPointer<vtkXMLPolyDataReader>::New());
-  }
-  else if (ext == "vtk")
-  {
-    raw = read_vtk_as_polydata(path);
   }
   else if (ext == "off")
   {
@@ -1145,6 +595,47 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   {
     throw input_error("cannot read '" + path + "': " + catcher.message);
   }
+  return finish_mesh(raw, path);
+}
+
+vtkSmartPointer<vtkPolyData> parse_mesh(
+  const char* data, std::size_t size, const std::string& ext, const std::string& name)
+{
+  PolygonSoup soup;
+  try
+  {
+    if (ext == "ply")
+    {
+      soup = parse_ply(data, size, name);
+    }
+    else if (ext == "obj")
+    {
+      soup = parse_obj(data, size, name);
+    }
+    else if (ext == "stl")
+    {
+      soup = parse_stl(data, size, name);
+    }
+    else if (ext == "vtk")
+    {
+      soup = parse_vtk_legacy(data, size, name);
+    }
+    else
+    {
+      throw input_error("'" + name + "': parse_mesh reads .ply, .obj, .stl and .vtk, not ." + ext);
+    }
+  }
+  catch (const Error& e)
+  {
+    throw input_error(e.what());
+  }
+  return finish_mesh(to_polydata(soup), name);
+}
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> finish_mesh(vtkPolyData* raw, const std::string& path)
+{
   if (!raw || raw->GetNumberOfPoints() == 0 || raw->GetNumberOfPolys() + raw->GetNumberOfStrips() == 0)
   {
     throw input_error("'" + path + "' holds no triangles (empty mesh)");
@@ -1232,6 +723,7 @@ vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path)
   }
   return out;
 }
+} // namespace
 
 TriMesh read_trimesh(const std::string& path)
 {

@@ -79,8 +79,14 @@ private:
 };
 
 /// Reads PLY, OBJ, STL, VTP, legacy VTK and OFF by extension; polygons are triangulated.
-/// Throws input errors for missing, unreadable, empty or non-finite meshes.
+/// Throws input errors for missing, unreadable, empty or non-finite meshes. PLY, OBJ, STL and
+/// legacy VTK are read by srmesh's own parsers (src/io/), VTP by vtkXMLPolyDataReader.
 vtkSmartPointer<vtkPolyData> read_mesh(const std::string& path);
+/// read_mesh() of a .ply, .obj, .stl or .vtk file's bytes in memory (`ext` without the dot,
+/// `name` used in messages): the same parsers, checks and triangulation. The fuzz harness
+/// calls this.
+vtkSmartPointer<vtkPolyData> parse_mesh(
+  const char* data, std::size_t size, const std::string& ext, const std::string& name);
 /// read_mesh() as a core TriMesh (points and triangles).
 TriMesh read_trimesh(const std::string& path);
 /// Writes by extension (.vtp, .ply, .obj, .stl, .vtk) through write_output_file(): made in

@@ -255,15 +255,14 @@ TEST(Readers, ObjIndicesAreChecked)
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   write_file(dir + "/a.obj", tri + "f 1 2 4 3000000\n");
   expect_input_error(dir + "/a.obj", "cannot read '" + dir + "/a.obj': line 4: 4 refers to point 4 of 3");
-  write_file(dir + "/n.obj", tri + "f -1 -2 -3\n");
-  expect_input_error(dir + "/n.obj", "cannot read '" + dir +
-      "/n.obj': line 4: -1 refers to point -1 of 3 (relative indices are not supported)");
+  write_file(dir + "/n.obj", tri + "f -1 -2 -4\n");
+  expect_input_error(dir + "/n.obj", "cannot read '" + dir + "/n.obj': line 4: -4 refers to point -4 of 3");
   write_file(dir + "/t.obj", tri + "vt 0 0\nf 1/1 2/5 3/1\n");
   expect_input_error(dir + "/t.obj",
     "cannot read '" + dir + "/t.obj': line 5: 2/5 refers to texture coordinate 5 of 1");
   write_file(dir + "/b.obj", tri + "f 1 2 3x\n");
   expect_input_error(dir + "/b.obj", "cannot read '" + dir + "/b.obj': line 4: bad index '3x'");
-  // What stays accepted: v/vt/vn and v//vn (vtkOBJReader wants one form per face).
+  // What is accepted: v/vt/vn and v//vn.
   write_file(dir + "/ok.obj", tri + "vt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n");
   EXPECT_EQ(stats(dir + "/ok.obj").code, 0);
   write_file(dir + "/ok2.obj", tri + "vn 0 0 1\nf 1//1 2//1 3//1\n");

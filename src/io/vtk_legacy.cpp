@@ -1,15 +1,11 @@
 #include "io/vtk_legacy.h"
 
-#include "mesh/tri_mesh.h"
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 
 namespace srmesh
 {
@@ -126,7 +122,7 @@ public:
   {
   }
 
-  LegacyPolyData read()
+  PolygonSoup read()
   {
     const std::string version = in_.line();
     const std::string magic = "# vtk DataFile Version";
@@ -474,23 +470,18 @@ private:
   Cursor in_;
   bool binary_ = false;
   bool new_cells_ = true;
-  LegacyPolyData out_;
+  PolygonSoup out_;
 };
 } // namespace
 
-LegacyPolyData parse_vtk_legacy(const char* data, std::size_t size, const std::string& name)
+PolygonSoup parse_vtk_legacy(const char* data, std::size_t size, const std::string& name)
 {
   return Reader(data, size, name).read();
 }
 
-LegacyPolyData read_vtk_legacy(const std::string& path)
+PolygonSoup read_vtk_legacy(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw InvalidInput("cannot read '" + path + "': cannot open it");
-  }
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = read_whole_file(path);
   return parse_vtk_legacy(bytes.data(), bytes.size(), path);
 }
 

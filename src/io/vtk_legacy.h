@@ -2,26 +2,12 @@
 // random bodies, so srmesh reads the format itself and checks every count, token and index.
 #pragma once
 
-#include <cstdint>
+#include "io/polygon_soup.h"
+
 #include <string>
-#include <vector>
 
 namespace srmesh
 {
-
-/// The geometry of a legacy POLYDATA file: points and the four cell kinds as offsets (size
-/// cells + 1, starting at 0) into a connectivity list, as vtkCellArray stores them.
-struct PolyCells
-{
-  std::vector<std::int64_t> offsets{ 0 };
-  std::vector<std::int64_t> connectivity;
-  std::size_t size() const { return offsets.size() - 1; }
-};
-struct LegacyPolyData
-{
-  std::vector<double> points; ///< x y z per point
-  PolyCells verts, lines, polys, strips;
-};
 
 /// Reads a legacy VTK file (versions 1.0 to 5.1, ASCII or BINARY) of DATASET POLYDATA: the
 /// points and the cells, in the file's order. Dataset FIELD data and METADATA blocks are
@@ -29,9 +15,9 @@ struct LegacyPolyData
 /// is checked against the bytes left in the file before anything is allocated, every number is
 /// checked, and every point index must be in range. Throws InvalidInput ("cannot read 'PATH':
 /// why").
-LegacyPolyData read_vtk_legacy(const std::string& path);
+PolygonSoup read_vtk_legacy(const std::string& path);
 
 /// The same on bytes in memory (`name` is used in messages): the fuzz harness calls this.
-LegacyPolyData parse_vtk_legacy(const char* data, std::size_t size, const std::string& name);
+PolygonSoup parse_vtk_legacy(const char* data, std::size_t size, const std::string& name);
 
 } // namespace srmesh
