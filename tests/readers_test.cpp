@@ -1,6 +1,7 @@
-// Reading hostile input (issue 17): srmesh's own legacy .vtk reader against vtkPolyDataReader,
-// and the exact "srmesh: error:" line and exit code 3 for every input that used to crash, hang
-// or be read wrongly (non-regular files, truncated and random .vtk, PLY without x/y/z, OBJ, VTK
+// Reading hostile input (issue 17): srmesh's own legacy .vtk, PLY, OBJ and STL readers against
+// VTK's readers, exact readings of small procedural files (PLY byte orders, types and element
+// orders, OBJ index forms, STL point merging), and the exact "srmesh: error:" line and exit
+// code 3 for every input that used to crash, hang or be read wrongly (non-regular files, truncated and random .vtk, PLY without x/y/z, OBJ, VTK
 // and VTP indices out of range, huge polygons, coordinates outside the supported range).
 #include "cli.h"
 #include "test_meshes.h"
@@ -9,6 +10,8 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
+#include <vtkSTLReader.h>
+#include <vtkSTLWriter.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -20,6 +23,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <dirent.h>
 #include <fstream>
 #include <sstream>
@@ -368,4 +372,347 @@ TEST(Readers, TooManyComponentsAreRefused)
                       "remeshed (drop small ones first: srmesh clean --min-component-faces N)\n"),
     std::string::npos)
     << text;
+}
+
+namespace
+{
+// The points (x y z each) and the triangles (3 indices each) read_mesh gives.
+struct Reading
+{
+  std::vector<double> points;
+  std::vector<vtkIdType> triangles;
+};
+Reading reading(const std::string& file)
+{
+  vtkSmartPointer<vtkPolyData> mesh = srmesh::cli::read_mesh(file);
+  Reading r;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    r.points.insert(r.points.end(), p, p + 3);
+  }
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    EXPECT_EQ(n, 3);
+    r.triangles.insert(r.triangles.end(), ids, ids + n);
+  }
+  return r;
+}
+
+// Bytes of `v` in big-endian order.
+template <typename T>
+std::string big_endian(T v)
+{
+  std::string b(sizeof v, '\0');
+  std::memcpy(&b[0], &v, sizeof v);
+  return std::string(b.rbegin(), b.rend());
+}
+template <typename T>
+std::string little_endian(T v)
+{
+  std::string b(sizeof v, '\0');
+  std::memcpy(&b[0], &v, sizeof v);
+  return b;
+}
+
+const std::string kPlyVertex =
+  "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+const std::vector<double> kUnitTriangle = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+} // namespace
+
+// Every PLY, OBJ (but spot_uv.obj: see ObjTextureIndicesDoNotSplitTheMesh) and STL of
+// testing_data read point for point and triangle for triangle as vtkPLYReader, vtkOBJReader and
+// vtkSTLReader (+ vtkTriangleFilter) read it; the STLs are testing_data's PLYs written by
+// vtkSTLWriter, ASCII and binary. SRMESH_TESTING_DATA=/work/shared/meshes runs it there.
+TEST(Readers, PlyObjStlReadWhatVtkRead)
+{
+  const char* env = std::getenv("SRMESH_TESTING_DATA");
+  const std::string data = env ? env : srmesh::test::data_path("");
+  DIR* dir = ::opendir(data.c_str());
+  ASSERT_TRUE(dir);
+  int compared = 0;
+  const auto vtk_reading = [](vtkAbstractPolyDataReader* reader, const std::string& file) {
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    auto tri = vtkSmartPointer<vtkTriangleFilter>::New();
+    tri->SetInputData(reader->GetOutput());
+    tri->PassLinesOff();
+    tri->PassVertsOff();
+    tri->Update();
+    return vtkSmartPointer<vtkPolyData>(tri->GetOutput());
+  };
+  while (const dirent* e = ::readdir(dir))
+  {
+    const std::string name = e->d_name;
+    const std::string ext = name.size() > 4 ? name.substr(name.size() - 4) : "";
+    const std::string file = data + "/" + name;
+    if (ext == ".obj" && name != "spot_uv.obj")
+    {
+      expect_same_mesh(srmesh::cli::read_mesh(file),
+        vtk_reading(vtkSmartPointer<vtkOBJReader>::New(), file), file);
+      ++compared;
+    }
+    if (ext != ".ply")
+    {
+      continue;
+    }
+    expect_same_mesh(srmesh::cli::read_mesh(file),
+      vtk_reading(vtkSmartPointer<vtkPLYReader>::New(), file), file);
+    ++compared;
+    for (bool binary : { false, true })
+    {
+      const std::string stl = temp_dir() + "/" + name + (binary ? ".bin" : ".ascii") + ".stl";
+      auto writer = vtkSmartPointer<vtkSTLWriter>::New();
+      writer->SetInputData(srmesh::cli::read_mesh(file));
+      writer->SetFileName(stl.c_str());
+      binary ? writer->SetFileTypeToBinary() : writer->SetFileTypeToASCII();
+      ASSERT_EQ(writer->Write(), 1);
+      expect_same_mesh(srmesh::cli::read_mesh(stl),
+        vtk_reading(vtkSmartPointer<vtkSTLReader>::New(), stl), stl);
+      ++compared;
+    }
+  }
+  ::closedir(dir);
+  EXPECT_GE(compared, 12);
+}
+
+TEST(Readers, PlyBinaryBigEndian)
+{
+  const std::string file = temp_dir() + "/be.ply";
+  std::string body;
+  for (double c : kUnitTriangle)
+  {
+    body += big_endian(static_cast<float>(c));
+  }
+  body += big_endian<std::uint8_t>(3) + big_endian<std::int32_t>(2) + big_endian<std::int32_t>(0) +
+    big_endian<std::int32_t>(1);
+  write_file(file, "ply\nformat binary_big_endian 1.0\n" + kPlyVertex +
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + body);
+  const Reading r = reading(file);
+  EXPECT_EQ(r.points, kUnitTriangle);
+  EXPECT_EQ(r.triangles, (std::vector<vtkIdType>{ 2, 0, 1 }));
+}
+
+// Double coordinates are kept: 0.1 and 1 + 2^-40 are not floats (vtkPLYReader gave
+// 0.100000001490116 and 1).
+TEST(Readers, PlyDoubleCoordinatesAreKept)
+{
+  const double a = 0.1, b = 1 + std::ldexp(1.0, -40);
+  ASSERT_NE(double(float(a)), a);
+  ASSERT_NE(double(float(b)), b);
+  const std::vector<double> expected = { 0, 0, 0, a, 0, 0, 0, b, 0 };
+  const std::string head = "element vertex 3\nproperty double x\nproperty float64 y\n"
+                           "property double z\nelement face 1\n"
+                           "property list uint8 int32 vertex_indices\nend_header\n";
+  const std::string dir = temp_dir();
+  write_file(dir + "/a.ply", "ply\nformat ascii 1.0\n" + head +
+      "0 0 0\n0.1 0 0\n0 1.0000000000009095 0\n3 0 1 2\n");
+  std::string body;
+  for (double c : expected)
+  {
+    body += little_endian(c);
+  }
+  write_file(dir + "/b.ply", "ply\nformat binary_little_endian 1.0\n" + head + body +
+      little_endian<std::uint8_t>(3) + little_endian<std::int32_t>(0) +
+      little_endian<std::int32_t>(1) + little_endian<std::int32_t>(2));
+  for (const char* f : { "/a.ply", "/b.ply" })
+  {
+    const Reading r = reading(dir + f);
+    EXPECT_EQ(r.points, expected) << f;
+    EXPECT_EQ(r.triangles, (std::vector<vtkIdType>{ 0, 1, 2 })) << f;
+  }
+}
+
+// Elements in any order, other elements and properties skipped: a material element before the
+// vertices, the faces before the vertices, a list and a double among the vertex properties,
+// the face list named vertex_index.
+TEST(Readers, PlyElementsInAnyOrder)
+{
+  const std::string dir = temp_dir();
+  write_file(dir + "/a.ply", "ply\nformat ascii 1.0\ncomment x\nelement material 2\n"
+                             "property uchar red\nproperty list uchar float weights\n"
+                             "element face 2\nproperty list uchar uint vertex_index\n"
+                             "property int flags\n"
+                             "element vertex 4\nproperty double w\nproperty float x\n"
+                             "property list int short ids\nproperty float y\n"
+                             "property float z\nend_header\n"
+                             "255 2 0.5 0.25\n0 0\n"
+                             "3 0 1 2 7\n3 0 2 3 7\n"
+                             "9 0 1 5 0 0\n9 1 2 6 7 0 0\n9 1 0 1 0\n9 0 0 1 0\n");
+  const Reading r = reading(dir + "/a.ply");
+  EXPECT_EQ(r.points, (std::vector<double>{ 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0 }));
+  EXPECT_EQ(r.triangles, (std::vector<vtkIdType>{ 0, 1, 2, 0, 2, 3 }));
+  // Binary, faces first (vtkPLYReader crashed on this one).
+  std::string body = little_endian<std::uint8_t>(3);
+  for (std::int32_t i : { 0, 1, 2 })
+  {
+    body += little_endian(i);
+  }
+  for (double c : kUnitTriangle)
+  {
+    body += little_endian(static_cast<float>(c));
+  }
+  write_file(dir + "/b.ply", "ply\nformat binary_little_endian 1.0\nelement face 1\n"
+                             "property list uchar int vertex_indices\n" + kPlyVertex +
+      "end_header\n" + body);
+  const Reading b = reading(dir + "/b.ply");
+  EXPECT_EQ(b.points, kUnitTriangle);
+  EXPECT_EQ(b.triangles, (std::vector<vtkIdType>{ 0, 1, 2 }));
+}
+
+// List count and index types: int counts with uchar indices, ushort counts with uint indices,
+// little- and big-endian; a quad becomes two triangles.
+TEST(Readers, PlyListTypes)
+{
+  const std::string dir = temp_dir();
+  const std::vector<double> square = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0 };
+  int n = 0;
+  for (bool big : { false, true })
+  {
+    for (const char* types : { "int uchar", "ushort uint", "char short" })
+    {
+      std::string body;
+      for (double c : square)
+      {
+        body += big ? big_endian(static_cast<float>(c)) : little_endian(static_cast<float>(c));
+      }
+      const std::string t = types;
+      const auto put = [&](const std::string& type, int v) {
+        if (type == "int") return big ? big_endian<std::int32_t>(v) : little_endian<std::int32_t>(v);
+        if (type == "uint") return big ? big_endian<std::uint32_t>(v) : little_endian<std::uint32_t>(v);
+        if (type == "ushort") return big ? big_endian<std::uint16_t>(v) : little_endian<std::uint16_t>(v);
+        if (type == "short") return big ? big_endian<std::int16_t>(v) : little_endian<std::int16_t>(v);
+        return std::string(1, static_cast<char>(v)); // char, uchar
+      };
+      const std::string count = t.substr(0, t.find(' ')), index = t.substr(t.find(' ') + 1);
+      body += put(count, 4);
+      for (int i : { 0, 1, 2, 3 })
+      {
+        body += put(index, i);
+      }
+      const std::string file = dir + "/l" + std::to_string(n++) + ".ply";
+      write_file(file, std::string("ply\nformat ") +
+          (big ? "binary_big_endian" : "binary_little_endian") +
+          " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+          "element face 1\nproperty list " + types + " vertex_indices\nend_header\n" + body);
+      const Reading r = reading(file);
+      EXPECT_EQ(r.points, square) << types;
+      EXPECT_EQ(r.triangles.size(), 6u) << types;
+    }
+  }
+}
+
+TEST(Readers, BrokenPly)
+{
+  const std::string dir = temp_dir();
+  const std::string head = "ply\nformat binary_little_endian 1.0\n" + kPlyVertex +
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string body;
+  for (double c : kUnitTriangle)
+  {
+    body += little_endian(static_cast<float>(c));
+  }
+  write_file(dir + "/t.ply", head + body.substr(0, 20));
+  expect_input_error(dir + "/t.ply", "cannot read '" + dir + "/t.ply': the PLY element 'vertex' "
+      "declares 3 items, more than the 20 bytes left can hold");
+  write_file(dir + "/i.ply", head + body + little_endian<std::uint8_t>(3) +
+      little_endian<std::int32_t>(0) + little_endian<std::int32_t>(1) + little_endian<std::int32_t>(3));
+  expect_input_error(dir + "/i.ply", "cannot read '" + dir + "/i.ply': face 0 refers to vertex 3 of 3");
+  write_file(dir + "/l.ply", head + body + little_endian<std::uint8_t>(200) + "abc");
+  expect_input_error(dir + "/l.ply", "cannot read '" + dir +
+      "/l.ply': the file ends early (PLY element 'face' 0 of 1)");
+  write_file(dir + "/c.ply", "ply\nformat ascii 1.0\nelement vertex 100000000\nproperty float x\n"
+                             "property float y\nproperty float z\nend_header\n0 0 0\n");
+  expect_input_error(dir + "/c.ply", "cannot read '" + dir + "/c.ply': the PLY element 'vertex' "
+      "declares 100000000 items, more than the 6 bytes left can hold");
+  write_file(dir + "/f.ply", "ply\nformat ascii 1.0\n" + kPlyVertex + "end_header\n0 0 0\n1 0 0\n0 1 0 2\n");
+  expect_input_error(dir + "/f.ply", "cannot read '" + dir +
+      "/f.ply': PLY element 'vertex' 2 has more values on its line than properties");
+  write_file(dir + "/n.ply", "ply\nformat ascii 1.0\n" + kPlyVertex + "end_header\n0 0 0\n1 0 0x\n0 1 0\n");
+  expect_input_error(dir + "/n.ply", "cannot read '" + dir + "/n.ply': bad PLY number '0x' (a float)");
+  write_file(dir + "/h.ply", "ply\nformat ascii 1.0\n" + kPlyVertex);
+  expect_input_error(dir + "/h.ply", "cannot read '" + dir + "/h.ply': the PLY header has no end_header");
+}
+
+// Negative (relative) indices, every corner form (also mixed in one face), a comment after a
+// face, a line continued by '\', lines and points (checked, then dropped).
+TEST(Readers, ObjIndexForms)
+{
+  const std::string file = temp_dir() + "/forms.obj";
+  write_file(file, "# square\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvn 0 0 1\n"
+                   "f 1/1/1 2/2/1 3//1 # a comment\n"
+                   "v 0 1 0\n"
+                   "f -4/-2 -2/1 \\\n -1//-1\n"
+                   "l 1 2 -1\np -1\n");
+  const Reading r = reading(file);
+  EXPECT_EQ(r.points, (std::vector<double>{ 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0 }));
+  EXPECT_EQ(r.triangles, (std::vector<vtkIdType>{ 0, 1, 2, 0, 2, 3 }));
+  const std::string dir = temp_dir();
+  write_file(dir + "/r.obj", "v 0 0 0\nv 1 0 0\nvn 0 0 1\nf -1 -2 1//-2\nv 0 1 0\n");
+  expect_input_error(dir + "/r.obj", "cannot read '" + dir + "/r.obj': line 4: 1//-2 refers to normal -2 of 1");
+  write_file(dir + "/v.obj", "v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error(dir + "/v.obj", "cannot read '" + dir + "/v.obj': line 1: a vertex needs 3 coordinates");
+  write_file(dir + "/f.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n");
+  expect_input_error(dir + "/f.obj", "cannot read '" + dir + "/f.obj': line 3: a face needs at least 3 corners");
+  write_file(dir + "/x.obj", "v 0 0 0\nv 1 0 0\nv 0 1e39 0\nf 1 2 3\n");
+  expect_input_error(dir + "/x.obj", "cannot read '" + dir +
+      "/x.obj': line 3: bad coordinate '1e39' (not a float number)");
+}
+
+// Texture indices other than the vertex ones do not change the mesh (vtkOBJReader gave every
+// face its own points then: spot_uv.obj was 5856 separate triangles).
+TEST(Readers, ObjTextureIndicesDoNotSplitTheMesh)
+{
+  const std::string file = temp_dir() + "/uv.obj";
+  write_file(file, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 1\nf 1/2 2/1 3/2\nf 1/1 3/1 4/2\n");
+  const Reading r = reading(file);
+  EXPECT_EQ(r.points.size(), 12u);
+  EXPECT_EQ(r.triangles, (std::vector<vtkIdType>{ 0, 1, 2, 0, 2, 3 }));
+}
+
+// STL points are merged as vtkSTLReader merges them: equal coordinates (0 and -0 too) are one
+// point, numbered in the order of first use; a triangle with two corners merged is dropped.
+TEST(Readers, StlPointsAreMerged)
+{
+  const std::string dir = temp_dir();
+  const float t[4][9] = { { 0, 0, 0, 1, 0, 0, 1, 1, 0 }, { -0.0f, 0, 0, 1, 1, 0, 0, 1, 0 },
+    { 1, 0, 0, 1, 0, 0, 1, 1, 0 }, { 0, 1, 0, 0, 0, 0, 0, 0, 2 } };
+  std::string ascii = "solid s\n", binary = std::string(80, ' ') + little_endian<std::uint32_t>(4);
+  for (const auto& tri : t)
+  {
+    ascii += "facet normal 0 0 1\n outer loop\n";
+    binary += little_endian(0.0f) + little_endian(0.0f) + little_endian(1.0f);
+    for (int k = 0; k < 9; k += 3)
+    {
+      std::ostringstream v;
+      v << "  vertex " << tri[k] << ' ' << tri[k + 1] << ' ' << tri[k + 2] << '\n';
+      ascii += v.str();
+      binary += little_endian(tri[k]) + little_endian(tri[k + 1]) + little_endian(tri[k + 2]);
+    }
+    ascii += " endloop\nendfacet\n";
+    binary += std::string(2, '\0');
+  }
+  write_file(dir + "/a.stl", ascii + "endsolid s\n");
+  write_file(dir + "/b.stl", binary);
+  for (const char* f : { "/a.stl", "/b.stl" })
+  {
+    const Reading r = reading(dir + f);
+    EXPECT_EQ(r.points, (std::vector<double>{ 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 2 })) << f;
+    EXPECT_EQ(r.triangles, (std::vector<vtkIdType>{ 0, 1, 2, 0, 2, 3, 3, 0, 4 })) << f;
+  }
+  write_file(dir + "/c.stl", binary.substr(0, 80) + little_endian<std::uint32_t>(5) + binary.substr(84));
+  expect_input_error(dir + "/c.stl", "cannot read '" + dir +
+      "/c.stl': the binary STL header declares 5 triangles, the file holds at most 4");
+  write_file(dir + "/s.stl", "solid s\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0\n"
+                             "  vertex 0 1 0\n endloop\nendfacet\n");
+  expect_input_error(dir + "/s.stl", "cannot read '" + dir +
+      "/s.stl': line 6: bad coordinate 'vertex'");
+  write_file(dir + "/e.stl", "solid s\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n");
+  expect_input_error(dir + "/e.stl", "cannot read '" + dir +
+      "/e.stl': the file ends early (in facet 0)");
 }
