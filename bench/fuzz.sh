@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Coverage-guided fuzzing of srmesh's mesh readers: one libFuzzer harness per input format
-# (bench/fuzz/fuzz_reader.cxx, built once per extension) plus one that also remeshes what it
-# read. Usage: bench/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]   (default 600 s; targets ply obj
+# (bench/fuzz/fuzz_reader.cxx, built once per extension; ply, obj, stl and vtk parse the bytes
+# in memory with srmesh's own parsers, off and vtp read them from a file) plus one that also
+# remeshes what it read. Usage: bench/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]   (default 600 s; targets ply obj
 # stl off vtk vtp remesh). Not part of the test suite.
 #
 # The harnesses are built with clang (-fsanitize=fuzzer,address,undefined) in build-fuzz/, the
@@ -37,7 +38,7 @@ for l in IOPLY IOGeometry IOXML IOXMLParser IOLegacy IOCore FiltersCore FiltersG
 done
 libs=(-L"$release/lib" -Wl,-rpath,"$release/lib" -lSRMeshFilters -lsrmesh_core "${vtk_libs[@]}"
   -lpthread)
-sources=("$root/apps/cli.cxx" "$root"/src/io/*.cpp "$root/src/mesh/tri_mesh.cpp")
+sources=("$root/apps/cli.cxx" "$root/apps/output_files.cxx" "$root"/src/io/*.cpp "$root/src/mesh/tri_mesh.cpp")
 
 echo "fuzz.sh: compiling the instrumented reading code"
 objects=()
@@ -51,8 +52,11 @@ done
 for t in "${targets[@]}"; do
   ext=$t; extra=()
   [ "$t" = remesh ] && { ext=off; extra=(-DSRMESH_FUZZ_REMESH); }
-  if [ ! -x "$out/fuzz_$t" ] || [ "$root/bench/fuzz/fuzz_reader.cxx" -nt "$out/fuzz_$t" ] ||
-    [ "$out/cli.cxx.o" -nt "$out/fuzz_$t" ]; then
+  relink=0
+  for o in "$root/bench/fuzz/fuzz_reader.cxx" "${objects[@]}"; do
+    [ "$o" -nt "$out/fuzz_$t" ] && relink=1
+  done
+  if [ ! -x "$out/fuzz_$t" ] || [ $relink = 1 ]; then
     echo "fuzz.sh: linking fuzz_$t"
     "$cxx" "${flags[@]}" -DSRMESH_FUZZ_EXT="\"$ext\"" "${extra[@]}" \
       "$root/bench/fuzz/fuzz_reader.cxx" "${objects[@]}" "${libs[@]}" -o "$out/fuzz_$t"
