@@ -36,6 +36,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <sstream>
 #include <sys/stat.h>
@@ -399,10 +400,13 @@ void check_vtp_file(const std::string& path)
     }
     return static_cast<double>(v);
   };
-  // A header (its first three words when compressed: blocks, block size, last block size; else
-  // the byte count) checked against `available`, the bytes of data it describes at most.
-  const auto check_header = [&](const std::string& header, double available) {
+  // A header (when compressed: blocks, block size, last block size, then the compressed size of
+  // every block; else the byte count) checked against `available`, the bytes of data it
+  // describes at most. `read(n)` gives the first n bytes of the header.
+  const auto check_header = [&](const std::function<std::string(std::size_t)>& read,
+                              double available) {
     const std::size_t words = compressed ? 3 : 1;
+    const std::string header = read(words * word);
     if (header.size() < words * word)
     {
       return; // too short: the reader reports it
@@ -417,9 +421,13 @@ void check_vtp_file(const std::string& path)
       }
       return;
     }
-    const double blocks = word_at(header, 0), block = word_at(header, 1);
+    // The reader allocates a block of `block` bytes (the last one `last`; 0: a full block) to
+    // inflate each compressed block into: neither may exceed what zlib can inflate the data
+    // to (1032:1 at most).
+    const double blocks = word_at(header, 0), block = word_at(header, 1),
+                 last = word_at(header, 2);
     if (blocks * word > available || blocks * block > 1100.0 * available + block ||
-      block > 1100.0 * available + 65536.0)
+      block > 1100.0 * available + 65536.0 || last > block)
     {
       // Header words are up to 2^64: printed from the double, never cast to an integer type.
       const auto integer = [](double v) {
@@ -429,6 +437,25 @@ void check_vtp_file(const std::string& path)
       };
       throw bad("a compressed DataArray's header declares " + integer(blocks) + " blocks of " +
         integer(block) + " bytes, more than its data can hold");
+    }
+    // The reader allocates each block's compressed size before it reads the block.
+    const std::size_t n = static_cast<std::size_t>(blocks);
+    const std::string sizes = read((3 + n) * word);
+    if (sizes.size() < (3 + n) * word)
+    {
+      return; // too short: the reader reports it
+    }
+    double total = 0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      total += word_at(sizes, 3 + k);
+    }
+    if (total > available)
+    {
+      char t[32];
+      std::snprintf(t, sizeof t, "%.0f", total);
+      throw bad(std::string("a compressed DataArray's blocks declare ") + t +
+        " compressed bytes, more than the file holds");
     }
   };
   const std::size_t appended = text.find("<AppendedData");
@@ -460,7 +487,8 @@ void check_vtp_file(const std::string& path)
         ++start;
       }
       const std::size_t end = std::min(text.find('<', start), text.size());
-      check_header(decode(start, 3 * word), 0.75 * static_cast<double>(end - start));
+      check_header([&](std::size_t bytes) { return decode(start, bytes); },
+        0.75 * static_cast<double>(end - start));
     }
     else if (format == "appended" && appended_start != std::string::npos)
     {
@@ -474,7 +502,8 @@ void check_vtp_file(const std::string& path)
       }
       const std::size_t at = appended_start + static_cast<std::size_t>(offset);
       const double left = static_cast<double>(text.size() - at);
-      check_header(appended_raw ? text.substr(at, 3 * word) : decode(at, 3 * word),
+      check_header(
+        [&](std::size_t bytes) { return appended_raw ? text.substr(at, bytes) : decode(at, bytes); },
         appended_raw ? left : 0.75 * left);
     }
   }
