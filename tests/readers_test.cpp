@@ -4,6 +4,7 @@
 // code 3 for every input that used to crash, hang or be read wrongly (non-regular files, truncated and random .vtk, PLY without x/y/z, OBJ, VTK
 // and VTP indices out of range, huge polygons, coordinates outside the supported range).
 #include "cli.h"
+#include "test_files.h"
 #include "test_meshes.h"
 
 #include <vtkCellArray.h>
@@ -37,49 +38,22 @@ const std::string kBinary = SRMESH_BINARY;
 
 std::string temp_dir()
 {
-  const std::string base = std::string(SRMESH_BUILD_DIR) + "/Testing/Temporary";
-  ::mkdir((std::string(SRMESH_BUILD_DIR) + "/Testing").c_str(), 0755);
-  ::mkdir(base.c_str(), 0755);
-  ::mkdir((base + "/readers_test").c_str(), 0755);
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = base + "/readers_test/" + (info ? info->name() : "common");
-  ::mkdir(dir.c_str(), 0755);
-  return dir;
+  return srmesh::test::test_directory("readers_test");
 }
 
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const std::string& path, const std::string& text)
-{
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-struct CliRun
-{
-  int code;
-  std::string err;
-};
+using srmesh::test::slurp;
+using srmesh::test::write_file;
 
 // `srmesh stats FILE`, with a timeout: a reader that blocks is a failure, not a hung test.
-CliRun stats(const std::string& file)
+srmesh::test::CommandRun stats(const std::string& file)
 {
-  const std::string err = temp_dir() + "/stderr.txt";
-  const std::string cmd =
-    "timeout 60 '" + kBinary + "' stats '" + file + "' >/dev/null 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  return { WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err) };
+  return srmesh::test::run_srmesh(temp_dir(), "stats '" + file + "'", "timeout 60");
 }
 
 // Expects exit 3 and exactly the line "srmesh: error: " + message.
 void expect_input_error(const std::string& file, const std::string& message)
 {
-  const CliRun r = stats(file);
+  const srmesh::test::CommandRun r = stats(file);
   EXPECT_EQ(r.code, 3) << file;
   EXPECT_EQ(r.err, "srmesh: error: " + message + "\n");
 }

@@ -41,7 +41,7 @@ std::string slurp(const std::string& path)
 
 void write_file(const std::string& path, const std::string& text)
 {
-  std::ofstream(path) << text;
+  std::ofstream(path, std::ios::binary) << text;
 }
 
 CommandRun run_srmesh(const std::string& dir, const std::string& args, const std::string& env)
