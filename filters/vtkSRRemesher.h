@@ -20,7 +20,7 @@
  * loops; cell array `SegmentId` (patch of each face); field arrays with the stitcher's counts
  * (`MergedVertices`, `Flips`, `SnappedVertices`, `FarEdgeSplits`, ...) and the run's
  * (`RemeshSites`, `RemeshSegments`, `RemeshPinned`, `RemeshFullRuns`, `RemeshSeed`,
- * `ZeroAreaFlips`, `ZeroAreaRemoved`).
+ * `ZeroAreaFlips`, `ZeroAreaRemoved`, `ZeroAreaNudged`).
  *
  * With Connectivity SEMI_REGULAR the output is the Levels-fold Loop (1-to-4) split of a base
  * mesh (the patch fans) and stitching only moves vertices (no flip, split or collapse):

@@ -141,6 +141,7 @@ vtkSmartPointer<vtkPolyData> remesh_to_polydata(const RemeshResult& r)
   add_count(fd, "RemeshSeed", r.seed);
   add_count(fd, "ZeroAreaFlips", r.zero_area.flipped);
   add_count(fd, "ZeroAreaRemoved", r.zero_area.removed);
+  add_count(fd, "ZeroAreaNudged", r.zero_area.nudged);
   return out;
 }
 

@@ -41,7 +41,7 @@ void add_stitch_counts(vtkFieldData* fd, const StitchResult& r);
 
 /// The remeshed surface: its points and triangles, cell array SegmentId, the stitcher's counts
 /// and the run's (RemeshSites, RemeshSegments, RemeshPinned, RemeshFullRuns, RemeshSeed,
-/// ZeroAreaFlips, ZeroAreaRemoved).
+/// ZeroAreaFlips, ZeroAreaRemoved, ZeroAreaNudged).
 /// Level k of a semi-regular hierarchy with its point array ParentEdge (2 integer components:
 /// the point ids of level k - 1 of the edge a point was inserted on, -1 -1 for inherited points).
 vtkSmartPointer<vtkPolyData> hierarchy_level_to_polydata(const SemiRegularHierarchy& h, int k);

@@ -6,6 +6,7 @@
 #include "vtkSRMeshConvertInternal.h"
 #include "remesh_pipeline.h"
 #include "render.h"
+#include "quality/quality.h"
 #include "test_meshes.h"
 
 #include "mesh/topology.h"
@@ -279,6 +280,34 @@ TEST(Remesh, ZeroAreaRepairDropsAFlatEarWithItsTip)
   const ZeroAreaRepair again = repair_zero_area(m);
   EXPECT_EQ(again.flipped + again.removed, 0);
   EXPECT_EQ(m.faces, before.faces);
+}
+
+TEST(Remesh, ZeroAreaRepairMovesABoundaryApexOffItsEdge)
+{
+  // A sliver (a, b, v) over the boundary edge a-b, its apex v = (1, 0, 0) on it and on the
+  // boundary too (the faces (a, v, c) and (v, b, d) above leave the edges v-c and d-v open):
+  // removing the sliver would pinch v, so v moves off the edge, up (+y, the side of its other
+  // faces), by at most a quarter of the edge (2): the distance that gives its three faces the
+  // largest smallest angle; the connectivity stays.
+  TriMesh m;
+  m.points = { Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(1.5, 1, 0) };
+  m.faces = { { 0, 1, 2 }, { 0, 2, 3 }, { 2, 1, 4 } };
+  const std::vector<Face> faces = m.faces;
+  EXPECT_THROW(check_output_mesh(m, "the sliver"), ProcessingError);
+  TriMesh kept = m;
+  EXPECT_EQ(repair_zero_area(kept).nudged, 0) << "only when asked";
+  EXPECT_EQ(kept.points, m.points);
+  const ZeroAreaRepair r = repair_zero_area(m, nullptr, true);
+  EXPECT_EQ(r.flipped, 0);
+  EXPECT_EQ(r.removed, 0);
+  EXPECT_EQ(r.nudged, 1);
+  EXPECT_EQ(m.faces, faces);
+  EXPECT_GT(m.points[2].y(), 0.0);
+  EXPECT_LE((m.points[2] - Vec3(1, 0, 0)).norm(), 0.5 + 1e-12);
+  EXPECT_GT(triangle_min_angle(m.points[0], m.points[1], m.points[2]), 10.0) << "the sliver became a real triangle";
+  EXPECT_NO_THROW(check_output_mesh(m, "nudged"));
+  const Topology topo(m);
+  EXPECT_EQ(topo.boundary_loops().size(), 1u);
 }
 
 TEST(Remesh, ZeroAreaRepairFlipsAnInteriorSliver)

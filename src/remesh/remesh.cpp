@@ -83,6 +83,9 @@ private:
   TriMesh refined_;
   std::vector<int> pins_;
   int seed_ = 1;
+  /// The zero-area repair may move a boundary apex off its edge (repair_zero_area): only on
+  /// the last seed, since it changes the surface a little where the other repairs do not.
+  bool move_boundary_apexes_ = false;
   bool reach_warned_ = false;
   long target_ = 0; ///< 0 with exact sites
   double diag_ = 0;
@@ -387,7 +390,7 @@ void Remesher::fit_and_stitch(Pass& pass)
   }
   else
   {
-    pass.zero_area = repair_zero_area(pass.mesh, &pass.face_segment);
+    pass.zero_area = repair_zero_area(pass.mesh, &pass.face_segment, move_boundary_apexes_);
   }
   check_output_mesh(pass.mesh, "the remeshed surface");
 }
@@ -428,15 +431,18 @@ void Remesher::first_pass()
         throw ProcessingError(e.what());
       }
       seed_ = static_cast<int>(o_.segmentation.seed) + retries + 1;
+      move_boundary_apexes_ = retries + 1 == o_.max_seed_retries;
       note(std::string("warning: ") + e.what() + "; segmenting again with seed " +
         std::to_string(seed_));
     }
   }
-  if (kept_.zero_area.flipped + kept_.zero_area.removed > 0)
+  const ZeroAreaRepair& z = kept_.zero_area;
+  if (z.flipped + z.removed + z.nudged > 0)
   {
-    note("repaired " + std::to_string(kept_.zero_area.flipped + kept_.zero_area.removed) +
-      " zero-area triangles (" + std::to_string(kept_.zero_area.flipped) + " edge flips, " +
-      std::to_string(kept_.zero_area.removed) + " boundary caps removed)");
+    note("repaired " + std::to_string(z.flipped + z.removed + z.nudged) +
+      " zero-area triangles (" + std::to_string(z.flipped) + " edge flips, " +
+      std::to_string(z.removed) + " boundary caps removed, " + std::to_string(z.nudged) +
+      " boundary apexes moved off their edge)");
   }
 }
 

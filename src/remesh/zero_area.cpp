@@ -2,6 +2,7 @@
 
 #include "quality/quality.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -55,9 +56,68 @@ void compact(TriMesh& mesh, const std::vector<char>& alive, const std::set<int>&
     face_data->resize(next);
   }
 }
+// A sliver over the boundary edge (a, b) whose apex v is on the boundary too (two stretches of
+// boundary meet at v): removing it would pinch v. Instead v moves off the edge, to the side
+// that makes the face's normal agree with those of v's other faces, by the distance (from a
+// millionth to a quarter of the edge's length, doubling) that gives v's faces the largest
+// smallest angle with none of them zero or turned over. Refused, and v left where it was, when
+// no distance does.
+template <typename Zero>
+bool nudge_apex(TriMesh& mesh, const std::vector<char>& alive, int face, int a, int b, int v,
+  const Zero& zero)
+{
+  std::vector<int> around;
+  Vec3 normal = Vec3::Zero();
+  for (std::size_t g = 0; g < mesh.faces.size(); ++g)
+  {
+    const Face& t = mesh.faces[g];
+    if (alive[g] && static_cast<int>(g) != face && (t[0] == v || t[1] == v || t[2] == v))
+    {
+      around.push_back(static_cast<int>(g));
+      const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+      normal += n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+    }
+  }
+  const Vec3 edge = mesh.points[b] - mesh.points[a];
+  Vec3 side = normal.cross(edge);
+  if (around.empty() || side.norm() <= 0 || edge.norm() <= 0)
+  {
+    return false;
+  }
+  side.normalize();
+  std::vector<Vec3> before(around.size());
+  for (std::size_t i = 0; i < around.size(); ++i)
+  {
+    const Face& t = mesh.faces[around[i]];
+    before[i] = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+  }
+  const Vec3 start = mesh.points[v];
+  double best_angle = -1, best_h = 0;
+  for (double h = 1e-6; h <= 0.25; h *= 2)
+  {
+    mesh.points[v] = start + h * edge.norm() * side;
+    bool ok = !zero(a, b, v);
+    double angle = triangle_min_angle(mesh.points[a], mesh.points[b], mesh.points[v]);
+    for (std::size_t i = 0; ok && i < around.size(); ++i)
+    {
+      const Face& t = mesh.faces[around[i]];
+      const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+      ok = !zero(t[0], t[1], t[2]) && n.dot(before[i]) > 0;
+      angle = std::min(angle, triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+    }
+    if (ok && angle > best_angle)
+    {
+      best_angle = angle;
+      best_h = h;
+    }
+  }
+  mesh.points[v] = best_angle >= 0 ? Vec3(start + best_h * edge.norm() * side) : start;
+  return best_angle >= 0;
+}
 } // namespace
 
-ZeroAreaRepair repair_zero_area(TriMesh& mesh, std::vector<int>* face_data)
+ZeroAreaRepair repair_zero_area(
+  TriMesh& mesh, std::vector<int>* face_data, bool move_boundary_apexes)
 {
   ZeroAreaRepair r;
   std::vector<Face>& faces = mesh.faces;
@@ -145,6 +205,13 @@ ZeroAreaRepair repair_zero_area(TriMesh& mesh, std::vector<int>* face_data)
           alive[f] = 0;
           dropped.insert(tip);
           ++r.removed;
+          changed = true;
+          break;
+        }
+        if (move_boundary_apexes && boundary.count(v) &&
+          nudge_apex(mesh, alive, static_cast<int>(f), a, b, v, zero))
+        {
+          ++r.nudged;
           changed = true;
           break;
         }
