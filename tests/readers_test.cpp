@@ -638,6 +638,24 @@ TEST(Readers, ObjIndexForms)
       "/x.obj': line 3: bad coordinate '1e39' (not a float number)");
 }
 
+// OBJ coordinates are rounded to float as vtkOBJReader rounds them, except on a mesh far from
+// the origin (a coordinate above 100 times its diagonal), whose doubles are kept: a triangle of
+// size 0.1 at 1e7 (float step 1) would collapse to a point.
+TEST(Readers, ObjFarFromTheOriginKeepsDoubles)
+{
+  const std::string near = temp_dir() + "/near.obj";
+  write_file(near, "v 0.1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(reading(near).points[0], static_cast<double>(0.1f));
+  const std::string far = temp_dir() + "/far.obj";
+  write_file(far, "v 10000000.1 10000000 0\nv 10000000 10000000.1 0\nv 10000000 10000000 0.1\n"
+                  "f 1 2 3\n");
+  const Reading r = reading(far);
+  ASSERT_EQ(r.points.size(), 9u);
+  EXPECT_EQ(r.points[0], 10000000.1);
+  EXPECT_EQ(r.points[4], 10000000.1);
+  EXPECT_EQ(r.points[8], 0.1);
+}
+
 // Texture indices other than the vertex ones do not change the mesh (vtkOBJReader gave every
 // face its own points then: spot_uv.obj was 5856 separate triangles).
 TEST(Readers, ObjTextureIndicesDoNotSplitTheMesh)

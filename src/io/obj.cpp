@@ -1,7 +1,9 @@
 #include "io/obj.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
+#include <vector>
 
 namespace srmesh
 {
@@ -39,6 +41,7 @@ public:
       }
     }
     total_[0] = static_cast<long long>(out_.num_points());
+    keep_doubles_when_far();
     pos_ = 0;
     physical_ = 0;
     while (next_line())
@@ -65,6 +68,36 @@ public:
   }
 
 private:
+  // The points are the floats vtkOBJReader gives (the results of earlier versions stay), unless
+  // the mesh lies so far from the origin that rounding to float would move its points by more
+  // than ~1e-5 of its size (a coordinate above 100 times the bounding-box diagonal: a unit
+  // sphere at 1e7 collapses to a few float steps): then the doubles of the file are kept.
+  void keep_doubles_when_far()
+  {
+    if (exact_.empty())
+    {
+      return;
+    }
+    double lo[3], hi[3], largest = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = hi[k] = exact_[k];
+    }
+    for (std::size_t i = 0; i < exact_.size(); ++i)
+    {
+      const int k = static_cast<int>(i % 3);
+      lo[k] = std::min(lo[k], exact_[i]);
+      hi[k] = std::max(hi[k], exact_[i]);
+      largest = std::max(largest, std::abs(exact_[i]));
+    }
+    const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+      (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    if (largest > 100.0 * diag)
+    {
+      out_.points = exact_;
+    }
+  }
+
   InvalidInput bad(const std::string& why) const
   {
     return InvalidInput("cannot read '" + name_ + "': line " + std::to_string(number_) + ": " + why);
@@ -149,10 +182,11 @@ private:
         throw bad("a vertex needs 3 coordinates");
       }
       float f;
-      if (!parse_number(b, e, f))
+      if (!parse_number(b, e, f) || !parse_number(b, e, c))
       {
         throw bad("bad coordinate '" + printable(std::string(b, e)) + "' (not a float number)");
       }
+      exact_.push_back(c);
       c = f;
     }
     if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
@@ -225,6 +259,7 @@ private:
   long long total_[3] = { 0, 0, 0 };  // v, vt, vn in the file
   long long so_far_[3] = { 0, 0, 0 }; // before the current line
   PolygonSoup out_;
+  std::vector<double> exact_; // the coordinates of the "v" lines as doubles
 };
 } // namespace
 

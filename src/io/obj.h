@@ -11,8 +11,9 @@ namespace srmesh
 {
 
 /// Reads an OBJ file: "v x y z" lines give the points (read as floats, what vtkOBJReader
-/// gives: a coordinate beyond the float range is refused; further values on the line, w or a
-/// colour, are ignored), "f" lines the polygons (3 or more corners), "l" lines polylines (2 or
+/// gives, unless a coordinate exceeds 100 times the bounding-box diagonal: then as doubles, so
+/// that a mesh far from the origin keeps its shape; a coordinate beyond the float range is
+/// refused; further values on the line, w or a colour, are ignored), "f" lines the polygons (3 or more corners), "l" lines polylines (2 or
 /// more) and "p" lines vertices (1 or more). A corner is v, v/vt, v//vn or v/vt/vn, forms mixed
 /// freely; an index is 1-based, or negative: relative to the points (texture coordinates,
 /// normals) defined so far, -1 the last one. Texture coordinate and normal indices are checked
