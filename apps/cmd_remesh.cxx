@@ -92,6 +92,8 @@ void print_help()
        "                       the next, the point array ParentEdge (the two points of the\n"
        "                       coarser level a point was inserted between; -1 -1 for inherited\n"
        "                       points), and DIR/levels.json (srmesh stats of every level)\n"
+       "  --threads N          worker threads (default 0: all hardware threads); the output\n"
+       "                       is the same for every N\n"
        "  --no-repair          no edge flips / vertex moves for the last bad triangles\n"
        "  --no-features        do not keep sharp creases (feature lines) on the output\n"
        "  --feature-angle A    dihedral angle (degrees) of a feature edge (default "
@@ -144,6 +146,7 @@ int remesh_main(int argc, char** argv)
     static_cast<int>(args.get_int("relax-iterations", o.stitch.relax.iterations, 0, 1000));
   o.stitch.snap.threshold = args.get_double("snap-threshold", o.stitch.snap.threshold, 0.0, 1.0);
   o.pin_threshold = args.get_double("pin-threshold", o.pin_threshold, 0.0, 1.0);
+  o.threads = static_cast<int>(args.get_int("threads", o.threads, 0, 1024));
   o.sampling_edge_ratio = args.get_double("sampling", o.sampling_edge_ratio, 0.0, 10.0);
   o.stitch.flip = !args.flag("no-repair");
   o.stitch.features.enabled = !args.flag("no-features");

@@ -140,6 +140,32 @@ TEST(Remesh, SameSeedSameMeshOtherSeedOtherMesh)
   EXPECT_NE(a.output.faces, c.output.faces);
 }
 
+// The output does not depend on the number of threads (RemeshOptions::threads), on a mesh
+// whose feature-preserving finish is kept (fandisk) and in both connectivities.
+TEST(Remesh, EveryThreadCountGivesTheSameMesh)
+{
+  const TriMesh in = bridge::to_trimesh(cli::read_mesh(test::data_path("fandisk.obj")));
+  for (const Connectivity c : { Connectivity::Free, Connectivity::SemiRegular })
+  {
+    RemeshOptions o;
+    o.target_vertices = 1500;
+    o.connectivity = c;
+    o.threads = 1;
+    const RemeshResult one = srmesh::remesh(in, o);
+    EXPECT_TRUE(c == Connectivity::SemiRegular || one.stitch.features_used) << "the feature finish";
+    for (const int threads : { 2, 3 })
+    {
+      o.threads = threads;
+      const RemeshResult many = srmesh::remesh(in, o);
+      EXPECT_EQ(many.mesh.faces, one.mesh.faces) << threads << " threads";
+      EXPECT_EQ(many.mesh.points, one.mesh.points) << threads << " threads";
+    }
+  }
+  RemeshOptions bad;
+  bad.threads = -1;
+  EXPECT_THROW(srmesh::remesh(in, bad), InvalidParameter);
+}
+
 TEST(Remesh, TwoLevelsFourTimesTheTriangles)
 {
   RemeshOptions s;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <thread>
 #include <utility>
 
 namespace srmesh
@@ -82,6 +83,12 @@ private:
   const TriMesh* surface_ = nullptr;
   TriMesh refined_;
   std::vector<int> pins_;
+  /// RemeshOptions::threads, 0 resolved to the hardware threads.
+  int threads() const
+  {
+    return o_.threads > 0 ? o_.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
   int seed_ = 1;
   /// The zero-area repair may move a boundary apex off its edge (repair_zero_area): only on
   /// the last seed, since it changes the surface a little where the other repairs do not.
@@ -191,6 +198,10 @@ void Remesher::check_settings()
   {
     throw InvalidParameter("semi-regular connectivity needs the merged stitching, not the "
       "paper's strips");
+  }
+  if (o_.threads < 0 || o_.threads > 1024)
+  {
+    throw InvalidParameter("threads must be in [0, 1024], got " + std::to_string(o_.threads));
   }
 }
 
@@ -351,6 +362,7 @@ void Remesher::warn_unreachable(long target, long predicted, int segments)
 void Remesher::fit_and_stitch(Pass& pass)
 {
   FitOptions fo = o_.fit;
+  fo.threads = threads();
   fo.progress = pass_progress("fitting", 0.5, 0.8);
   auto t = Clock::now();
   pass.submeshes = fit_submeshes(*surface_, pass.segmentation, pass.layout, fo);
@@ -359,6 +371,8 @@ void Remesher::fit_and_stitch(Pass& pass)
   const bool semi_regular = o_.connectivity == Connectivity::SemiRegular;
   StitchOptions so = o_.stitch;
   so.keep_connectivity = so.keep_connectivity || semi_regular;
+  so.threads = threads();
+  so.snap.threads = threads();
   so.keep_pass_meshes = so.keep_pass_meshes || o_.keep_stages;
   so.count_folded = so.count_folded || o_.keep_stages;
   so.progress = pass_progress("stitching", 0.8, 1.0);
@@ -453,7 +467,7 @@ double Remesher::hausdorff(const TriMesh& mesh) const
   DistanceOptions d;
   d.samples = static_cast<int>(std::clamp<std::size_t>(
     2 * std::max(mesh.faces.size(), r_.clean.mesh.faces.size()), 20000, 200000));
-  d.threads = 2;
+  d.threads = threads();
   return compute_distance(mesh, r_.clean.mesh, d).hausdorff / diag_;
 }
 
@@ -485,7 +499,7 @@ void Remesher::pin_missed_tips()
     }
     edge /= std::max<std::size_t>(1, current.faces.size());
     const MissedPoints missed = missed_points(input, current, o_.pin_threshold * diag_,
-      2.0 * edge, std::max(4, segments / 10 - static_cast<int>(pins_.size())));
+      2.0 * edge, std::max(4, segments / 10 - static_cast<int>(pins_.size())), threads());
     if (round == 0)
     {
       r_.missed_before = missed.max_distance / diag_;

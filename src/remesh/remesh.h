@@ -85,6 +85,9 @@ struct RemeshOptions
   /// Keep the stage results of the kept pass in RemeshResult::stages, and the mesh after every
   /// stitching pass in RemeshResult::stitch.pass_meshes (for inspection / files).
   bool keep_stages = false;
+  /// Worker threads of the fit, the snapping and distance queries and the two finishes (0: all
+  /// hardware threads). The output does not depend on it.
+  int threads = 0;
 
   /// The stages' own options. The driver sets segmentation.sites, segmentation.pinned_sites,
   /// segmentation.curvature_density and segmentation.crease_angle (the creases the stitcher

@@ -114,10 +114,18 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   // ThreadGroup: what the second thread throws (out of memory) is rethrown by join(), and the
   // destructor joins it when finish_plain throws.
   ThreadGroup feature_finish;
-  feature_finish.run([&]() {
+  const auto features = [&]() {
     have_featured = options.project && finish_with_features(featured, input, projector, finish);
-  });
+  };
+  if (options.threads >= 2)
+  {
+    feature_finish.run(features);
+  }
   finish_plain(result, input, projector, finish);
+  if (options.threads < 2)
+  {
+    features();
+  }
   feature_finish.join();
 
   const bool use_features = have_featured &&

@@ -19,6 +19,9 @@ struct StitchOptions : FinishOptions
   /// Project every vertex of the result onto the input surface (boundary vertices onto the
   /// input boundary) before the finish. Default on; the feature-preserving finish needs it.
   bool project = true;
+  /// 2 or more: the feature-preserving finish runs on a second thread; 1: after the plain one.
+  /// The result is the same. Default 2.
+  int threads = 2;
 };
 
 /// The finished mesh and what the passes did (FinishResult), and how the submeshes were joined.
