@@ -42,6 +42,7 @@ vtkSRRemesher::vtkSRRemesher()
   this->FeatureAngle = d.stitch.features.angle;
   this->PinThreshold = d.pin_threshold;
   this->SamplingEdgeRatio = d.sampling_edge_ratio;
+  this->NumberOfThreads = d.threads;
   this->Connectivity = d.connectivity == srmesh::Connectivity::SemiRegular ? SEMI_REGULAR : FREE;
   this->SetNumberOfOutputPorts(2);
 }
@@ -68,6 +69,7 @@ void vtkSRRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "PinThreshold: " << this->PinThreshold << "\n";
   os << indent << "SamplingEdgeRatio: " << this->SamplingEdgeRatio << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Connectivity: " << (this->Connectivity == FREE ? "Free" : "SemiRegular")
      << "\n";
   os << indent << "KeepStages: " << (this->KeepStages ? "On" : "Off") << "\n";
@@ -108,6 +110,7 @@ int vtkSRRemesher::RequestData(
     o.stitch.features.angle = this->FeatureAngle;
     o.pin_threshold = this->PinThreshold;
     o.sampling_edge_ratio = this->SamplingEdgeRatio;
+    o.threads = this->NumberOfThreads;
     o.connectivity = this->Connectivity == SEMI_REGULAR ? srmesh::Connectivity::SemiRegular
                                                         : srmesh::Connectivity::Free;
     o.keep_stages = this->KeepStages != 0;

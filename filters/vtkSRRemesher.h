@@ -156,6 +156,13 @@ public:
   ///@}
 
   ///@{
+  /// Worker threads (0: all hardware threads). The output is the same for every value.
+  /// Default 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
   /// Keep the kept pass's stage results for GetStageOutput. Default off.
   vtkSetMacro(KeepStages, vtkTypeBool);
   vtkGetMacro(KeepStages, vtkTypeBool);
@@ -213,6 +220,7 @@ protected:
   double FeatureAngle;
   double PinThreshold;
   double SamplingEdgeRatio;
+  int NumberOfThreads;
   int Connectivity;
   vtkTypeBool KeepStages = 0;
 

@@ -92,6 +92,7 @@ TEST(FilterDefaults, RemesherIsRemeshOptions)
   EXPECT_EQ(f->GetSnapThreshold(), d.stitch.snap.threshold);
   EXPECT_EQ(f->GetPinThreshold(), d.pin_threshold);
   EXPECT_EQ(f->GetSamplingEdgeRatio(), d.sampling_edge_ratio);
+  EXPECT_EQ(f->GetNumberOfThreads(), d.threads);
   EXPECT_EQ(f->GetFeatureAngle(), d.stitch.features.angle);
   EXPECT_EQ(f->GetPreserveFeatures() != 0, d.stitch.features.enabled);
   EXPECT_EQ(f->GetRepairBadTriangles() != 0, d.stitch.flip);

@@ -83,6 +83,10 @@
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Resample the input before the segmentation: split edges longer than this times the output's edge length, without moving the surface; 0: off.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Worker threads; 0: all hardware threads. The output is the same for every value.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Connectivity" command="SetConnectivity" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Free"/>

@@ -109,6 +109,20 @@ class Remesher(unittest.TestCase):
         self.assertAlmostEqual(r.GetPinThreshold(), 0.009)
         self.assertAlmostEqual(r.GetFeatureAngle(), 45.0)
         self.assertEqual(r.GetPreserveFeatures(), 1)
+        self.assertEqual(r.GetNumberOfThreads(), 0)
+
+    def test_every_thread_count_gives_the_same_mesh(self):
+        meshes = []
+        for threads in (1, 2):
+            _, remesher = sphere_remesher()
+            remesher.SetNumberOfThreads(threads)
+            remesher.Update()
+            out = remesher.GetOutput()
+            points = [out.GetPoint(i) for i in range(out.GetNumberOfPoints())]
+            cells = out.GetPolys().GetConnectivityArray()
+            meshes.append((points, [cells.GetValue(i) for i in range(cells.GetNumberOfValues())]))
+        self.assertGreater(len(meshes[0][0]), 0)
+        self.assertEqual(meshes[0], meshes[1])
 
     def test_chains_after_a_source_with_progress_and_stages(self):
         sphere, remesher = sphere_remesher()
