@@ -697,6 +697,9 @@ TEST(Readers, StlPointsAreMerged)
     EXPECT_EQ(r.points, (std::vector<double>{ 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 2 })) << f;
     EXPECT_EQ(r.triangles, (std::vector<vtkIdType>{ 0, 1, 2, 0, 2, 3, 3, 0, 4 })) << f;
   }
+  // A binary header that starts with "solid", and bytes after the triangles: still binary.
+  write_file(dir + "/d.stl", "solid by some exporter" + binary.substr(22) + std::string(7, 'x'));
+  EXPECT_EQ(reading(dir + "/d.stl").triangles, (std::vector<vtkIdType>{ 0, 1, 2, 0, 2, 3, 3, 0, 4 }));
   write_file(dir + "/c.stl", binary.substr(0, 80) + little_endian<std::uint32_t>(5) + binary.substr(84));
   expect_input_error(dir + "/c.stl", "cannot read '" + dir +
       "/c.stl': the binary STL header declares 5 triangles, the file holds at most 4");

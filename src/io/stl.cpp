@@ -56,7 +56,28 @@ public:
     }
     else if (lower(word()) == "solid")
     {
-      ascii();
+      // A binary file whose header starts with "solid" and that has bytes after its triangles
+      // (some exporters write them) is no valid ASCII, or ASCII without a facet: binary when
+      // its count fits.
+      const bool fits = size_ >= 84 && count > 0 && count <= (size_ - 84) / 50;
+      bool facets = false;
+      try
+      {
+        ascii();
+        facets = triangles_ > 0;
+      }
+      catch (const InvalidInput&)
+      {
+        if (!fits)
+        {
+          throw;
+        }
+      }
+      if (!facets && fits)
+      {
+        Reader again(data_, size_, name_);
+        return again.read_binary(count);
+      }
     }
     else if (size_ < 84)
     {
@@ -72,6 +93,12 @@ public:
     {
       binary(count);
     }
+    return std::move(out_);
+  }
+
+  PolygonSoup read_binary(std::uint32_t count)
+  {
+    binary(count);
     return std::move(out_);
   }
 

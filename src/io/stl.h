@@ -10,9 +10,9 @@ namespace srmesh
 {
 
 /// Reads an STL file. It is binary when its size is 84 + 50 x the triangle count of its
-/// header (bytes 80..83, little-endian), else ASCII when its first word is "solid", else
-/// binary again: then the count must fit in the file, and bytes after its triangles are
-/// ignored. ASCII is "solid [name]", facets "facet normal ni nj nk / outer loop / vertex x y z
+/// header (bytes 80..83, little-endian), else ASCII when its first word is "solid" (and
+/// binary after all when that is no valid ASCII and the count fits in the file), else binary
+/// again: then the count must fit in the file, and bytes after its triangles are ignored. ASCII is "solid [name]", facets "facet normal ni nj nk / outer loop / vertex x y z
 /// (3 times) / endloop / endfacet", "endsolid [name]", any number of solids one after the
 /// other, keywords in any case. Coordinates are floats (ASCII ones read as the nearest float);
 /// facet normals are not used. The points are merged as vtkSTLReader merges them: each
