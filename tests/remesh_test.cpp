@@ -313,8 +313,8 @@ TEST(Remesh, ZeroAreaRepairMovesABoundaryApexOffItsEdge)
   // A sliver (a, b, v) over the boundary edge a-b, its apex v = (1, 0, 0) on it and on the
   // boundary too (the faces (a, v, c) and (v, b, d) above leave the edges v-c and d-v open):
   // removing the sliver would pinch v, so v moves off the edge, up (+y, the side of its other
-  // faces), by at most a quarter of the edge (2): the distance that gives its three faces the
-  // largest smallest angle; the connectivity stays.
+  // faces), by at most a quarter of the edge (2): the shortest distance tried that gives its
+  // three faces a smallest angle of 20 degrees (or the best any gives); the connectivity stays.
   TriMesh m;
   m.points = { Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(1.5, 1, 0) };
   m.faces = { { 0, 1, 2 }, { 0, 2, 3 }, { 2, 1, 4 } };

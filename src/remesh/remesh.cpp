@@ -92,7 +92,7 @@ private:
   int seed_ = 1;
   /// The zero-area repair may move a boundary apex off its edge (repair_zero_area): only on
   /// the last seed, since it changes the surface a little where the other repairs do not.
-  bool move_boundary_apexes_ = false;
+  bool move_boundary_apexes_ = o_.max_seed_retries == 0;
   bool reach_warned_ = false;
   long target_ = 0; ///< 0 with exact sites
   double diag_ = 0;

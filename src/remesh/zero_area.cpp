@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <utility>
+#include <vector>
 
 namespace srmesh
 {
@@ -58,10 +60,10 @@ void compact(TriMesh& mesh, const std::vector<char>& alive, const std::set<int>&
 }
 // A sliver over the boundary edge (a, b) whose apex v is on the boundary too (two stretches of
 // boundary meet at v): removing it would pinch v. Instead v moves off the edge, to the side
-// that makes the face's normal agree with those of v's other faces, by the distance (from a
-// millionth to a quarter of the edge's length, doubling) that gives v's faces the largest
-// smallest angle with none of them zero or turned over. Refused, and v left where it was, when
-// no distance does.
+// that makes the face's normal agree with those of v's other faces, by the shortest of the
+// distances tried (a quarter of the edge's length, halved down to a millionth) that gives v's
+// faces a smallest angle of min(20 degrees, the best any distance gives), none of them zero or
+// turned over. Refused, and v left where it was, when no distance does.
 template <typename Zero>
 bool nudge_apex(TriMesh& mesh, const std::vector<char>& alive, int face, int a, int b, int v,
   const Zero& zero)
@@ -92,8 +94,10 @@ bool nudge_apex(TriMesh& mesh, const std::vector<char>& alive, int face, int a, 
     before[i] = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
   }
   const Vec3 start = mesh.points[v];
-  double best_angle = -1, best_h = 0;
-  for (double h = 1e-6; h <= 0.25; h *= 2)
+  // Every distance's smallest angle; then the shortest move that reaches min(20 degrees, the
+  // best of them): v moves no farther than its faces need.
+  std::vector<std::pair<double, double>> tried; // (h, smallest angle) of the valid moves
+  for (double h = 0.25; h >= 1e-6; h /= 2)
   {
     mesh.points[v] = start + h * edge.norm() * side;
     bool ok = !zero(a, b, v);
@@ -105,14 +109,32 @@ bool nudge_apex(TriMesh& mesh, const std::vector<char>& alive, int face, int a, 
       ok = !zero(t[0], t[1], t[2]) && n.dot(before[i]) > 0;
       angle = std::min(angle, triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
     }
-    if (ok && angle > best_angle)
+    if (ok)
     {
-      best_angle = angle;
-      best_h = h;
+      tried.push_back({ h, angle });
     }
   }
-  mesh.points[v] = best_angle >= 0 ? Vec3(start + best_h * edge.norm() * side) : start;
-  return best_angle >= 0;
+  mesh.points[v] = start;
+  if (tried.empty())
+  {
+    return false;
+  }
+  double best = 0;
+  for (const auto& t : tried)
+  {
+    best = std::max(best, t.second);
+  }
+  const double enough = std::min(20.0, best);
+  double h = tried.front().first;
+  for (const auto& t : tried) // longest move first: the last one that is enough is the shortest
+  {
+    if (t.second >= enough)
+    {
+      h = t.first;
+    }
+  }
+  mesh.points[v] = start + h * edge.norm() * side;
+  return true;
 }
 } // namespace
 

@@ -22,7 +22,8 @@ struct ZeroAreaRepair
 /// has no other face) by removing it with that tip, which keeps the Euler characteristic and
 /// the boundary loops; with `move_boundary_apexes`, one whose apex lies on the boundary too
 /// (removing it would pinch the apex) by moving the apex off the edge, to the side of its other
-/// faces, by the distance (1e-6 to 1/4 of the edge's length) that best shapes its faces. Removed tips are dropped from the points (the others keep their order).
+/// faces, by the shortest distance (1e-6 to 1/4 of the edge's length) that shapes its faces
+/// as well as any (a smallest angle of 20 degrees is enough). Removed tips are dropped from the points (the others keep their order).
 /// `face_data` (one value per face, may be null) follows the faces; a flipped pair keeps the
 /// values of the two faces it replaces. Meshes without zero-area triangles are left as they
 /// are, at the cost of one pass over the faces.
