@@ -300,7 +300,7 @@ void watch(vtkObject* object, ErrorCatcher& catcher)
   object->AddObserver(vtkCommand::WarningEvent, vtkSmartPointer<vtkCallbackCommand>::New());
 }
 
-// Polygons and triangle strips of more points are refused (see read_mesh).
+// Polygons and triangle strips of more points are refused (see finish_mesh).
 constexpr vtkIdType kMaxPolygonPoints = 1000;
 
 // vtkXMLPolyDataReader 9.1 trusts the sizes a .vtp declares: the Piece's NumberOfPoints and

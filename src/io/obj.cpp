@@ -103,7 +103,7 @@ private:
     return InvalidInput("cannot read '" + name_ + "': line " + std::to_string(number_) + ": " + why);
   }
 
-  // The next logical line in [begin_, end_): physical lines joined where one ends with '\',
+  // The next logical line, as [cur_, end_): physical lines joined where one ends with '\',
   // without its line break and without its comment.
   bool next_line()
   {
