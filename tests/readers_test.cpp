@@ -656,6 +656,19 @@ TEST(Readers, ObjFarFromTheOriginKeepsDoubles)
   EXPECT_EQ(r.points[8], 0.1);
 }
 
+// OFF numbers are whole words: stream extraction read "12.-06506 0 0" as x = 12, y = -6506,
+// z = 0 (a fuzzed file remeshed that way, exit 0).
+TEST(Readers, OffNumbersAreWholeWords)
+{
+  const std::string dir = temp_dir();
+  write_file(dir + "/x.off", "OFF\n3 1 0\n0 0 0\n12.-06506 0 0\n0 1 0\n3 0 1 2\n");
+  expect_input_error(dir + "/x.off", "'" + dir + "/x.off' line 4: bad vertex");
+  write_file(dir + "/f.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2x\n");
+  expect_input_error(dir + "/f.off", "'" + dir + "/f.off' line 6: face has fewer indices than it declares");
+  write_file(dir + "/ok.off", "OFF\n3 1 0\n0 0 0\n1e0 0 0 # a comment\n0 +1 0\n3 0 1 2\n");
+  EXPECT_EQ(reading(dir + "/ok.off").points, (std::vector<double>{ 0, 0, 0, 1, 0, 0, 0, 1, 0 }));
+}
+
 // Texture indices other than the vertex ones do not change the mesh (vtkOBJReader gave every
 // face its own points then: spot_uv.obj was 5856 separate triangles).
 TEST(Readers, ObjTextureIndicesDoNotSplitTheMesh)

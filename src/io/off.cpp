@@ -1,6 +1,10 @@
 #include "io/off.h"
 
+#include "io/polygon_soup.h"
+
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -28,6 +32,16 @@ bool next_line(std::istream& in, std::string& line, long& number)
   }
   return false;
 }
+
+// The next word of `s` as a whole number ("12.-06506" is none: stream extraction read it as 12
+// and -6506); false when there is no word or it is not a number of that type.
+template <typename T>
+bool next_number(std::istringstream& s, T& value)
+{
+  std::string word;
+  return static_cast<bool>(s >> word) && parse_number(word.data(), word.data() + word.size(), value);
+}
+
 } // namespace
 
 TriMesh read_off(const std::string& path)
@@ -95,7 +109,8 @@ TriMesh read_off(const std::string& path)
     }
     std::istringstream s(line);
     double x, y, z;
-    if (!(s >> x >> y >> z))
+    if (!next_number(s, x) || !next_number(s, y) || !next_number(s, z) || !std::isfinite(x) ||
+      !std::isfinite(y) || !std::isfinite(z))
     {
       throw fail("bad vertex");
     }
@@ -109,16 +124,16 @@ TriMesh read_off(const std::string& path)
       throw fail("file ends after " + std::to_string(i) + " of " + std::to_string(nf) + " faces");
     }
     std::istringstream s(line);
-    long n;
-    if (!(s >> n) || n < 0 || n > 1000000)
+    std::int64_t n;
+    if (!next_number(s, n) || n < 0 || n > 1000000)
     {
       throw fail("bad face");
     }
     std::vector<int> ids(n);
     for (long k = 0; k < n; ++k)
     {
-      long id;
-      if (!(s >> id))
+      std::int64_t id;
+      if (!next_number(s, id))
       {
         throw fail("face has fewer indices than it declares");
       }
