@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
-#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace srmesh
@@ -23,20 +23,200 @@ std::uint64_t edge_key(int a, int b)
     static_cast<std::uint32_t>(b);
 }
 
+// The faces of every undirected edge of the mesh being refined: an open-addressing table keyed
+// by the edge's two points, with the first two faces in the slot and any further ones (edges of
+// more than two faces) in a side list. Refinement does millions of lookups on inputs of a
+// million faces; a table of one heap vector per edge made building it most of the time.
+class EdgeFaces
+{
+public:
+  explicit EdgeFaces(std::size_t edges) { rehash(edges); }
+
+  bool contains(std::uint64_t k) const { return find(k) >= 0; }
+
+  /// The faces of edge k (empty when k is not an edge).
+  std::vector<int> faces(std::uint64_t k) const
+  {
+    std::vector<int> out;
+    const long i = find(k);
+    if (i >= 0)
+    {
+      const Slot& s = slots_[i];
+      out.assign(s.face, s.face + std::min(s.count, 2));
+      if (s.more >= 0)
+      {
+        out.insert(out.end(), more_[s.more].begin(), more_[s.more].end());
+      }
+    }
+    return out;
+  }
+
+  /// Whether edge k has exactly two faces, and then which.
+  bool two_faces(std::uint64_t k, int& f, int& g) const
+  {
+    const long i = find(k);
+    if (i < 0 || slots_[i].count != 2)
+    {
+      return false;
+    }
+    f = slots_[i].face[0];
+    g = slots_[i].face[1];
+    return true;
+  }
+
+  void add(std::uint64_t k, int f)
+  {
+    Slot& s = slots_[insert(k)];
+    if (s.count < 2)
+    {
+      s.face[s.count] = f;
+    }
+    else
+    {
+      if (s.more < 0)
+      {
+        s.more = static_cast<int>(more_.size());
+        more_.emplace_back();
+      }
+      more_[s.more].push_back(f);
+    }
+    ++s.count;
+  }
+
+  void replace(std::uint64_t k, int from, int to)
+  {
+    Slot& s = slots_[find(k)];
+    for (int j = 0; j < std::min(s.count, 2); ++j)
+    {
+      s.face[j] = s.face[j] == from ? to : s.face[j];
+    }
+    if (s.more >= 0)
+    {
+      std::replace(more_[s.more].begin(), more_[s.more].end(), from, to);
+    }
+  }
+
+  /// Edge k gets exactly the faces f and g.
+  void set(std::uint64_t k, int f, int g)
+  {
+    erase(k);
+    add(k, f);
+    add(k, g);
+  }
+
+  void erase(std::uint64_t k)
+  {
+    const long i = find(k);
+    if (i >= 0)
+    {
+      slots_[i] = Slot{};
+      slots_[i].key = kErased;
+      --live_;
+    }
+  }
+
+private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
+  static constexpr std::uint64_t kErased = kEmpty - 1;
+
+  struct Slot
+  {
+    std::uint64_t key = kEmpty;
+    int count = 0;
+    int face[2] = { -1, -1 };
+    int more = -1; ///< index into more_ of the faces after the first two
+  };
+
+  std::size_t home(std::uint64_t k) const
+  {
+    return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+  }
+
+  long find(std::uint64_t k) const
+  {
+    for (std::size_t i = home(k);; i = (i + 1) & mask_)
+    {
+      if (slots_[i].key == k)
+      {
+        return static_cast<long>(i);
+      }
+      if (slots_[i].key == kEmpty)
+      {
+        return -1;
+      }
+    }
+  }
+
+  std::size_t insert(std::uint64_t k)
+  {
+    const long found = find(k);
+    if (found >= 0)
+    {
+      return static_cast<std::size_t>(found);
+    }
+    if (10 * (used_ + 1) > 7 * slots_.size())
+    {
+      rehash(live_ + 1);
+    }
+    std::size_t i = home(k);
+    while (slots_[i].key != kEmpty && slots_[i].key != kErased)
+    {
+      i = (i + 1) & mask_;
+    }
+    used_ += slots_[i].key == kEmpty ? 1 : 0;
+    ++live_;
+    slots_[i] = Slot{};
+    slots_[i].key = k;
+    return i;
+  }
+
+  // A table at most half full for `edges` edges; erased slots are dropped.
+  void rehash(std::size_t edges)
+  {
+    std::size_t size = 16;
+    while (size < 2 * edges)
+    {
+      size *= 2;
+    }
+    std::vector<Slot> old(size);
+    old.swap(slots_);
+    mask_ = size - 1;
+    used_ = live_;
+    for (const Slot& s : old)
+    {
+      if (s.key != kEmpty && s.key != kErased)
+      {
+        std::size_t i = home(s.key);
+        while (slots_[i].key != kEmpty)
+        {
+          i = (i + 1) & mask_;
+        }
+        slots_[i] = s;
+      }
+    }
+  }
+
+  std::vector<Slot> slots_;
+  std::vector<std::vector<int>> more_;
+  std::size_t mask_ = 0;
+  std::size_t live_ = 0; ///< edges in the table
+  std::size_t used_ = 0; ///< slots not empty (edges and erased ones)
+};
+
 // The mesh being refined: faces plus the faces of every undirected edge.
 class Refiner
 {
 public:
   Refiner(const TriMesh& mesh, const RefineOptions& options)
     : o_(options)
+    , edges_(mesh.faces.size() * 3 / 2 + 16)
   {
     r_.mesh = mesh;
-    edges_.reserve(mesh.faces.size() * 2);
     for (int f = 0; f < r_.mesh.num_faces(); ++f)
     {
       for (int k = 0; k < 3; ++k)
       {
-        edges_[key(f, k)].push_back(f);
+        edges_.add(key(f, k), f);
       }
     }
   }
@@ -46,10 +226,26 @@ public:
   // slivers. Stops (without an error) when the point budget is spent.
   void refine()
   {
+    // Every edge once, in the iteration order of a hash set of the edge keys filled in face
+    // order. The flips of the first legalisation depend on the order the edges are visited in
+    // (a fan of slivers can be legalised several ways), and the results downstream are
+    // sensitive to them; this order is deterministic for a given standard library.
     std::vector<std::pair<int, int>> all;
-    for (const auto& [k, faces] : edges_)
     {
-      all.emplace_back(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu));
+      std::unordered_set<std::uint64_t> keys;
+      keys.reserve(r_.mesh.faces.size() * 2);
+      for (int f = 0; f < r_.mesh.num_faces(); ++f)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          keys.insert(key(f, k));
+        }
+      }
+      all.reserve(keys.size());
+      for (const std::uint64_t k : keys)
+      {
+        all.emplace_back(static_cast<int>(k >> 32), static_cast<int>(k & 0xffffffffu));
+      }
     }
     legalize(all); // the input's own non-Delaunay flat pairs first
     for (const auto& [a, b] : all)
@@ -61,8 +257,8 @@ public:
     {
       const auto [a, b] = queue_.top().second;
       queue_.pop();
-      const auto it = edges_.find(edge_key(a, b));
-      if (it == edges_.end())
+      const std::vector<int> faces = edges_.faces(edge_key(a, b));
+      if (faces.empty())
       {
         continue; // split or flipped earlier
       }
@@ -72,7 +268,7 @@ public:
         break;
       }
       std::vector<std::pair<int, int>> link;
-      split(a, b, it->second, link);
+      split(a, b, faces, link);
       ++r_.splits;
       legalize(link);
       push_fresh();
@@ -126,7 +322,7 @@ private:
   {
     for (const auto& [a, b] : fresh_)
     {
-      if (edges_.count(edge_key(a, b)))
+      if (edges_.contains(edge_key(a, b)))
       {
         push_if_long(a, b);
       }
@@ -147,15 +343,9 @@ private:
     return -1;
   }
 
-  void replace_face(std::uint64_t k, int from, int to)
-  {
-    std::vector<int>& faces = edges_.at(k);
-    std::replace(faces.begin(), faces.end(), from, to);
-  }
-
   // Splits edge {a, b} at its midpoint m in every face using it: face (u, v, w) with u -> v
   // the edge becomes (u, m, w) and a new face (m, v, w).
-  int split(int a, int b, std::vector<int> faces, std::vector<std::pair<int, int>>& link)
+  int split(int a, int b, const std::vector<int>& faces, std::vector<std::pair<int, int>>& link)
   {
     const int m = r_.mesh.num_vertices();
     r_.mesh.points.push_back(0.5 * (r_.mesh.points[a] + r_.mesh.points[b]));
@@ -173,12 +363,11 @@ private:
       const int g = r_.mesh.num_faces();
       r_.mesh.faces[f] = { u, m, w };
       r_.mesh.faces.push_back({ m, v, w });
-      edges_[edge_key(u, m)].push_back(f);
-      edges_[edge_key(m, v)].push_back(g);
-      std::vector<int>& mw = edges_[edge_key(m, w)];
-      mw.push_back(f);
-      mw.push_back(g);
-      replace_face(edge_key(v, w), f, g);
+      edges_.add(edge_key(u, m), f);
+      edges_.add(edge_key(m, v), g);
+      edges_.add(edge_key(m, w), f);
+      edges_.add(edge_key(m, w), g);
+      edges_.replace(edge_key(v, w), f, g);
       fresh_.emplace_back(u, m);
       fresh_.emplace_back(m, v);
       fresh_.emplace_back(m, w);
@@ -193,12 +382,11 @@ private:
   // a -> b is the edge's direction in its first face, c and d the opposite corners.
   bool flippable(int& a, int& b, int& c, int& d) const
   {
-    const auto it = edges_.find(edge_key(a, b));
-    if (it == edges_.end() || it->second.size() != 2)
+    int f = -1, g = -1;
+    if (!edges_.two_faces(edge_key(a, b), f, g))
     {
       return false;
     }
-    const int f = it->second[0], g = it->second[1];
     const Face& t = r_.mesh.faces[f];
     for (int k = 0; k < 3; ++k)
     {
@@ -210,7 +398,7 @@ private:
       }
     }
     d = opposite(g, a, b);
-    if (c == d || edges_.count(edge_key(c, d)))
+    if (c == d || edges_.contains(edge_key(c, d)))
     {
       return false;
     }
@@ -246,8 +434,8 @@ private:
   // Faces (a, b, c) and (b, a, d) become (c, a, d) and (d, b, c).
   void flip(int a, int b, int c, int d)
   {
-    std::vector<int> faces = edges_.at(edge_key(a, b));
-    int f = faces[0], g = faces[1];
+    int f = -1, g = -1;
+    edges_.two_faces(edge_key(a, b), f, g);
     if (opposite(f, a, b) != c)
     {
       std::swap(f, g);
@@ -255,14 +443,14 @@ private:
     edges_.erase(edge_key(a, b));
     r_.mesh.faces[f] = { c, a, d };
     r_.mesh.faces[g] = { d, b, c };
-    replace_face(edge_key(a, d), g, f);
-    replace_face(edge_key(b, c), f, g);
-    edges_[edge_key(c, d)] = { f, g };
+    edges_.replace(edge_key(a, d), g, f);
+    edges_.replace(edge_key(b, c), f, g);
+    edges_.set(edge_key(c, d), f, g);
   }
 
   const RefineOptions& o_;
   RefinedMesh r_;
-  std::unordered_map<std::uint64_t, std::vector<int>> edges_;
+  EdgeFaces edges_;
   std::priority_queue<std::pair<double, std::pair<int, int>>> queue_; ///< edges to split
   std::vector<std::pair<int, int>> fresh_; ///< edges made since the queue was last fed
 };
