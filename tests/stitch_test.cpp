@@ -697,7 +697,7 @@ TEST(StitchInvariants, FinishRecordsAndChecksEveryPass)
   r.face_segment.assign(r.mesh.faces.size(), 0);
   FinishOptions options;
   options.check_invariants = true;
-  finish_plain(r, sphere, SurfaceProjector(sphere), options);
+  finish_plain(r, SurfaceProjector(sphere), options);
   ASSERT_FALSE(r.passes.empty());
   EXPECT_EQ(r.passes.front().name, "relax_on_surface");
   EXPECT_EQ(r.passes.back().name, "fix_degenerate_triangles");
@@ -728,8 +728,8 @@ TEST(StitchInvariants, FoldedCountsDoNotChangeTheFinish)
   plain.face_segment = counted.face_segment;
   FinishOptions with, without;
   with.count_folded = true;
-  finish_plain(counted, sphere, projector, with);
-  finish_plain(plain, sphere, projector, without);
+  finish_plain(counted, projector, with);
+  finish_plain(plain, projector, without);
   EXPECT_EQ(counted.mesh.points, plain.mesh.points);
   EXPECT_EQ(counted.mesh.faces, plain.mesh.faces);
   ASSERT_EQ(counted.passes.size(), plain.passes.size());

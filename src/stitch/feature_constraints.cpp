@@ -42,7 +42,25 @@ bool FeatureConstraints::any() const
 FeatureProjector::FeatureProjector(const TriMesh& input, const FeatureLines& lines)
   : input_(&input)
   , lines_(&lines)
+  , own_query_(std::make_unique<ClosestPointQuery>(input))
+  , all_query_(own_query_.get())
 {
+  build_regions();
+}
+
+FeatureProjector::FeatureProjector(const ClosestPointQuery& input_query, const FeatureLines& lines)
+  : input_(&input_query.mesh())
+  , lines_(&lines)
+  , all_query_(&input_query)
+{
+  build_regions();
+}
+
+// The input's face normals and one closest-point query per smooth region.
+void FeatureProjector::build_regions()
+{
+  const TriMesh& input = *input_;
+  const FeatureLines& lines = *lines_;
   face_normals_.resize(input.faces.size());
   for (std::size_t f = 0; f < input.faces.size(); ++f)
   {
@@ -58,7 +76,6 @@ FeatureProjector::FeatureProjector(const TriMesh& input, const FeatureLines& lin
   {
     region_query_[r] = std::make_unique<ClosestPointQuery>(input, std::move(faces[r]));
   }
-  all_query_ = std::make_unique<ClosestPointQuery>(input);
 }
 
 FeatureProjector::~FeatureProjector() = default;

@@ -56,6 +56,9 @@ class FeatureProjector
 {
 public:
   FeatureProjector(const TriMesh& input, const FeatureLines& lines);
+  /// With the caller's closest-point query of the whole input (`input.mesh()`), which must
+  /// outlive the projector.
+  FeatureProjector(const ClosestPointQuery& input, const FeatureLines& lines);
   ~FeatureProjector();
   const FeatureLines& lines() const { return *lines_; }
   const TriMesh& input() const { return *input_; }
@@ -68,11 +71,14 @@ public:
   Vec3 onto_region(int r, const Vec3& p, Vec3* normal = nullptr, int* face = nullptr) const;
 
 private:
+  void build_regions();
+
   const TriMesh* input_;
   const FeatureLines* lines_;
   std::vector<Vec3> face_normals_;
   std::vector<std::unique_ptr<ClosestPointQuery>> region_query_;
-  std::unique_ptr<ClosestPointQuery> all_query_;
+  std::unique_ptr<ClosestPointQuery> own_query_; ///< the whole input's, when not given
+  const ClosestPointQuery* all_query_ = nullptr;
 };
 
 /// Picks output edge paths along the feature lines, moves their vertices onto the lines and

@@ -104,13 +104,13 @@ std::vector<char> per_vertex(std::vector<char> flags, const TriMesh& mesh)
 // partial threshold are snapped once more (a partially snapped vertex may go farther), then the
 // repair runs around the new snaps with every snapped vertex held but free to shift a little in
 // its tangent plane.
-void second_snap(FinishResult& r, const TriMesh& input, const SurfaceProjector& projector,
+void second_snap(FinishResult& r, const SurfaceProjector& projector,
   const FinishOptions& o, RepairOptions repair, PassLog& pass)
 {
   SnapOptions second = o.snap;
   second.threshold = std::max(second.threshold, second.partial_threshold);
   second.max_snaps = std::max(o.second_snap_min, r.mesh.num_vertices() / o.second_snap_vertices);
-  const SnapResult again = snap_to_missed_points(r.mesh, input, second);
+  const SnapResult again = snap_to_missed_points(r.mesh, projector.surface_query(), second);
   pass("second_snap", again.snapped);
   if (again.snapped <= 0)
   {
@@ -228,7 +228,7 @@ RepairOptions feature_repair(RepairOptions repair, const TriMesh& mesh,
 
 } // namespace
 
-void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector& projector,
+void finish_plain(FinishResult& r, const SurfaceProjector& projector,
   const FinishOptions& o)
 {
   TriMesh& mesh = r.mesh;
@@ -255,7 +255,7 @@ void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector&
         pass("relax_on_surface", relax_on_surface(mesh, projector, relax).moves_rejected);
     }
   }
-  r.snap = snap_to_missed_points(mesh, input, snap_options(o));
+  r.snap = snap_to_missed_points(mesh, projector.surface_query(), snap_options(o));
   pass("snap_to_missed_points", r.snap.snapped);
   if (r.snap.snapped > 0 && o.relax.iterations > 0)
   {
@@ -292,7 +292,7 @@ void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector&
     pass("repair_bad_triangles", r.repair.moves + r.repair.flips);
     if (o.second_snap && o.snap.threshold > 0)
     {
-      second_snap(r, input, projector, o, repair, pass);
+      second_snap(r, projector, o, repair, pass);
     }
   }
   finish_boundary(r, projector, o, pass);
@@ -311,7 +311,7 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
   {
     return false;
   }
-  const FeatureProjector fp(input, lines);
+  const FeatureProjector fp(projector.surface_query(), lines);
   TriMesh work = r.mesh;
   FeatureConstraints fc = constrain_to_features(work, fp, fo.chains);
   r.feature_chains = fc.chains_found;
@@ -362,7 +362,7 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
     }
   }
   const std::vector<Vec3> before_snap = mesh.points;
-  r.snap = snap_to_missed_points(mesh, input, snap_options(o));
+  r.snap = snap_to_missed_points(mesh, projector.surface_query(), snap_options(o));
   RelaxOptions around = half;
   around.fixed = undo_snaps_at_features(mesh, before_snap, fc, fo.snap_undo_angle, r.snap);
   pass("snap_to_missed_points", r.snap.snapped);

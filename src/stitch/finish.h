@@ -178,11 +178,12 @@ struct FinishResult
   int invariant_checks = 0;       ///< passes after which the invariants were checked
 };
 
-/// The plain finish of `r.mesh` (already projected onto `input`): relax, flip, relax, snap,
-/// relax around the snaps, the last flips and vertex moves, far-edge flips, the local repair,
-/// the second snap and repair, the boundary passes and the zero-area safety net.
-void finish_plain(FinishResult& r, const TriMesh& input, const SurfaceProjector& projector,
-  const FinishOptions& options);
+/// The plain finish of `r.mesh` (already projected onto the projector's surface, the input):
+/// relax, flip, relax, snap, relax around the snaps, the last flips and vertex moves, far-edge
+/// flips, the local repair, the second snap and repair, the boundary passes and the zero-area
+/// safety net.
+void finish_plain(
+  FinishResult& r, const SurfaceProjector& projector, const FinishOptions& options);
 
 /// The same passes with feature constraints (constrained relaxation, the feature band, flips
 /// that never cut a line, the local repair without flips). Returns false and leaves `r.mesh`

@@ -175,16 +175,26 @@ double mean_edge_length(const TriMesh& mesh)
 
 SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options)
 {
+  if (options.threshold <= 0 || options.passes <= 0 || mesh.faces.empty())
+  {
+    return SnapResult();
+  }
+  return snap_to_missed_points(mesh, ClosestPointQuery(input), options);
+}
+
+SnapResult snap_to_missed_points(
+  TriMesh& mesh, const ClosestPointQuery& in_query, const SnapOptions& options)
+{
   SnapResult result;
   if (options.threshold <= 0 || options.passes <= 0 || mesh.faces.empty())
   {
     return result;
   }
+  const TriMesh& input = in_query.mesh();
   const double diagonal = bounding_box_diagonal(input.points);
   const double resolution = options.edge_ratio * mean_edge_length(mesh);
   const double tau = std::max(options.threshold * diagonal, resolution);
   const double tau_partial = std::max(options.partial_threshold * diagonal, resolution);
-  const ClosestPointQuery in_query(input);
   const Topology topo(mesh);
   const Topology in_topo(input);
   const int n_in = input.num_vertices();

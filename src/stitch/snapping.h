@@ -4,6 +4,7 @@
 // Connectivity is kept.
 #pragma once
 
+#include "mesh/closest_point.h"
 #include "mesh/tri_mesh.h"
 
 #include <vector>
@@ -58,5 +59,9 @@ struct SnapResult
 
 /// Moves vertices of `mesh` (which must be oriented like `input`) onto far input vertices.
 SnapResult snap_to_missed_points(TriMesh& mesh, const TriMesh& input, const SnapOptions& options = {});
+/// The same with the caller's closest-point query of the whole input (`input.mesh()`), so that
+/// the stages of one run share one tree.
+SnapResult snap_to_missed_points(
+  TriMesh& mesh, const ClosestPointQuery& input, const SnapOptions& options = {});
 
 } // namespace srmesh

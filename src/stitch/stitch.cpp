@@ -121,7 +121,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   {
     feature_finish.run(features);
   }
-  finish_plain(result, input, projector, finish);
+  finish_plain(result, projector, finish);
   if (options.threads < 2)
   {
     features();
