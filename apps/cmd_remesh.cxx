@@ -212,6 +212,10 @@ int remesh_main(int argc, char** argv)
             << " points), segmentation " << t.segmentation << " (" << pipeline.core.segmentations
             << " runs), patches " << t.patches << ", fit " << t.fit << ", stitch " << t.stitch
             << "\n";
+  const srmesh::RemeshMemory& m = pipeline.core.peak_mb;
+  std::cerr << "remesh: peak MB after: clean " << m.clean << ", curvature " << m.curvature
+            << ", sampling " << m.sampling << ", segmentation " << m.segmentation << ", patches "
+            << m.patches << ", fit " << m.fit << ", stitch " << m.stitch << "\n";
   if (!stages.empty())
   {
     srmesh::cli::write_stages(pipeline, stages);

@@ -97,6 +97,20 @@ TEST(Remesh, KittenGenusOneAtThirtyPercent)
   EXPECT_LE(r.quality->GetHausdorffPctDiag(), 1.5);
 }
 
+TEST(Remesh, PeakMemoryAfterEachStageOnlyGrows)
+{
+  const RemeshRun r = remesh("kitten.ply", 1500);
+  const RemeshMemory& m = r.pipeline.core.peak_mb;
+  EXPECT_EQ(m.sampling, 0.0) << "the kitten is fine enough for 1500 vertices: no resampling";
+  const std::vector<double> ran = { m.clean, m.curvature, m.segmentation, m.patches, m.fit,
+    m.stitch };
+  EXPECT_GT(ran.front(), 1.0) << "a process holding VTK and a mesh uses more than 1 MB";
+  for (std::size_t i = 1; i < ran.size(); ++i)
+  {
+    EXPECT_GE(ran[i], ran[i - 1]) << "stage " << i;
+  }
+}
+
 TEST(Remesh, GenusTwo)
 {
   const RemeshRun r = remesh("eight.ply", 300);

@@ -12,6 +12,8 @@
 #include <thread>
 #include <utility>
 
+#include <sys/resource.h>
+
 namespace srmesh
 {
 
@@ -22,6 +24,13 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t)
 {
   return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// The process's peak resident memory so far, MB (Linux reports ru_maxrss in kB).
+double peak_resident_mb()
+{
+  rusage usage{};
+  return getrusage(RUSAGE_SELF, &usage) == 0 ? usage.ru_maxrss / 1024.0 : 0.0;
 }
 
 // One pass of stages 3-5 (segmentation, patches, fit, stitch, zero-area repair).
@@ -147,6 +156,7 @@ void Remesher::clean_input()
   co.progress = stage_progress("clean", 0.0, 0.03);
   r_.clean = clean_mesh(input_, co);
   r_.seconds.clean += since(t);
+  r_.peak_mb.clean = peak_resident_mb();
   if (o_.cleaned)
   {
     o_.cleaned(r_.clean);
@@ -217,6 +227,7 @@ void Remesher::compute_curvature_density()
     r_.stages.curvature = std::move(c);
   }
   r_.seconds.curvature += since(t);
+  r_.peak_mb.curvature = peak_resident_mb();
 }
 
 // The longest edge stages 3-5 may see: sampling_edge_ratio times the edge of equilateral
@@ -256,6 +267,7 @@ void Remesher::sample_surface()
   surface_ = &refined_;
   r_.sampled_points = refined_.num_vertices();
   r_.seconds.sampling += since(t);
+  r_.peak_mb.sampling = peak_resident_mb();
 }
 
 void Remesher::segment(Pass& pass, int sites)
@@ -270,6 +282,7 @@ void Remesher::segment(Pass& pass, int sites)
   auto t = Clock::now();
   pass.segmentation = segment_mesh(*surface_, so);
   r_.seconds.segmentation += since(t);
+  r_.peak_mb.segmentation = peak_resident_mb();
   ++r_.segmentations;
 
   PatchOptions po = o_.patches;
@@ -277,6 +290,7 @@ void Remesher::segment(Pass& pass, int sites)
   t = Clock::now();
   pass.layout = build_patches(*surface_, pass.segmentation, po);
   r_.seconds.patches += since(t);
+  r_.peak_mb.patches = peak_resident_mb();
   pass.sites = sites;
 }
 
@@ -367,6 +381,7 @@ void Remesher::fit_and_stitch(Pass& pass)
   auto t = Clock::now();
   pass.submeshes = fit_submeshes(*surface_, pass.segmentation, pass.layout, fo);
   r_.seconds.fit += since(t);
+  r_.peak_mb.fit = peak_resident_mb();
 
   const bool semi_regular = o_.connectivity == Connectivity::SemiRegular;
   StitchOptions so = o_.stitch;
@@ -379,6 +394,7 @@ void Remesher::fit_and_stitch(Pass& pass)
   t = Clock::now();
   pass.stitch = stitch_submeshes(r_.clean.mesh, pass.layout, pass.submeshes, so);
   r_.seconds.stitch += since(t);
+  r_.peak_mb.stitch = peak_resident_mb();
   ++r_.full_runs;
 
   if (o_.keep_stages)

@@ -115,6 +115,14 @@ struct RemeshSeconds
   double total = 0;
 };
 
+/// The process's peak resident memory in MB (getrusage) when each stage last ended. Peaks only
+/// grow, so the first stage whose figure reaches the last one is where the peak was reached
+/// (diagnostics for the benchmarks; 0 for a stage that did not run).
+struct RemeshMemory
+{
+  double clean = 0, curvature = 0, sampling = 0, segmentation = 0, patches = 0, fit = 0, stitch = 0;
+};
+
 /// The stage results of the kept pass (with RemeshOptions::keep_stages).
 struct RemeshStages
 {
@@ -146,6 +154,7 @@ struct RemeshResult
   StitchResult stitch;
   ZeroAreaRepair zero_area;
   RemeshSeconds seconds;
+  RemeshMemory peak_mb;
   std::vector<std::string> notes;
   RemeshStages stages;           ///< filled with RemeshOptions::keep_stages
   /// With Connectivity::SemiRegular: the base mesh and every level, the last one `mesh`.
