@@ -49,7 +49,6 @@ SurfaceProjector::SurfaceProjector(const TriMesh& surface)
     face_normals_[f] = len > 0 ? Vec3(n / len) : Vec3::UnitZ();
   }
   const Topology topo(surface);
-  boundary_edges_.points = surface.points;
   for (int e = 0; e < topo.num_edges(); ++e)
   {
     if (topo.is_boundary_edge(e))
@@ -60,6 +59,7 @@ SurfaceProjector::SurfaceProjector(const TriMesh& surface)
   }
   if (!boundary_edges_.faces.empty())
   {
+    boundary_edges_.points = surface.points; // a copy only where there is a boundary
     boundary_query_ = std::make_unique<ClosestPointQuery>(boundary_edges_);
   }
 }

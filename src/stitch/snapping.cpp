@@ -196,7 +196,11 @@ SnapResult snap_to_missed_points(
   const double tau = std::max(options.threshold * diagonal, resolution);
   const double tau_partial = std::max(options.partial_threshold * diagonal, resolution);
   const Topology topo(mesh);
-  const Topology in_topo(input);
+  std::vector<char> in_used(input.points.size(), 0);
+  for (const Face& f : input.faces)
+  {
+    in_used[f[0]] = in_used[f[1]] = in_used[f[2]] = 1;
+  }
   const int n_in = input.num_vertices();
   std::vector<char> moved(mesh.points.size(), 0);
   // Pass 0 measures every input vertex; later passes only those that were farther than half
@@ -207,7 +211,7 @@ SnapResult snap_to_missed_points(
   std::vector<int> active;
   for (int v = 0; v < n_in; ++v)
   {
-    if (in_topo.is_used(v))
+    if (in_used[v])
     {
       active.push_back(v);
     }
