@@ -3,13 +3,76 @@
 
 #include <vtkObject.h>
 
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <string>
 
 #include <malloc.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace
 {
+constexpr off_t kHugePageInputBytes = 16 * 1024 * 1024;
+
+// Whether some argument names a regular file of at least kHugePageInputBytes.
+bool has_large_file_argument(int argc, char** argv)
+{
+  for (int i = 2; i < argc; ++i)
+  {
+    struct stat st;
+    if (::stat(argv[i], &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= kHugePageInputBytes)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A run on a large input file starts itself again with the glibc tunable
+// glibc.malloc.hugetlb=1, which makes malloc ask for transparent huge pages for its large
+// blocks. glibc serves every block over 32 MB from a fresh mapping, so each big array of a big
+// mesh is page-faulted in again; where page faults are slow that is a large part of the run
+// (docs/speed.md: 20-32% of it at 2.2M vertices). Tunables are read at start-up only, hence the
+// restart. The output does not change. Skipped when the tunable is already set (either way),
+// when SRMESH_HUGE_PAGES=0, when the kernel gives huge pages only on request and not at all
+// ("never"), or when the restart fails.
+void restart_with_huge_pages_for_large_inputs(int argc, char** argv)
+{
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const char* wanted = std::getenv("SRMESH_HUGE_PAGES");
+  if ((tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) ||
+    (wanted && std::strcmp(wanted, "0") == 0) || !has_large_file_argument(argc, argv))
+  {
+    return;
+  }
+  std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string mode;
+  std::getline(thp, mode);
+  if (mode.find("[madvise]") == std::string::npos)
+  {
+    return; // "[always]" needs no request, "[never]" grants none
+  }
+  const std::string old = tunables ? tunables : "";
+  const std::string value = (old.empty() ? "" : old + ":") + "glibc.malloc.hugetlb=1";
+  if (::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
+  {
+    return;
+  }
+  ::execv("/proc/self/exe", argv);
+  // The restart failed: run as we are.
+  if (tunables)
+  {
+    ::setenv("GLIBC_TUNABLES", old.c_str(), 1);
+  }
+  else
+  {
+    ::unsetenv("GLIBC_TUNABLES");
+  }
+}
+
 void print_help()
 {
   std::cout << "usage: srmesh <command> [arguments]   (srmesh <command> --help for details)\n\n"
@@ -27,6 +90,7 @@ void print_help()
 
 int main(int argc, char** argv)
 {
+  restart_with_huge_pages_for_large_inputs(argc, argv);
   // Every stage allocates and frees arrays of tens of MB on a large mesh (topologies, trees,
   // conversions). With glibc's default dynamic mmap threshold each of them is a fresh mapping
   // that is page-faulted in and zeroed again; at half a million vertices that was a large part

@@ -23,6 +23,7 @@
 #include <sstream>
 #include <string>
 #include <csignal>
+#include <cstdio>
 #include <dirent.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -663,4 +664,28 @@ TEST(Cli, ABadInputIsExit3InEveryCommand)
     EXPECT_EQ(r.code, 3) << command;
     EXPECT_EQ(r.err.substr(r.err.rfind("srmesh: error:")), nothing) << command;
   }
+}
+
+// An input of 16 MB or more makes srmesh start itself again with glibc's huge-page tunable
+// (apps/srmesh.cxx): the run must see the same arguments and give the same output as a run
+// without the restart.
+TEST(Cli, ALargeInputGivesTheSameResultWithTheHugePageRestart)
+{
+  std::string obj = "# a tetrahedron behind 16 MB of comments\n";
+  const std::string comment = "# " + std::string(1000, 'x') + "\n";
+  while (obj.size() < 17u * 1024u * 1024u)
+  {
+    obj += comment;
+  }
+  obj += "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  const std::string big = temp_dir() + "/large.obj";
+  write_file(big, obj);
+  const CliRun restarted = run_srmesh("stats " + q(big) + " --json");
+  const CliRun plain = run_srmesh("stats " + q(big) + " --json", "SRMESH_HUGE_PAGES=0");
+  EXPECT_EQ(restarted.code, 0) << restarted.err;
+  EXPECT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(restarted.out.find("\"vertices\": 4,"), std::string::npos) << restarted.out;
+  EXPECT_EQ(restarted.out, plain.out);
+  EXPECT_EQ(restarted.err, plain.err);
+  std::remove(big.c_str());
 }
