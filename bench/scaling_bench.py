@@ -30,6 +30,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+from compare_bench import cpu_model, timed  # noqa: E402 (the bench folder's shared helpers)
 
 QEM_SCRIPT = r"""
 import sys, vtk
@@ -73,22 +75,12 @@ def bunny(meshes, level, path):
     return r.GetOutput().GetNumberOfPoints()
 
 
-def timed(cmd, timeout):
-    """Runs cmd under /usr/bin/time -v: (returncode, stdout, stderr, wall s, peak MB)."""
-    try:
-        p = subprocess.run(["/usr/bin/time", "-v"] + cmd, capture_output=True, text=True,
-                           timeout=timeout)
-    except subprocess.TimeoutExpired:
+def run_timed(cmd, timeout):
+    """compare_bench.timed's run as (returncode, stdout, stderr, wall s, peak MB)."""
+    proc, wall, mb = timed(cmd, timeout=timeout)
+    if proc is None:
         return None, "", "timed out after %d s" % timeout, float("nan"), float("nan")
-    wall = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (\S+)", p.stderr)
-    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", p.stderr)
-    seconds = float("nan")
-    if wall:
-        seconds = 0.0
-        for part in wall.group(1).split(":"):
-            seconds = 60.0 * seconds + float(part)
-    return (p.returncode, p.stdout, p.stderr, seconds,
-            int(rss.group(1)) / 1024.0 if rss else float("nan"))
+    return proc.returncode, proc.stdout, proc.stderr, wall, mb
 
 
 def numbers_after(label, text):
@@ -166,8 +158,9 @@ def main():
         target = int(round(0.1 * nv))
         print("level %d: %d vertices, target %d" % (level, nv, target), flush=True)
         out = os.path.join(args.dir, "srmesh_%d.ply" % level)
-        rc, _, err, wall, mb = timed([args.srmesh, "remesh", src, "-o", out, "--target-vertices",
-                                      str(target), "--threads", str(args.threads)], args.timeout)
+        rc, _, err, wall, mb = run_timed([args.srmesh, "remesh", src, "-o", out,
+                                          "--target-vertices", str(target), "--threads",
+                                          str(args.threads)], args.timeout)
         made = re.search(r"remesh: (\d+) vertices", err)
         row = {"level": level, "input": nv, "method": "srmesh", "rc": rc, "wall": wall, "mb": mb,
                "vertices": int(made.group(1)) if made else None, "out": out}
@@ -178,7 +171,7 @@ def main():
             row["error"] = err.strip().splitlines()[-1:] if err.strip() else ["exit %s" % rc]
         if level == args.threads_level and rc == 0:
             out1 = os.path.join(args.dir, "srmesh_%d_t1.ply" % level)
-            rc1, _, _, wall1, mb1 = timed([args.srmesh, "remesh", src, "-o", out1,
+            rc1, _, _, wall1, mb1 = run_timed([args.srmesh, "remesh", src, "-o", out1,
                                            "--target-vertices", str(target), "--threads", "1"],
                                           args.timeout)
             same = rc1 == 0 and open(out, "rb").read() == open(out1, "rb").read()
@@ -189,13 +182,13 @@ def main():
         if have_acvd:
             adir = os.path.join(args.dir, "acvd_%d" % level) + os.sep
             os.makedirs(adir, exist_ok=True)
-            rc, _, err, wall, mb = timed([args.acvd, src, str(target), "0", "-d", "0", "-o", adir],
-                                         args.timeout)
+            rc, _, err, wall, mb = run_timed(
+                [args.acvd, src, str(target), "0", "-d", "0", "-o", adir], args.timeout)
             rows.append({"level": level, "input": nv, "method": "ACVD", "rc": rc, "wall": wall,
                          "mb": mb, "vertices": None,
                          "out": os.path.join(adir, "simplification.ply")})
         qout = os.path.join(args.dir, "qem_%d.ply" % level)
-        rc, so, err, wall, mb = timed(["/usr/bin/python3", qem_script, src, qout, "0.9"],
+        rc, so, err, wall, mb = run_timed(["/usr/bin/python3", qem_script, src, qout, "0.9"],
                                       args.timeout)
         rows.append({"level": level, "input": nv, "method": "QEM", "rc": rc, "wall": wall,
                      "mb": mb, "vertices": int(so.split()[0]) if rc == 0 and so.split() else None,
@@ -210,12 +203,7 @@ def main():
                 print("  %-6s rc %s  %.1f s  %.0f MB" % (r["method"], r["rc"], r["wall"],
                                                           r["mb"]), flush=True)
 
-    cpu = "?"
-    try:
-        with open("/proc/cpuinfo") as f:
-            cpu = re.search(r"model name\s*: (.*)", f.read()).group(1)
-    except (OSError, AttributeError):
-        pass
+    cpu = cpu_model()
     try:
         commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
                                 capture_output=True, text=True).stdout.strip() or "?"
