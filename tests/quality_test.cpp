@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <utility>
 
 using namespace srmesh;
@@ -64,6 +67,73 @@ TEST(TriangleQuality, KnownSliver)
   // A needle: three nearly collinear points still get an accurate tiny angle.
   EXPECT_NEAR(triangle_min_angle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 1e-9, 0)),
     std::atan2(1e-9, 2.0) * 180 / M_PI, 1e-15);
+}
+
+TEST(TriangleQuality, MinAngleIsTheSmallestOfTheThreeCornersExactly)
+{
+  // triangle_min_angle computes one corner when the shortest side is clear; it must give, bit
+  // for bit, the smallest of the three corner angles: on random, isosceles, equilateral, thin
+  // and collapsed triangles.
+  auto corner = [](const Vec3& p, const Vec3& q, const Vec3& r) {
+    const Vec3 u = q - p, v = r - p;
+    return u.squaredNorm() == 0 || v.squaredNorm() == 0 ? 0.0
+                                                        : std::atan2(u.cross(v).norm(), u.dot(v));
+  };
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  auto random = [&] { return Vec3(n(rng), n(rng), n(rng)); };
+  for (int i = 0; i < 60000; ++i)
+  {
+    const Vec3 a = random(), b = random();
+    const Vec3 m = 0.5 * (a + b);
+    const Vec3 side = (b - a).cross(random()).normalized();
+    Vec3 c = random();
+    switch (i % 5)
+    {
+      case 1: c = m + side * (b - a).norm() * std::sqrt(0.75); break; // equilateral
+      case 2: c = m + side * n(rng) * std::pow(10.0, -(i % 13)); break; // isosceles to needle
+      case 3: c = a + (b - a) * 1e-7 + random() * 1e-3; break;       // two corners close
+      case 4: c = (i % 2) ? b : a + 0.5 * (b - a);                    // collapsed
+    }
+    const double expected =
+      std::min({ corner(a, b, c), corner(b, c, a), corner(c, a, b) }) * 180.0 / M_PI;
+    ASSERT_EQ(triangle_min_angle(a, b, c), expected) << "triangle " << i;
+  }
+}
+
+TEST(ClosestPoint, TreeGivesTheBruteForceAnswer)
+{
+  // Against every triangle tested in turn:
+  // points on, near and far from a torus, and from a subset of its faces.
+  const TriMesh torus = test::torus(40, 20, 2.0, 0.5);
+  std::vector<int> half;
+  for (int f = 0; f < torus.num_faces(); f += 2)
+  {
+    half.push_back(f);
+  }
+  const ClosestPointQuery all(torus), some(torus, half);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int i = 0; i < 3000; ++i)
+  {
+    const Vec3 p = i % 3 == 0 ? torus.points[i % torus.num_vertices()] : Vec3(u(rng), u(rng), u(rng) / 3);
+    for (const bool subset : { false, true })
+    {
+      double best = std::numeric_limits<double>::infinity();
+      const std::vector<int>& faces = subset ? half : std::vector<int>();
+      const int count = subset ? static_cast<int>(half.size()) : torus.num_faces();
+      for (int k = 0; k < count; ++k)
+      {
+        const Face& t = torus.faces[subset ? faces[k] : k];
+        const Vec3 q = closest_point_on_triangle(p, torus.points[t[0]], torus.points[t[1]], torus.points[t[2]]);
+        best = std::min(best, (q - p).squaredNorm());
+      }
+      const ClosestPointQuery::Hit hit = (subset ? some : all).closest(p);
+      ASSERT_EQ(hit.distance2, best) << "point " << i << (subset ? " (subset)" : "");
+      const Face& t = torus.faces[hit.face];
+      EXPECT_EQ(hit.point, closest_point_on_triangle(p, torus.points[t[0]], torus.points[t[1]], torus.points[t[2]]));
+    }
+  }
 }
 
 TEST(TriangleQuality, DegenerateTrianglesAreZero)

@@ -94,8 +94,7 @@ struct ClosestPointQuery::Memo
   std::mutex mutex;
   std::vector<Vec3> points;
   std::vector<Face> faces;
-  std::vector<int> tree_faces;
-  std::vector<Node> nodes;
+  Tree tree;
 
   static Memo& instance()
   {
@@ -114,33 +113,30 @@ ClosestPointQuery::ClosestPointQuery(const TriMesh& mesh)
     std::lock_guard<std::mutex> lock(m.mutex);
     if (same_bytes(m.faces, mesh.faces) && same_bytes(m.points, mesh.points))
     {
-      faces_ = m.tree_faces;
-      nodes_ = m.nodes;
+      tree_ = m.tree;
       return;
     }
   }
-  faces_.resize(mesh.faces.size());
-  for (std::size_t i = 0; i < faces_.size(); ++i)
+  std::vector<int> faces(mesh.faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i)
   {
-    faces_[i] = static_cast<int>(i);
+    faces[i] = static_cast<int>(i);
   }
-  build();
+  build(std::move(faces));
   if (memo)
   {
     Memo& m = Memo::instance();
     std::lock_guard<std::mutex> lock(m.mutex);
     m.points = mesh.points;
     m.faces = mesh.faces;
-    m.tree_faces = faces_;
-    m.nodes = nodes_;
+    m.tree = tree_;
   }
 }
 
 ClosestPointQuery::ClosestPointQuery(const TriMesh& mesh, std::vector<int> faces)
   : mesh_(&mesh)
-  , faces_(std::move(faces))
 {
-  build();
+  build(std::move(faces));
 }
 
 namespace
@@ -151,6 +147,14 @@ struct BuildItem
 {
   Vec3 centroid;
   int face;
+};
+
+// A node of the tree as it is built, in pre-order.
+struct BuildNode
+{
+  Vec3 lo, hi;
+  int left = -1, right = -1; // children, or -1 for a leaf
+  int begin = 0, end = 0;    // range of items for a leaf
 };
 
 constexpr int kLeafSize = 4;
@@ -166,7 +170,7 @@ struct ClosestPointQuery::Builder
   // Builds the subtree of items [begin, end) into `nodes` (pre-order: a node, its left subtree,
   // its right subtree; child ids are relative to `nodes`). The box of a node is the union of its
   // children's boxes (min / max are exact, so it equals the box of the node's triangles).
-  int build(int begin, int end, std::vector<Node>& nodes, bool parallel) const
+  int build(int begin, int end, std::vector<BuildNode>& nodes, bool parallel) const
   {
     const int id = static_cast<int>(nodes.size());
     nodes.emplace_back();
@@ -209,13 +213,13 @@ struct ClosestPointQuery::Builder
       // The right subtree on a second thread, appended after the left one with its ids shifted:
       // the same tree, numbered as the serial build numbers it.
       // An exception of either half (out of memory) reaches the caller through join().
-      std::vector<Node> right_nodes;
+      std::vector<BuildNode> right_nodes;
       ThreadGroup worker;
       worker.run([&] { build(mid, end, right_nodes, false); });
       left = build(begin, mid, nodes, false);
       worker.join();
       const int offset = static_cast<int>(nodes.size());
-      for (Node& n : right_nodes)
+      for (BuildNode& n : right_nodes)
       {
         if (n.left >= 0)
         {
@@ -237,51 +241,98 @@ struct ClosestPointQuery::Builder
     nodes[id].hi = nodes[left].hi.cwiseMax(nodes[right].hi);
     return id;
   }
+
+  // The node `id` of `nodes` and its subtree into `tree` (inner nodes in pre-order); returns
+  // its encoded reference.
+  static int pack(const std::vector<BuildNode>& nodes, int id, Tree& tree)
+  {
+    const BuildNode& n = nodes[id];
+    if (n.left < 0)
+    {
+      tree.leaves.push_back({ n.begin, n.end });
+      return ~static_cast<int>(tree.leaves.size() - 1);
+    }
+    const int k = static_cast<int>(tree.inner.size());
+    tree.inner.emplace_back();
+    const int children[2] = { n.left, n.right };
+    for (int c = 0; c < 2; ++c)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        tree.inner[k].lo[c][a] = nodes[children[c]].lo[a];
+        tree.inner[k].hi[c][a] = nodes[children[c]].hi[a];
+      }
+    }
+    const int left = pack(nodes, n.left, tree);
+    const int right = pack(nodes, n.right, tree);
+    tree.inner[k].child[0] = left;
+    tree.inner[k].child[1] = right;
+    return k;
+  }
 };
 
-void ClosestPointQuery::build()
+void ClosestPointQuery::build(std::vector<int> faces)
 {
-  nodes_.clear();
-  if (faces_.empty())
+  tree_ = Tree();
+  if (faces.empty())
   {
     return;
   }
-  std::vector<BuildItem> items(faces_.size());
-  for (std::size_t i = 0; i < faces_.size(); ++i)
+  std::vector<BuildItem> items(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i)
   {
-    const Face& t = mesh_->faces[faces_[i]];
+    const Face& t = mesh_->faces[faces[i]];
     items[i].centroid = (mesh_->points[t[0]] + mesh_->points[t[1]] + mesh_->points[t[2]]) / 3.0;
-    items[i].face = faces_[i];
+    items[i].face = faces[i];
   }
-  nodes_.reserve(2 * faces_.size() / kLeafSize + 2);
+  std::vector<BuildNode> nodes;
+  nodes.reserve(2 * faces.size() / kLeafSize + 2);
   const Builder builder{ *mesh_, items };
-  builder.build(0, static_cast<int>(items.size()), nodes_,
+  builder.build(0, static_cast<int>(items.size()), nodes,
     std::thread::hardware_concurrency() > 1);
-  for (std::size_t i = 0; i < faces_.size(); ++i)
+  tree_.inner.reserve(nodes.size() / 2 + 1);
+  tree_.leaves.reserve(nodes.size() / 2 + 1);
+  tree_.root = Builder::pack(nodes, 0, tree_);
+  tree_.lo = nodes[0].lo;
+  tree_.hi = nodes[0].hi;
+  tree_.faces = std::move(faces);
+  tree_.corners.resize(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i)
   {
-    faces_[i] = items[i].face;
+    tree_.faces[i] = items[i].face;
+    tree_.corners[i] = mesh_->faces[items[i].face];
   }
 }
 
-static double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
+namespace
+{
+double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
 {
   const Vec3 d = (lo - p).cwiseMax(Vec3::Zero()).cwiseMax(p - hi);
   return d.squaredNorm();
 }
 
-void ClosestPointQuery::search(int node, const Vec3& p, Hit& best) const
+// box_distance2 of a child box of an inner node, the same arithmetic.
+double box_distance2(const Vec3& p, const double* lo, const double* hi)
+{
+  return box_distance2(p, Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2]));
+}
+} // namespace
+
+void ClosestPointQuery::search(const Vec3& p, Hit& best) const
 {
   // Iterative depth-first search, nearer child first. Each entry keeps its box distance: a
   // node is skipped when that is no less than the best distance when it is popped (the best
   // only shrinks, so a child already too far when pushed is not pushed at all).
   struct Entry
   {
-    int node;
+    int ref;
     double box2;
   };
   Entry stack[128];
   int top = 0;
-  stack[top++] = { node, box_distance2(p, nodes_[node].lo, nodes_[node].hi) };
+  stack[top++] = { tree_.root, box_distance2(p, tree_.lo, tree_.hi) };
+  const std::vector<Vec3>& points = mesh_->points;
   while (top > 0)
   {
     const Entry e = stack[--top];
@@ -289,36 +340,34 @@ void ClosestPointQuery::search(int node, const Vec3& p, Hit& best) const
     {
       continue;
     }
-    const Node& n = nodes_[e.node];
-    if (n.left < 0)
+    if (e.ref < 0)
     {
-      for (int i = n.begin; i < n.end; ++i)
+      const std::array<int, 2>& leaf = tree_.leaves[~e.ref];
+      for (int i = leaf[0]; i < leaf[1]; ++i)
       {
-        const Face& t = mesh_->faces[faces_[i]];
+        const Face& t = tree_.corners[i];
         Vec3 bary;
-        const Vec3 q = closest_point_on_triangle(
-          p, mesh_->points[t[0]], mesh_->points[t[1]], mesh_->points[t[2]], &bary);
+        const Vec3 q = closest_point_on_triangle(p, points[t[0]], points[t[1]], points[t[2]], &bary);
         const double d2 = (q - p).squaredNorm();
         if (d2 < best.distance2)
         {
           best.distance2 = d2;
           best.point = q;
           best.bary = bary;
-          best.face = faces_[i];
+          best.face = tree_.faces[i];
         }
       }
       continue;
     }
-    const Node& l = nodes_[n.left];
-    const Node& r = nodes_[n.right];
-    const double dl = box_distance2(p, l.lo, l.hi);
-    const double dr = box_distance2(p, r.lo, r.hi);
+    const Inner& n = tree_.inner[e.ref];
+    const double dl = box_distance2(p, n.lo[0], n.hi[0]);
+    const double dr = box_distance2(p, n.lo[1], n.hi[1]);
     if (top + 2 > 128)
     {
       continue; // cannot happen for balanced trees of < 2^60 faces
     }
-    const Entry near = dl < dr ? Entry{ n.left, dl } : Entry{ n.right, dr };
-    const Entry far = dl < dr ? Entry{ n.right, dr } : Entry{ n.left, dl };
+    const Entry near = dl < dr ? Entry{ n.child[0], dl } : Entry{ n.child[1], dr };
+    const Entry far = dl < dr ? Entry{ n.child[1], dr } : Entry{ n.child[0], dl };
     if (far.box2 < best.distance2)
     {
       stack[top++] = far;
@@ -332,13 +381,13 @@ void ClosestPointQuery::search(int node, const Vec3& p, Hit& best) const
 
 ClosestPointQuery::Hit ClosestPointQuery::closest(const Vec3& p) const
 {
-  if (nodes_.empty())
+  if (tree_.faces.empty())
   {
     throw ProcessingError("closest-point query on an empty set of triangles");
   }
   Hit best;
   best.distance2 = std::numeric_limits<double>::infinity();
-  search(0, p, best);
+  search(p, best);
   return best;
 }
 
@@ -346,9 +395,9 @@ ClosestPointQuery::Hit ClosestPointQuery::closest_within(const Vec3& p, double m
 {
   Hit best;
   best.distance2 = max_distance2;
-  if (!nodes_.empty())
+  if (!tree_.faces.empty())
   {
-    search(0, p, best);
+    search(p, best);
   }
   return best;
 }

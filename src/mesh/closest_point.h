@@ -3,6 +3,7 @@
 
 #include "mesh/tri_mesh.h"
 
+#include <array>
 #include <vector>
 
 namespace srmesh
@@ -35,25 +36,34 @@ public:
   /// Closest point searched no farther than sqrt(max_distance2); face = -1 when none.
   Hit closest_within(const Vec3& p, double max_distance2) const;
 
-  bool empty() const { return faces_.empty(); }
+  bool empty() const { return tree_.faces.empty(); }
   /// The mesh whose faces the query answers with.
   const TriMesh& mesh() const { return *mesh_; }
 
 private:
-  struct Node
+  /// An inner node of the tree with the boxes of its two children, so a visit reads one record.
+  /// A child >= 0 is an inner node, a child < 0 the leaf ~child of leaves_.
+  struct Inner
   {
-    Eigen::Vector3d lo, hi;
-    int left = -1, right = -1; // children, or -1 for a leaf
-    int begin = 0, end = 0;    // range in faces_ for a leaf
+    double lo[2][3], hi[2][3];
+    int child[2];
+  };
+  struct Tree
+  {
+    std::vector<int> faces;              ///< face indices in leaf order
+    std::vector<Face> corners;           ///< their corners, in the same order
+    std::vector<Inner> inner;
+    std::vector<std::array<int, 2>> leaves; ///< range [begin, end) of faces per leaf
+    int root = 0;                        ///< encoded like Inner::child
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero(); ///< box of the root
   };
   struct Builder;
   struct Memo;
-  void build();
-  void search(int node, const Vec3& p, Hit& best) const;
+  void build(std::vector<int> faces);
+  void search(const Vec3& p, Hit& best) const;
 
   const TriMesh* mesh_;
-  std::vector<int> faces_;
-  std::vector<Node> nodes_;
+  Tree tree_;
 };
 
 } // namespace srmesh
