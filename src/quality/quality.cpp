@@ -118,8 +118,21 @@ double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c)
 
 double triangle_min_angle(const Vec3& a, const Vec3& b, const Vec3& c)
 {
-  const double m =
-    std::min({ corner_angle(a, b, c), corner_angle(b, c, a), corner_angle(c, a, b) });
+  // The smallest angle is the one opposite the shortest side. The other corners are computed
+  // too when that is not clear from the rounded values: a second side as short to 1e-6, or an
+  // angle under a degree (where the cross product's rounding is large against the angle).
+  // The result is the minimum of the three corner angles either way.
+  const double sa = (b - c).squaredNorm(), sb = (c - a).squaredNorm(), sc = (a - b).squaredNorm();
+  const double shortest = std::min({ sa, sb, sc });
+  const double near = shortest * (1.0 + 1e-6);
+  const int count_near = (sa <= near) + (sb <= near) + (sc <= near);
+  double m = sa == shortest ? corner_angle(a, b, c)
+    : sb == shortest        ? corner_angle(b, c, a)
+                            : corner_angle(c, a, b);
+  if (count_near > 1 || m < kPi / 180.0)
+  {
+    m = std::min({ corner_angle(a, b, c), corner_angle(b, c, a), corner_angle(c, a, b) });
+  }
   return m * 180.0 / kPi;
 }
 
