@@ -78,7 +78,8 @@ namespace
 // The last large tree built over all faces of a mesh, with a copy of that mesh: the stages of
 // one run build the tree of the same input several times (patch builder, fit, relaxation), each
 // on its own copy of the mesh. A mesh equal to the remembered one byte for byte gets the
-// remembered tree (the build is deterministic, so it is the tree a new build would give).
+// remembered tree, shared rather than copied (the build is deterministic, so it is the tree a
+// new build would give).
 constexpr std::size_t kMemoFaces = 100000;
 
 template <class T>
@@ -94,7 +95,7 @@ struct ClosestPointQuery::Memo
   std::mutex mutex;
   std::vector<Vec3> points;
   std::vector<Face> faces;
-  Tree tree;
+  std::shared_ptr<const Tree> tree;
 
   static Memo& instance()
   {
@@ -122,7 +123,7 @@ ClosestPointQuery::ClosestPointQuery(const TriMesh& mesh)
   {
     faces[i] = static_cast<int>(i);
   }
-  build(std::move(faces));
+  tree_ = build(mesh, std::move(faces));
   if (memo)
   {
     Memo& m = Memo::instance();
@@ -135,8 +136,8 @@ ClosestPointQuery::ClosestPointQuery(const TriMesh& mesh)
 
 ClosestPointQuery::ClosestPointQuery(const TriMesh& mesh, std::vector<int> faces)
   : mesh_(&mesh)
+  , tree_(build(mesh, std::move(faces)))
 {
-  build(std::move(faces));
 }
 
 namespace
@@ -271,37 +272,39 @@ struct ClosestPointQuery::Builder
   }
 };
 
-void ClosestPointQuery::build(std::vector<int> faces)
+std::shared_ptr<const ClosestPointQuery::Tree> ClosestPointQuery::build(
+  const TriMesh& mesh, std::vector<int> faces)
 {
-  tree_ = Tree();
+  auto tree = std::make_shared<Tree>();
   if (faces.empty())
   {
-    return;
+    return tree;
   }
   std::vector<BuildItem> items(faces.size());
   for (std::size_t i = 0; i < faces.size(); ++i)
   {
-    const Face& t = mesh_->faces[faces[i]];
-    items[i].centroid = (mesh_->points[t[0]] + mesh_->points[t[1]] + mesh_->points[t[2]]) / 3.0;
+    const Face& t = mesh.faces[faces[i]];
+    items[i].centroid = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
     items[i].face = faces[i];
   }
   std::vector<BuildNode> nodes;
   nodes.reserve(2 * faces.size() / kLeafSize + 2);
-  const Builder builder{ *mesh_, items };
+  const Builder builder{ mesh, items };
   builder.build(0, static_cast<int>(items.size()), nodes,
     std::thread::hardware_concurrency() > 1);
-  tree_.inner.reserve(nodes.size() / 2 + 1);
-  tree_.leaves.reserve(nodes.size() / 2 + 1);
-  tree_.root = Builder::pack(nodes, 0, tree_);
-  tree_.lo = nodes[0].lo;
-  tree_.hi = nodes[0].hi;
-  tree_.faces = std::move(faces);
-  tree_.corners.resize(items.size());
+  tree->inner.reserve(nodes.size() / 2 + 1);
+  tree->leaves.reserve(nodes.size() / 2 + 1);
+  tree->root = Builder::pack(nodes, 0, *tree);
+  tree->lo = nodes[0].lo;
+  tree->hi = nodes[0].hi;
+  tree->faces = std::move(faces);
+  tree->corners.resize(items.size());
   for (std::size_t i = 0; i < items.size(); ++i)
   {
-    tree_.faces[i] = items[i].face;
-    tree_.corners[i] = mesh_->faces[items[i].face];
+    tree->faces[i] = items[i].face;
+    tree->corners[i] = mesh.faces[items[i].face];
   }
+  return tree;
 }
 
 namespace
@@ -329,9 +332,10 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best) const
     int ref;
     double box2;
   };
+  const Tree& tree = *tree_;
   Entry stack[128];
   int top = 0;
-  stack[top++] = { tree_.root, box_distance2(p, tree_.lo, tree_.hi) };
+  stack[top++] = { tree.root, box_distance2(p, tree.lo, tree.hi) };
   const std::vector<Vec3>& points = mesh_->points;
   while (top > 0)
   {
@@ -342,10 +346,10 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best) const
     }
     if (e.ref < 0)
     {
-      const std::array<int, 2>& leaf = tree_.leaves[~e.ref];
+      const std::array<int, 2>& leaf = tree.leaves[~e.ref];
       for (int i = leaf[0]; i < leaf[1]; ++i)
       {
-        const Face& t = tree_.corners[i];
+        const Face& t = tree.corners[i];
         Vec3 bary;
         const Vec3 q = closest_point_on_triangle(p, points[t[0]], points[t[1]], points[t[2]], &bary);
         const double d2 = (q - p).squaredNorm();
@@ -354,12 +358,12 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best) const
           best.distance2 = d2;
           best.point = q;
           best.bary = bary;
-          best.face = tree_.faces[i];
+          best.face = tree.faces[i];
         }
       }
       continue;
     }
-    const Inner& n = tree_.inner[e.ref];
+    const Inner& n = tree.inner[e.ref];
     const double dl = box_distance2(p, n.lo[0], n.hi[0]);
     const double dr = box_distance2(p, n.lo[1], n.hi[1]);
     if (top + 2 > 128)
@@ -381,7 +385,7 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best) const
 
 ClosestPointQuery::Hit ClosestPointQuery::closest(const Vec3& p) const
 {
-  if (tree_.faces.empty())
+  if (tree_->faces.empty())
   {
     throw ProcessingError("closest-point query on an empty set of triangles");
   }
@@ -395,7 +399,7 @@ ClosestPointQuery::Hit ClosestPointQuery::closest_within(const Vec3& p, double m
 {
   Hit best;
   best.distance2 = max_distance2;
-  if (!tree_.faces.empty())
+  if (!tree_->faces.empty())
   {
     search(p, best);
   }

@@ -4,6 +4,7 @@
 #include "mesh/tri_mesh.h"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace srmesh
@@ -36,7 +37,7 @@ public:
   /// Closest point searched no farther than sqrt(max_distance2); face = -1 when none.
   Hit closest_within(const Vec3& p, double max_distance2) const;
 
-  bool empty() const { return tree_.faces.empty(); }
+  bool empty() const { return tree_->faces.empty(); }
   /// The mesh whose faces the query answers with.
   const TriMesh& mesh() const { return *mesh_; }
 
@@ -59,11 +60,12 @@ private:
   };
   struct Builder;
   struct Memo;
-  void build(std::vector<int> faces);
+  static std::shared_ptr<const Tree> build(const TriMesh& mesh, std::vector<int> faces);
   void search(const Vec3& p, Hit& best) const;
 
   const TriMesh* mesh_;
-  Tree tree_;
+  std::shared_ptr<const Tree> tree_; ///< immutable, shared by copies and by the memo
+
 };
 
 } // namespace srmesh
