@@ -60,14 +60,15 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
   , topology_(topology)
 {
   const int nf = mesh.num_faces();
-  edge_length_.resize(nf);
-  split_index_.assign(nf, -1);
+  face_.resize(nf);
   for (int f = 0; f < nf; ++f)
   {
     const Face& t = mesh.faces[f];
+    face_[f].corner = t;
+    face_[f].split = -1;
     for (int k = 0; k < 3; ++k)
     {
-      edge_length_[f][k] = (mesh.points[t[(k + 1) % 3]] - mesh.points[t[(k + 2) % 3]]).norm();
+      face_[f].length[k] = (mesh.points[t[(k + 1) % 3]] - mesh.points[t[(k + 2) % 3]]).norm();
     }
   }
   // Obtuse corners: unfold the neighbouring triangles into the plane of the face until a vertex
@@ -77,11 +78,11 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
     const Face& t = mesh.faces[f];
     for (int k = 0; k < 3; ++k)
     {
-      const double lc = edge_length_[f][k];           // |AB|, opposite C
-      // edge_length_[f][j] is the edge opposite corner j: opposite A = corner k+1 is |CB|,
+      const double lc = face_[f].length[k];           // |AB|, opposite C
+      // face_[f].length[j] is the edge opposite corner j: opposite A = corner k+1 is |CB|,
       // opposite B = corner k+2 is |CA|.
-      const double la = edge_length_[f][(k + 1) % 3]; // |CB|
-      const double lb = edge_length_[f][(k + 2) % 3]; // |CA|
+      const double la = face_[f].length[(k + 1) % 3]; // |CB|
+      const double lb = face_[f].length[(k + 2) % 3]; // |CA|
       if (!(lc * lc > (la * la + lb * lb) * (1.0 + 1e-9)) || la <= 0.0 || lb <= 0.0)
       {
         continue;
@@ -164,12 +165,12 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
       }
       if (found.vertex >= 0)
       {
-        if (split_index_[f] < 0)
+        if (face_[f].split < 0)
         {
-          split_index_[f] = static_cast<int>(split_.size());
+          face_[f].split = static_cast<int>(split_.size());
           split_.emplace_back();
         }
-        split_[split_index_[f]][k] = found;
+        split_[face_[f].split][k] = found;
         ++num_split_;
       }
     }
@@ -179,11 +180,11 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
   user_offset_.assign(n + 1, 0);
   for (int f = 0; f < nf; ++f)
   {
-    if (split_index_[f] >= 0)
+    if (face_[f].split >= 0)
     {
       for (int k = 0; k < 3; ++k)
       {
-        const int d = split_[split_index_[f]][k].vertex;
+        const int d = split_[face_[f].split][k].vertex;
         if (d >= 0)
         {
           ++user_offset_[d + 1];
@@ -199,11 +200,11 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
   std::vector<int> fill(user_offset_.begin(), user_offset_.end() - 1);
   for (int f = 0; f < nf; ++f)
   {
-    if (split_index_[f] >= 0)
+    if (face_[f].split >= 0)
     {
       for (int k = 0; k < 3; ++k)
       {
-        const int d = split_[split_index_[f]][k].vertex;
+        const int d = split_[face_[f].split][k].vertex;
         if (d >= 0)
         {
           user_[fill[d]++] = { f, k };
@@ -215,12 +216,12 @@ FastMarching::FastMarching(const TriMesh& mesh, const Topology& topology)
 
 double FastMarching::update(int f, int k, const std::vector<Node>& node, int& label) const
 {
-  const Face& t = mesh_.faces[f];
+  const Face& t = face_[f].corner;
   const int a = t[(k + 1) % 3];
   const int b = t[(k + 2) % 3];
-  const double lab = edge_length_[f][k];
-  const double lcb = edge_length_[f][(k + 1) % 3];
-  const double lca = edge_length_[f][(k + 2) % 3];
+  const double lab = face_[f].length[k];
+  const double lcb = face_[f].length[(k + 1) % 3];
+  const double lca = face_[f].length[(k + 2) % 3];
   double best = kInf;
   label = -1;
   auto consider = [&](double value, int l)
@@ -239,7 +240,7 @@ double FastMarching::update(int f, int k, const std::vector<Node>& node, int& la
   {
     consider(node[b].dist + lcb, node[b].src);
   }
-  const Split* s = split_index_[f] >= 0 ? &split_[split_index_[f]][k] : nullptr;
+  const Split* s = face_[f].split >= 0 ? &split_[face_[f].split][k] : nullptr;
   if (s && s->vertex >= 0)
   {
     const int d = s->vertex;
@@ -353,7 +354,7 @@ FastMarchingResult FastMarching::run_incremental(const FastMarchingResult& previ
   };
   for (int f = 0; f < mesh_.num_faces(); ++f)
   {
-    const Face& t = mesh_.faces[f];
+    const Face& t = face_[f].corner;
     if (node[t[0]].done == 2 && node[t[1]].done == 2 && node[t[2]].done == 2)
     {
       continue;
@@ -361,9 +362,9 @@ FastMarchingResult FastMarching::run_incremental(const FastMarchingResult& previ
     for (int k = 0; k < 3; ++k)
     {
       reopen(t[k]);
-      if (split_index_[f] >= 0 && split_[split_index_[f]][k].vertex >= 0)
+      if (face_[f].split >= 0 && split_[face_[f].split][k].vertex >= 0)
       {
-        reopen(split_[split_index_[f]][k].vertex);
+        reopen(split_[face_[f].split][k].vertex);
       }
     }
   }
@@ -384,7 +385,7 @@ FastMarchingResult FastMarching::march(std::vector<Node>& node, std::vector<Entr
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap(
     std::greater<Entry>(), std::move(storage));
   auto relax = [&](int f, int k) {
-    const int c = mesh_.faces[f][k];
+    const int c = face_[f].corner[k];
     if (node[c].done == 1)
     {
       return;

@@ -81,9 +81,16 @@ private:
 
   const TriMesh& mesh_;
   const Topology& topology_;
-  std::vector<std::array<double, 3>> edge_length_; ///< per face: |v1 v2|, |v2 v0|, |v0 v1|
-  std::vector<std::array<Split, 3>> split_;        ///< per face corner (empty: no obtuse angle)
-  std::vector<int> split_index_;                   ///< per face: index into split_ or -1
+  /// What an update reads of a face, in one record: its corners, the index of its split corners
+  /// in split_ (-1: no obtuse angle) and its edge lengths |v1 v2|, |v2 v0|, |v0 v1|.
+  struct FaceRecord
+  {
+    Face corner;
+    int split;
+    double length[3];
+  };
+  std::vector<FaceRecord> face_;
+  std::vector<std::array<Split, 3>> split_; ///< per split face, per corner
   std::vector<int> user_offset_;                   ///< per vertex D: CSR into user_
   std::vector<std::pair<int, int>> user_;          ///< (face, corner) split through D
   int num_split_ = 0;
