@@ -136,6 +136,38 @@ TEST(ClosestPoint, TreeGivesTheBruteForceAnswer)
   }
 }
 
+TEST(ClosestPoint, ALargeMeshEqualByteForByteSharesTheTreeAndAChangedOneGetsItsOwn)
+{
+  // Trees over 100k faces or more are remembered with a copy of their mesh: a second mesh with
+  // the same bytes gets the remembered tree, one point moved gives a new tree.
+  const TriMesh a = test::torus(320, 160, 2.0, 0.5);
+  ASSERT_GE(a.num_faces(), 100000);
+  TriMesh b = a;
+  const ClosestPointQuery qa(a);
+  const ClosestPointQuery qb(b);
+  const Vec3 p(2.6, 0.1, 0.05);
+  const ClosestPointQuery::Hit ha = qa.closest(p), hb = qb.closest(p);
+  EXPECT_EQ(ha.face, hb.face);
+  EXPECT_EQ(ha.point, hb.point);
+  EXPECT_EQ(&qb.mesh(), &b);
+  // Move the vertices of the face hit outwards: the new tree must see them there.
+  for (const int v : b.faces[ha.face])
+  {
+    b.points[v] *= 1.2;
+  }
+  const ClosestPointQuery qc(b);
+  const ClosestPointQuery::Hit hc = qc.closest(p);
+  EXPECT_NE(hc.point, ha.point);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Face& t : b.faces)
+  {
+    best = std::min(best, (closest_point_on_triangle(p, b.points[t[0]], b.points[t[1]], b.points[t[2]]) - p).squaredNorm());
+  }
+  EXPECT_EQ(hc.distance2, best);
+  // The first query still answers for its own mesh.
+  EXPECT_EQ(qa.closest(p).point, ha.point);
+}
+
 TEST(TriangleQuality, DegenerateTrianglesAreZero)
 {
   // Collinear and coincident corners.
