@@ -37,8 +37,9 @@ bool has_large_file_argument(int argc, char** argv)
 // mesh is page-faulted in again; where page faults are slow that is a large part of the run
 // (docs/speed.md: 20-32% of it at 2.2M vertices). Tunables are read at start-up only, hence the
 // restart. The output does not change. Skipped when the tunable is already set (either way),
-// when SRMESH_HUGE_PAGES=0, when the kernel gives huge pages only on request and not at all
-// ("never"), or when the restart fails.
+// when SRMESH_HUGE_PAGES=0, unless the kernel gives huge pages on request only ("[madvise]";
+// with "[always]" they come without asking, with "[never]" not at all), and when the restart
+// fails.
 void restart_with_huge_pages_for_large_inputs(int argc, char** argv)
 {
   const char* tunables = std::getenv("GLIBC_TUNABLES");

@@ -103,13 +103,17 @@ TEST(TriangleQuality, MinAngleIsTheSmallestOfTheThreeCornersExactly)
 
 TEST(ClosestPoint, TreeGivesTheBruteForceAnswer)
 {
-  // Against every triangle tested in turn:
-  // points on, near and far from a torus, and from a subset of its faces.
+  // The tree's nearest distance equals the least over all triangles tested in turn, for points
+  // on, near and far from a torus, over all its faces and over half of them.
   const TriMesh torus = test::torus(40, 20, 2.0, 0.5);
-  std::vector<int> half;
-  for (int f = 0; f < torus.num_faces(); f += 2)
+  std::vector<int> every(torus.num_faces()), half;
+  for (int f = 0; f < torus.num_faces(); ++f)
   {
-    half.push_back(f);
+    every[f] = f;
+    if (f % 2 == 0)
+    {
+      half.push_back(f);
+    }
   }
   const ClosestPointQuery all(torus), some(torus, half);
   std::mt19937_64 rng(3);
@@ -120,11 +124,9 @@ TEST(ClosestPoint, TreeGivesTheBruteForceAnswer)
     for (const bool subset : { false, true })
     {
       double best = std::numeric_limits<double>::infinity();
-      const std::vector<int>& faces = subset ? half : std::vector<int>();
-      const int count = subset ? static_cast<int>(half.size()) : torus.num_faces();
-      for (int k = 0; k < count; ++k)
+      for (const int f : subset ? half : every)
       {
-        const Face& t = torus.faces[subset ? faces[k] : k];
+        const Face& t = torus.faces[f];
         const Vec3 q = closest_point_on_triangle(p, torus.points[t[0]], torus.points[t[1]], torus.points[t[2]]);
         best = std::min(best, (q - p).squaredNorm());
       }

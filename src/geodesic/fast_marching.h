@@ -91,8 +91,8 @@ private:
   };
   std::vector<FaceRecord> face_;
   std::vector<std::array<Split, 3>> split_; ///< per split face, per corner
-  std::vector<int> user_offset_;                   ///< per vertex D: CSR into user_
-  std::vector<std::pair<int, int>> user_;          ///< (face, corner) split through D
+  std::vector<int> user_offset_;            ///< per vertex D: CSR into user_
+  std::vector<std::pair<int, int>> user_;   ///< (face, corner) split through D
   int num_split_ = 0;
 };
 

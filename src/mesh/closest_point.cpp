@@ -255,15 +255,10 @@ struct ClosestPointQuery::Builder
     }
     const int k = static_cast<int>(tree.inner.size());
     tree.inner.emplace_back();
-    const int children[2] = { n.left, n.right };
-    for (int c = 0; c < 2; ++c)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        tree.inner[k].lo[c][a] = nodes[children[c]].lo[a];
-        tree.inner[k].hi[c][a] = nodes[children[c]].hi[a];
-      }
-    }
+    tree.inner[k].lo[0] = nodes[n.left].lo;
+    tree.inner[k].hi[0] = nodes[n.left].hi;
+    tree.inner[k].lo[1] = nodes[n.right].lo;
+    tree.inner[k].hi[1] = nodes[n.right].hi;
     const int left = pack(nodes, n.left, tree);
     const int right = pack(nodes, n.right, tree);
     tree.inner[k].child[0] = left;
@@ -313,12 +308,6 @@ double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
 {
   const Vec3 d = (lo - p).cwiseMax(Vec3::Zero()).cwiseMax(p - hi);
   return d.squaredNorm();
-}
-
-// box_distance2 of a child box of an inner node, the same arithmetic.
-double box_distance2(const Vec3& p, const double* lo, const double* hi)
-{
-  return box_distance2(p, Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2]));
 }
 } // namespace
 

@@ -43,10 +43,10 @@ public:
 
 private:
   /// An inner node of the tree with the boxes of its two children, so a visit reads one record.
-  /// A child >= 0 is an inner node, a child < 0 the leaf ~child of leaves_.
+  /// A child >= 0 is an inner node, a child < 0 the leaf ~child of Tree::leaves.
   struct Inner
   {
-    double lo[2][3], hi[2][3];
+    Vec3 lo[2], hi[2];
     int child[2];
   };
   struct Tree
@@ -65,7 +65,6 @@ private:
 
   const TriMesh* mesh_;
   std::shared_ptr<const Tree> tree_; ///< immutable, shared by copies and by the memo
-
 };
 
 } // namespace srmesh
