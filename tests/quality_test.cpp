@@ -138,6 +138,34 @@ TEST(ClosestPoint, TreeGivesTheBruteForceAnswer)
   }
 }
 
+TEST(ClosestPoint, FacingGivesTheBruteForceAnswerOverTheFacingTriangles)
+{
+  // closest_facing equals the least distance over the triangles whose normal has a positive dot
+  // product with the given one; with a zero normal no triangle faces it.
+  const TriMesh torus = test::torus(30, 16, 2.0, 0.5);
+  const ClosestPointQuery query(torus);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int i = 0; i < 1000; ++i)
+  {
+    const Vec3 p(u(rng), u(rng), u(rng) / 3);
+    const Vec3 n(u(rng), u(rng), u(rng));
+    double best = std::numeric_limits<double>::infinity();
+    for (const Face& t : torus.faces)
+    {
+      const Vec3 &a = torus.points[t[0]], &b = torus.points[t[1]], &c = torus.points[t[2]];
+      if ((b - a).cross(c - a).dot(n) > 0.0)
+      {
+        best = std::min(best, (closest_point_on_triangle(p, a, b, c) - p).squaredNorm());
+      }
+    }
+    const ClosestPointQuery::Hit hit = query.closest_facing(p, n);
+    ASSERT_GE(hit.face, 0) << "point " << i;
+    ASSERT_EQ(hit.distance2, best) << "point " << i;
+  }
+  EXPECT_EQ(query.closest_facing(Vec3(0, 0, 0), Vec3::Zero()).face, -1);
+}
+
 TEST(ClosestPoint, ALargeMeshEqualByteForByteSharesTheTreeAndAChangedOneGetsItsOwn)
 {
   // Trees over 100k faces or more are remembered with a copy of their mesh: a second mesh with

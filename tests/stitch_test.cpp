@@ -4,6 +4,7 @@
 #include "stitch/projection.h"
 #include "remesh/remesh.h"
 #include "stitch/stitch.h"
+#include "stitch/unfold.h"
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -738,4 +739,83 @@ TEST(StitchInvariants, FoldedCountsDoNotChangeTheFinish)
     EXPECT_EQ(counted.passes[i].folded, 0) << counted.passes[i].name;
     EXPECT_EQ(plain.passes[i].folded, -1) << plain.passes[i].name;
   }
+}
+
+namespace
+{
+// A plate of thickness `t` over [0, 1]^2 given by its two faces: the top at z = t facing up,
+// the bottom at z = 0 facing down (the rim is left open; closest points never reach it here).
+TriMesh thin_plate(double t)
+{
+  TriMesh top = test::grid(10, 10), bottom = test::grid(10, 10);
+  for (Vec3& p : top.points)
+  {
+    p.z() = t;
+  }
+  TriMesh plate = top;
+  const int base = plate.num_vertices();
+  plate.points.insert(plate.points.end(), bottom.points.begin(), bottom.points.end());
+  for (const Face& f : bottom.faces)
+  {
+    plate.faces.push_back({ f[0] + base, f[2] + base, f[1] + base });
+  }
+  return plate;
+}
+
+// An upward-facing sheet over [0.3, 0.7]^2 whose rim lies on the plate's top and whose inner
+// vertices sank to z = depth, nearer the bottom: its triangles fold against the plate.
+TriMesh sunk_sheet(double t, double depth)
+{
+  TriMesh sheet = test::grid(6, 6, 0.4, 0.4);
+  for (int j = 0; j <= 6; ++j)
+  {
+    for (int i = 0; i <= 6; ++i)
+    {
+      Vec3& p = sheet.points[j * 7 + i];
+      p += Vec3(0.3, 0.3, 0.0);
+      p.z() = (i == 0 || j == 0 || i == 6 || j == 6) ? t : depth;
+    }
+  }
+  return sheet;
+}
+} // namespace
+
+TEST(Unfold, ASheetSunkIntoAThinPlateGoesBackToTheSideItFaces)
+{
+  const double t = 0.01;
+  const TriMesh input = thin_plate(t);
+  const SurfaceProjector plate(input);
+  TriMesh sheet = sunk_sheet(t, 0.2 * t);
+  const int folded = count_folded_against(sheet, plate);
+  ASSERT_GT(folded, 0);
+  const UnfoldResult r = unfold_against_input(sheet, plate);
+  EXPECT_EQ(r.folded_before, folded);
+  EXPECT_EQ(r.folded_after, 0);
+  EXPECT_EQ(count_folded_against(sheet, plate), 0);
+  EXPECT_EQ(r.moves, 25); // the 5 x 5 inner vertices; the rim is boundary and stays
+  for (const Vec3& p : sheet.points)
+  {
+    EXPECT_NEAR(p.z(), t, 1e-12);
+  }
+}
+
+TEST(Unfold, FixedVerticesAndAFoldFreeMeshStay)
+{
+  const double t = 0.01;
+  const TriMesh input = thin_plate(t);
+  const SurfaceProjector plate(input);
+  TriMesh sheet = sunk_sheet(t, 0.2 * t);
+  const TriMesh before = sheet;
+  const std::vector<char> all(sheet.num_vertices(), 1);
+  const UnfoldResult held = unfold_against_input(sheet, plate, &all);
+  EXPECT_EQ(held.moves, 0);
+  EXPECT_EQ(held.folded_after, held.folded_before);
+  EXPECT_EQ(sheet.points, before.points);
+
+  TriMesh flat = sunk_sheet(t, t); // on the top already
+  const TriMesh flat_before = flat;
+  const UnfoldResult none = unfold_against_input(flat, plate);
+  EXPECT_EQ(none.folded_before, 0);
+  EXPECT_EQ(none.moves, 0);
+  EXPECT_EQ(flat.points, flat_before.points);
 }

@@ -311,7 +311,8 @@ double box_distance2(const Vec3& p, const Vec3& lo, const Vec3& hi)
 }
 } // namespace
 
-void ClosestPointQuery::search(const Vec3& p, Hit& best) const
+template <class Accept>
+void ClosestPointQuery::search(const Vec3& p, Hit& best, const Accept& accept) const
 {
   // Iterative depth-first search, nearer child first. Each entry keeps its box distance: a
   // node is skipped when that is no less than the best distance when it is popped (the best
@@ -339,6 +340,10 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best) const
       for (int i = leaf[0]; i < leaf[1]; ++i)
       {
         const Face& t = tree.corners[i];
+        if (!accept(t))
+        {
+          continue;
+        }
         Vec3 bary;
         const Vec3 q = closest_point_on_triangle(p, points[t[0]], points[t[1]], points[t[2]], &bary);
         const double d2 = (q - p).squaredNorm();
@@ -380,7 +385,19 @@ ClosestPointQuery::Hit ClosestPointQuery::closest(const Vec3& p) const
   }
   Hit best;
   best.distance2 = std::numeric_limits<double>::infinity();
-  search(p, best);
+  search(p, best, [](const Face&) { return true; });
+  return best;
+}
+
+ClosestPointQuery::Hit ClosestPointQuery::closest_facing(const Vec3& p, const Vec3& normal) const
+{
+  Hit best;
+  best.distance2 = std::numeric_limits<double>::infinity();
+  const std::vector<Vec3>& points = mesh_->points;
+  search(p, best, [&](const Face& t) {
+    const Vec3& a = points[t[0]];
+    return (points[t[1]] - a).cross(points[t[2]] - a).dot(normal) > 0.0;
+  });
   return best;
 }
 
@@ -390,7 +407,7 @@ ClosestPointQuery::Hit ClosestPointQuery::closest_within(const Vec3& p, double m
   best.distance2 = max_distance2;
   if (!tree_->faces.empty())
   {
-    search(p, best);
+    search(p, best, [](const Face&) { return true; });
   }
   return best;
 }

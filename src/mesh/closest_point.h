@@ -37,6 +37,10 @@ public:
   /// Closest point searched no farther than sqrt(max_distance2); face = -1 when none.
   Hit closest_within(const Vec3& p, double max_distance2) const;
 
+  /// Closest point on the triangles that face the way `normal` does (a positive dot product
+  /// of their normal with it); face = -1 when none does. A thin part's other side is skipped.
+  Hit closest_facing(const Vec3& p, const Vec3& normal) const;
+
   bool empty() const { return tree_->faces.empty(); }
   /// The mesh whose faces the query answers with.
   const TriMesh& mesh() const { return *mesh_; }
@@ -61,7 +65,9 @@ private:
   struct Builder;
   struct Memo;
   static std::shared_ptr<const Tree> build(const TriMesh& mesh, std::vector<int> faces);
-  void search(const Vec3& p, Hit& best) const;
+  /// Depth-first search for the closest point on the faces `accept(corners)` admits.
+  template <class Accept>
+  void search(const Vec3& p, Hit& best, const Accept& accept) const;
 
   const TriMesh* mesh_;
   std::shared_ptr<const Tree> tree_; ///< immutable, shared by copies and by the memo

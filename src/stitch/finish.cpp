@@ -7,6 +7,7 @@
 #include "stitch/invariants.h"
 #include "stitch/mesh_geometry.h"
 #include "stitch/projection.h"
+#include "stitch/unfold.h"
 
 #include <algorithm>
 #include <cmath>
@@ -136,10 +137,13 @@ void second_snap(FinishResult& r, const SurfaceProjector& projector,
   r.repair.min_angle_after = r2.min_angle_after;
 }
 
-// The passes on the boundary and the zero-area safety net that end both finishes.
+// The passes that end both finishes: the unfolding (`fixed` vertices stay), the passes on the
+// boundary and the zero-area safety net.
 void finish_boundary(FinishResult& r, const SurfaceProjector& projector, const FinishOptions& o,
-  PassLog& pass)
+  PassLog& pass, const std::vector<char>* fixed = nullptr)
 {
+  const UnfoldResult unfold = unfold_against_input(r.mesh, projector, fixed, o.unfold);
+  r.unfold_moves = pass("unfold_against_input", unfold.moves);
   if (!o.keep_connectivity)
   {
     r.boundary_apexes = pass("absorb_boundary_apexes",
@@ -385,7 +389,12 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
       repair_bad_triangles(mesh, projector, feature_repair(o.repair, mesh, fc, around.fixed));
     pass("repair_bad_triangles", r.repair.moves + r.repair.flips);
   }
-  finish_boundary(r, projector, o, pass);
+  std::vector<char> constrained(mesh.num_vertices(), 0);
+  for (int v = 0; v < mesh.num_vertices() && v < static_cast<int>(fc.kind.size()); ++v)
+  {
+    constrained[v] = fc.kind[v] != FeatureConstraints::Smooth;
+  }
+  finish_boundary(r, projector, o, pass, &constrained);
   return true;
 }
 

@@ -14,6 +14,7 @@
 #include "stitch/relaxation.h"
 #include "stitch/repair.h"
 #include "stitch/snapping.h"
+#include "stitch/unfold.h"
 
 #include <string>
 #include <vector>
@@ -116,6 +117,10 @@ struct FinishOptions
   /// In the repair after the second snap, snapped vertices may shift this fraction of their
   /// mean edge per round in their tangent plane. Default 0.2.
   double second_repair_fixed_radius = 0.2;
+  /// Triangles folded against the input, on the wrong side of a thin part, move back
+  /// (unfold_against_input; both finishes, vertex moves only, the feature vertices held).
+  /// `rounds` 0 disables.
+  UnfoldOptions unfold;
   /// Slivers over boundary edges (absorb_boundary_apexes).
   BoundaryApexOptions boundary_apexes;
   /// Boundary edges across holes of the input (split_far_boundary_edges).
@@ -162,6 +167,7 @@ struct FinishResult
   RepairResult repair;            ///< the last local repair of bad triangles
   int far_edge_flips = 0;         ///< edges flipped because they ran far from the input
   int far_edge_splits = 0;        ///< and split (one vertex each)
+  int unfold_moves = 0;           ///< vertices moved back from the wrong side (unfold_against_input)
   int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
   int feature_chains = 0;         ///< input feature lines reproduced by an output edge chain
   int feature_chains_skipped = 0; ///< feature lines too short or without an output path
@@ -180,13 +186,14 @@ struct FinishResult
 
 /// The plain finish of `r.mesh` (already projected onto the projector's surface, the input):
 /// relax, flip, relax, snap, relax around the snaps, the last flips and vertex moves, far-edge
-/// flips, the local repair, the second snap and repair, the boundary passes and the zero-area
-/// safety net.
+/// flips, the local repair, the second snap and repair, the unfolding, the boundary passes and
+/// the zero-area safety net.
 void finish_plain(
   FinishResult& r, const SurfaceProjector& projector, const FinishOptions& options);
 
 /// The same passes with feature constraints (constrained relaxation, the feature band, flips
-/// that never cut a line, the local repair without flips). Returns false and leaves `r.mesh`
+/// that never cut a line, the local repair without flips, the unfolding with the feature
+/// vertices held). Returns false and leaves `r.mesh`
 /// untouched when the finish is off or `input` has no feature line the output can follow
 /// (`r.feature_chains` and `r.feature_chains_skipped` are set all the same).
 bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfaceProjector& projector,
