@@ -819,3 +819,21 @@ TEST(Unfold, FixedVerticesAndAFoldFreeMeshStay)
   EXPECT_EQ(none.moves, 0);
   EXPECT_EQ(flat.points, flat_before.points);
 }
+
+TEST(Unfold, AVertexPushedPastItsNeighbourGoesBackToTheCentroidOfItsRing)
+{
+  // On a flat grid an interior vertex pushed a tenth of an edge past its neighbour (and a little
+  // aside) turns two of its triangles over. Its own projection is where it is, so the second
+  // move applies: the centroid of its ring, which is its grid position.
+  const TriMesh plane = test::grid(6, 6);
+  const SurfaceProjector projector(plane);
+  TriMesh moved = plane;
+  const int v = 3 * 7 + 3;
+  const double h = 1.0 / 6.0;
+  moved.points[v] += Vec3(1.1 * h, 0.05 * h, 0.0);
+  ASSERT_EQ(count_folded_against(moved, projector), 2);
+  const UnfoldResult r = unfold_against_input(moved, projector);
+  EXPECT_EQ(r.folded_after, 0);
+  EXPECT_EQ(r.moves, 1);
+  EXPECT_NEAR((moved.points[v] - plane.points[v]).norm(), 0.0, 1e-12);
+}

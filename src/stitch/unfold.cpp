@@ -7,6 +7,7 @@
 #include "stitch/projection.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace srmesh
 {
@@ -127,7 +128,7 @@ private:
     for (int v : verts)
     {
       Vec3 p;
-      if (movable(v) && facing_target(v, p))
+      if (movable(v) && facing_target(v, false, p))
       {
         moved.push_back(v);
         target.push_back(p);
@@ -154,8 +155,9 @@ private:
     for (int f : around)
     {
       const Face& t = mesh_.faces[f];
-      before_.push_back({ face_normal(mesh_, t), face_min_angle(mesh_, t) });
-      folded_before += is_folded(mesh_, t, query_);
+      const bool folded = is_folded(mesh_, t, query_);
+      before_.push_back({ face_normal(mesh_, t), face_min_angle(mesh_, t), folded });
+      folded_before += folded;
       in_faces[f] = 0;
     }
     std::vector<Vec3> old(moved.size());
@@ -189,10 +191,12 @@ private:
       !(fixed_ && v < static_cast<int>(fixed_->size()) && (*fixed_)[v]);
   }
 
-  // The nearest input point facing like v's triangles, within max_move mean edges of v.
-  bool facing_target(int v, Vec3& target) const
+  // The nearest input point to `from` (v itself, or the centroid of its neighbours) among the
+  // input triangles facing like v's triangles, within max_move mean edges of v.
+  bool facing_target(int v, bool from_centroid, Vec3& target) const
   {
     Vec3 normal = Vec3::Zero();
+    Vec3 centroid = Vec3::Zero();
     double edge_sum = 0;
     int edges = 0;
     for (const int* f = topo_.vertex_faces_begin(v); f != topo_.vertex_faces_end(v); ++f)
@@ -204,6 +208,7 @@ private:
         if (w != v)
         {
           edge_sum += (mesh_.points[w] - mesh_.points[v]).norm();
+          centroid += mesh_.points[w];
           ++edges;
         }
       }
@@ -212,9 +217,10 @@ private:
     {
       return false;
     }
-    const ClosestPointQuery::Hit hit = query_.closest_facing(mesh_.points[v], normal);
+    const Vec3 from = from_centroid ? Vec3(centroid / edges) : mesh_.points[v];
+    const ClosestPointQuery::Hit hit = query_.closest_facing(from, normal);
     const double reach = o_.max_move * edge_sum / edges;
-    if (hit.face < 0 || hit.distance2 > reach * reach)
+    if (hit.face < 0 || (hit.point - mesh_.points[v]).squaredNorm() > reach * reach)
     {
       return false;
     }
@@ -226,32 +232,45 @@ private:
   {
     Vec3 normal;
     double min_angle;
+    bool folded; ///< folded against the input
   };
 
-  // Face t still faces the way it did and its smallest angle holds.
-  bool keeps_shape(const Face& t, const Shape& was) const
+  // Face t still faces the way it did, or, when it was folded and `ring` is given, the way the
+  // ring of the moved vertex faces (a triangle turned over against its ring turns back); its
+  // smallest angle holds.
+  bool keeps_shape(const Face& t, const Shape& was, const Vec3* ring = nullptr) const
   {
-    return face_normal(mesh_, t).dot(was.normal) > 0.0 &&
-      face_min_angle(mesh_, t) >= std::min(o_.min_angle, was.min_angle);
+    const Vec3 n = face_normal(mesh_, t);
+    const bool facing = was.folded && ring ? n.dot(*ring) > 0.0 : n.dot(was.normal) > 0.0;
+    return facing && face_min_angle(mesh_, t) >= std::min(o_.min_angle, was.min_angle);
   }
 
+  // Tries v's facing projection, then its neighbours' centroid projected the same way (which
+  // untangles a triangle turned over against its ring).
   bool try_move(int v)
   {
     Vec3 target;
-    if (!facing_target(v, target))
-    {
-      return false;
-    }
+    return (facing_target(v, false, target) && try_move_to(v, target, false)) ||
+      (facing_target(v, true, target) && try_move_to(v, target, true));
+  }
+
+  // With `keep_point`, the point v leaves must stay within o_.keep_ratio mean edges of its
+  // triangles: a move towards the centroid may not cut a tip off.
+  bool try_move_to(int v, const Vec3& target, bool keep_point)
+  {
     const int* begin = topo_.vertex_faces_begin(v);
     const int* end = topo_.vertex_faces_end(v);
     const Vec3 old = mesh_.points[v];
     before_.clear();
     int folded_before = 0;
+    Vec3 ring = Vec3::Zero();
     for (const int* f = begin; f != end; ++f)
     {
       const Face& t = mesh_.faces[*f];
-      before_.push_back({ face_normal(mesh_, t), face_min_angle(mesh_, t) });
-      folded_before += is_folded(mesh_, t, query_);
+      ring += face_normal(mesh_, t);
+      const bool folded = is_folded(mesh_, t, query_);
+      before_.push_back({ face_normal(mesh_, t), face_min_angle(mesh_, t), folded });
+      folded_before += folded;
     }
     mesh_.points[v] = target;
     int folded_after = 0;
@@ -259,8 +278,29 @@ private:
     for (const int* f = begin; ok && f != end; ++f)
     {
       const Face& t = mesh_.faces[*f];
-      ok = keeps_shape(t, before_[f - begin]);
+      ok = keeps_shape(t, before_[f - begin], &ring);
       folded_after += ok && is_folded(mesh_, t, query_);
+    }
+    if (ok && keep_point)
+    {
+      double d2 = std::numeric_limits<double>::infinity(), edge_sum = 0;
+      int edges = 0;
+      for (const int* f = begin; f != end; ++f)
+      {
+        const Face& t = mesh_.faces[*f];
+        const Vec3 &a = mesh_.points[t[0]], &b = mesh_.points[t[1]], &c = mesh_.points[t[2]];
+        d2 = std::min(d2, (closest_point_on_triangle(old, a, b, c) - old).squaredNorm());
+        for (int w : t)
+        {
+          if (w != v)
+          {
+            edge_sum += (mesh_.points[w] - target).norm();
+            ++edges;
+          }
+        }
+      }
+      const double keep = o_.keep_ratio * edge_sum / std::max(1, edges);
+      ok = d2 <= keep * keep;
     }
     if (!ok || folded_after >= folded_before)
     {

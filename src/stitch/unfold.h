@@ -22,6 +22,9 @@ struct UnfoldOptions
   double min_angle = 15.0;
   /// A move goes at most this many times the vertex's mean edge length. Default 1.
   double max_move = 1.0;
+  /// A move towards the centroid of the vertex's neighbours leaves the point where the vertex
+  /// was within this many mean edge lengths of its triangles (no tip is cut off). Default 0.25.
+  double keep_ratio = 0.25;
 };
 
 struct UnfoldResult
