@@ -74,7 +74,7 @@ private:
   {
     const int nf = mesh_.num_faces();
     std::vector<int> sheet(nf, -1);
-    std::vector<int> stack, faces, verts;
+    std::vector<int> stack, verts;
     std::vector<char> in_verts(mesh_.points.size(), 0), in_faces(nf, 0);
     int moves = 0;
     for (int seed = 0; seed < nf; ++seed)
@@ -83,7 +83,6 @@ private:
       {
         continue;
       }
-      faces.clear();
       verts.clear();
       stack.assign(1, seed);
       sheet[seed] = seed;
@@ -91,7 +90,6 @@ private:
       {
         const int f = stack.back();
         stack.pop_back();
-        faces.push_back(f);
         for (int v : mesh_.faces[f])
         {
           if (!in_verts[v])
