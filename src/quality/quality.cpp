@@ -208,17 +208,25 @@ std::vector<char> folded_triangles(const TriMesh& mesh, const ClosestPointQuery&
   {
     return folded;
   }
-  const TriMesh& ref = reference.mesh();
   parallel_ranges(nf, threads, [&](int begin, int end) {
     for (int f = begin; f < end; ++f)
     {
-      const Face& t = mesh.faces[f];
-      const Vec3 centroid = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
-      const int nearest = reference.closest(centroid).face;
-      folded[f] = face_normal(mesh, f).dot(face_normal(ref, nearest)) < 0.0;
+      folded[f] = face_folded_against(mesh, f, reference);
     }
   });
   return folded;
+}
+
+bool face_folded_against(const TriMesh& mesh, int f, const ClosestPointQuery& reference)
+{
+  const Vec3 n = face_normal(mesh, f);
+  if (n.squaredNorm() == 0.0)
+  {
+    return false; // zero area: the dot product below would be 0 too
+  }
+  const Face& t = mesh.faces[f];
+  const Vec3 centroid = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
+  return n.dot(face_normal(reference.mesh(), reference.closest(centroid).face)) < 0.0;
 }
 
 int count_folded(const std::vector<char>& folded)

@@ -108,6 +108,10 @@ DistanceResult compute_distance(const TriMesh& mesh, const TriMesh& reference,
 std::vector<char> folded_triangles(const TriMesh& mesh, const ClosestPointQuery& reference,
   int threads = 1);
 
+/// Whether face `f` of `mesh` is folded against the reference: the entry folded_triangles()
+/// gives it.
+bool face_folded_against(const TriMesh& mesh, int f, const ClosestPointQuery& reference);
+
 /// The number of 1 entries of folded_triangles().
 int count_folded(const std::vector<char>& folded);
 

@@ -214,16 +214,26 @@ SnapOptions snap_options(const FinishOptions& o)
   return snap;
 }
 
+// Per vertex of `mesh`: on a feature line or a corner (fc.kind not Smooth).
+std::vector<char> constrained_vertices(const TriMesh& mesh, const FeatureConstraints& fc)
+{
+  std::vector<char> held(mesh.num_vertices(), 0);
+  for (int v = 0; v < mesh.num_vertices() && v < static_cast<int>(fc.kind.size()); ++v)
+  {
+    held[v] = fc.kind[v] != FeatureConstraints::Smooth;
+  }
+  return held;
+}
+
 // The local repair with the feature and snapped vertices held and no flips (a flip could cut
 // a feature chain), and no last-resort rounds (they would free the held vertices).
 RepairOptions feature_repair(RepairOptions repair, const TriMesh& mesh,
   const FeatureConstraints& fc, const std::vector<char>& snapped)
 {
-  const int nv = mesh.num_vertices();
-  repair.fixed.assign(nv, 0);
-  for (int v = 0; v < nv; ++v)
+  repair.fixed = constrained_vertices(mesh, fc);
+  for (std::size_t v = 0; v < snapped.size() && v < repair.fixed.size(); ++v)
   {
-    repair.fixed[v] = fc.kind[v] != FeatureConstraints::Smooth || (!snapped.empty() && snapped[v]);
+    repair.fixed[v] = repair.fixed[v] || snapped[v];
   }
   repair.flips = false;
   repair.floor_angle = 0.0;
@@ -389,11 +399,7 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
       repair_bad_triangles(mesh, projector, feature_repair(o.repair, mesh, fc, around.fixed));
     pass("repair_bad_triangles", r.repair.moves + r.repair.flips);
   }
-  std::vector<char> constrained(mesh.num_vertices(), 0);
-  for (int v = 0; v < mesh.num_vertices() && v < static_cast<int>(fc.kind.size()); ++v)
-  {
-    constrained[v] = fc.kind[v] != FeatureConstraints::Smooth;
-  }
+  const std::vector<char> constrained = constrained_vertices(mesh, fc);
   finish_boundary(r, projector, o, pass, &constrained);
   return true;
 }

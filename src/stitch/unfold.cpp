@@ -15,19 +15,6 @@ namespace srmesh
 namespace
 {
 
-// Whether face `t` of `mesh` is folded against the surface of `query` (as folded_triangles()).
-bool is_folded(const TriMesh& mesh, const Face& t, const ClosestPointQuery& query)
-{
-  const Vec3 n = face_normal(mesh, t);
-  if (n.squaredNorm() == 0.0)
-  {
-    return false;
-  }
-  const Vec3 centroid = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
-  const TriMesh& ref = query.mesh();
-  return n.dot(face_normal(ref, ref.faces[query.closest(centroid).face])) < 0.0;
-}
-
 class Unfolder
 {
 public:
@@ -38,10 +25,12 @@ public:
     , topo_(mesh)
     , fixed_(fixed)
     , o_(options)
+    , in_around_(mesh.faces.size(), 0)
   {
   }
 
-  // One round over the vertices of the folded faces; returns the moves kept.
+  // One round: the sheets of `folded` faces, then the vertices of folded faces one by one;
+  // returns the moves kept.
   int round(const std::vector<char>& folded)
   {
     std::vector<char> candidate(mesh_.points.size(), 0);
@@ -60,32 +49,38 @@ public:
     {
       if (candidate[v] && movable(v))
       {
-        moves += try_move(v);
+        moves += move_vertex(v);
       }
     }
     return moves;
   }
 
 private:
+  struct Shape
+  {
+    Vec3 normal;
+    double min_angle;
+    bool folded; ///< folded against the input
+  };
+
   // The folded faces joined through shared vertices form sheets; each sheet's movable vertices
-  // move together, kept when the sheet's faces and their neighbours fold less. Returns the
-  // moves kept.
+  // move together onto their facing projections. Returns the moves kept.
   int move_sheets(const std::vector<char>& folded)
   {
     const int nf = mesh_.num_faces();
-    std::vector<int> sheet(nf, -1);
-    std::vector<int> stack, verts;
-    std::vector<char> in_verts(mesh_.points.size(), 0), in_faces(nf, 0);
+    std::vector<char> in_sheet(nf, 0), in_verts(mesh_.points.size(), 0);
+    std::vector<int> stack, verts, moved;
+    std::vector<Vec3> targets;
     int moves = 0;
     for (int seed = 0; seed < nf; ++seed)
     {
-      if (!folded[seed] || sheet[seed] >= 0)
+      if (!folded[seed] || in_sheet[seed])
       {
         continue;
       }
       verts.clear();
       stack.assign(1, seed);
-      sheet[seed] = seed;
+      in_sheet[seed] = 1;
       while (!stack.empty())
       {
         const int f = stack.back();
@@ -99,88 +94,48 @@ private:
           }
           for (const int* g = topo_.vertex_faces_begin(v); g != topo_.vertex_faces_end(v); ++g)
           {
-            if (folded[*g] && sheet[*g] < 0)
+            if (folded[*g] && !in_sheet[*g])
             {
-              sheet[*g] = seed;
+              in_sheet[*g] = 1;
               stack.push_back(*g);
             }
           }
         }
       }
       std::sort(verts.begin(), verts.end());
-      moves += move_together(verts, in_faces);
+      moved.clear();
+      targets.clear();
       for (int v : verts)
       {
         in_verts[v] = 0;
+        Vec3 p;
+        if (movable(v) && facing_target(v, false, p))
+        {
+          moved.push_back(v);
+          targets.push_back(p);
+        }
+      }
+      if (!moved.empty() && try_moves(moved, targets, nullptr, false))
+      {
+        moves += static_cast<int>(moved.size());
       }
     }
     return moves;
   }
 
-  // Moves `verts` (the movable ones) at once onto their facing projections; undone unless
-  // the faces around them fold less, none turns over and their angles hold.
-  int move_together(const std::vector<int>& verts, std::vector<char>& in_faces)
+  // v onto its facing projection, else onto its neighbours' centroid projected the same way
+  // (which untangles a triangle turned over against its ring).
+  bool move_vertex(int v)
   {
-    std::vector<int> moved;
-    std::vector<Vec3> target;
-    for (int v : verts)
+    Vec3 ring = Vec3::Zero();
+    for (const int* f = topo_.vertex_faces_begin(v); f != topo_.vertex_faces_end(v); ++f)
     {
-      Vec3 p;
-      if (movable(v) && facing_target(v, false, p))
-      {
-        moved.push_back(v);
-        target.push_back(p);
-      }
+      ring += face_normal(mesh_, mesh_.faces[*f]);
     }
-    if (moved.empty())
-    {
-      return 0;
-    }
-    std::vector<int> around;
-    for (int v : moved)
-    {
-      for (const int* f = topo_.vertex_faces_begin(v); f != topo_.vertex_faces_end(v); ++f)
-      {
-        if (!in_faces[*f])
-        {
-          in_faces[*f] = 1;
-          around.push_back(*f);
-        }
-      }
-    }
-    before_.clear();
-    int folded_before = 0;
-    for (int f : around)
-    {
-      const Face& t = mesh_.faces[f];
-      const bool folded = is_folded(mesh_, t, query_);
-      before_.push_back({ face_normal(mesh_, t), face_min_angle(mesh_, t), folded });
-      folded_before += folded;
-      in_faces[f] = 0;
-    }
-    std::vector<Vec3> old(moved.size());
-    for (std::size_t i = 0; i < moved.size(); ++i)
-    {
-      old[i] = mesh_.points[moved[i]];
-      mesh_.points[moved[i]] = target[i];
-    }
-    int folded_after = 0;
-    bool ok = true;
-    for (std::size_t i = 0; ok && i < around.size(); ++i)
-    {
-      const Face& t = mesh_.faces[around[i]];
-      ok = keeps_shape(t, before_[i]);
-      folded_after += ok && is_folded(mesh_, t, query_);
-    }
-    if (!ok || folded_after >= folded_before)
-    {
-      for (std::size_t i = 0; i < moved.size(); ++i)
-      {
-        mesh_.points[moved[i]] = old[i];
-      }
-      return 0;
-    }
-    return static_cast<int>(moved.size());
+    const std::vector<int> one{ v };
+    Vec3 target;
+    return (facing_target(v, false, target) && try_moves(one, { target }, &ring, false)) ||
+      (facing_target(v, true, target) && try_moves(one, { target }, &ring, true));
   }
 
   bool movable(int v) const
@@ -226,95 +181,102 @@ private:
     return true;
   }
 
-  struct Shape
-  {
-    Vec3 normal;
-    double min_angle;
-    bool folded; ///< folded against the input
-  };
-
   // Face t still faces the way it did, or, when it was folded and `ring` is given, the way the
   // ring of the moved vertex faces (a triangle turned over against its ring turns back); its
   // smallest angle holds.
-  bool keeps_shape(const Face& t, const Shape& was, const Vec3* ring = nullptr) const
+  bool keeps_shape(const Face& t, const Shape& was, const Vec3* ring) const
   {
     const Vec3 n = face_normal(mesh_, t);
     const bool facing = was.folded && ring ? n.dot(*ring) > 0.0 : n.dot(was.normal) > 0.0;
     return facing && face_min_angle(mesh_, t) >= std::min(o_.min_angle, was.min_angle);
   }
 
-  // Tries v's facing projection, then its neighbours' centroid projected the same way (which
-  // untangles a triangle turned over against its ring).
-  bool try_move(int v)
+  // With `keep_point` (one vertex), the point the vertex leaves must stay within
+  // o_.keep_ratio mean edges of its triangles: a move towards the centroid may not cut a tip off.
+  bool keeps_point(int v, const Vec3& old) const
   {
-    Vec3 target;
-    return (facing_target(v, false, target) && try_move_to(v, target, false)) ||
-      (facing_target(v, true, target) && try_move_to(v, target, true));
-  }
-
-  // With `keep_point`, the point v leaves must stay within o_.keep_ratio mean edges of its
-  // triangles: a move towards the centroid may not cut a tip off.
-  bool try_move_to(int v, const Vec3& target, bool keep_point)
-  {
-    const int* begin = topo_.vertex_faces_begin(v);
-    const int* end = topo_.vertex_faces_end(v);
-    const Vec3 old = mesh_.points[v];
-    before_.clear();
-    int folded_before = 0;
-    Vec3 ring = Vec3::Zero();
-    for (const int* f = begin; f != end; ++f)
+    double d2 = std::numeric_limits<double>::infinity(), edge_sum = 0;
+    int edges = 0;
+    for (const int* f = topo_.vertex_faces_begin(v); f != topo_.vertex_faces_end(v); ++f)
     {
       const Face& t = mesh_.faces[*f];
-      ring += face_normal(mesh_, t);
-      const bool folded = is_folded(mesh_, t, query_);
-      before_.push_back({ face_normal(mesh_, t), face_min_angle(mesh_, t), folded });
-      folded_before += folded;
-    }
-    mesh_.points[v] = target;
-    int folded_after = 0;
-    bool ok = true;
-    for (const int* f = begin; ok && f != end; ++f)
-    {
-      const Face& t = mesh_.faces[*f];
-      ok = keeps_shape(t, before_[f - begin], &ring);
-      folded_after += ok && is_folded(mesh_, t, query_);
-    }
-    if (ok && keep_point)
-    {
-      double d2 = std::numeric_limits<double>::infinity(), edge_sum = 0;
-      int edges = 0;
-      for (const int* f = begin; f != end; ++f)
+      const Vec3 &a = mesh_.points[t[0]], &b = mesh_.points[t[1]], &c = mesh_.points[t[2]];
+      d2 = std::min(d2, (closest_point_on_triangle(old, a, b, c) - old).squaredNorm());
+      for (int w : t)
       {
-        const Face& t = mesh_.faces[*f];
-        const Vec3 &a = mesh_.points[t[0]], &b = mesh_.points[t[1]], &c = mesh_.points[t[2]];
-        d2 = std::min(d2, (closest_point_on_triangle(old, a, b, c) - old).squaredNorm());
-        for (int w : t)
+        if (w != v)
         {
-          if (w != v)
-          {
-            edge_sum += (mesh_.points[w] - target).norm();
-            ++edges;
-          }
+          edge_sum += (mesh_.points[w] - mesh_.points[v]).norm();
+          ++edges;
         }
       }
-      const double keep = o_.keep_ratio * edge_sum / std::max(1, edges);
-      ok = d2 <= keep * keep;
     }
+    const double keep = o_.keep_ratio * edge_sum / std::max(1, edges);
+    return d2 <= keep * keep;
+  }
+
+  // Moves `moved` to `targets` at once; undone unless the faces around them fold less, every
+  // one keeps its shape (keeps_shape with `ring`) and, with `keep_point`, keeps_point holds for
+  // the one moved vertex. Returns whether the moves stay.
+  bool try_moves(const std::vector<int>& moved, const std::vector<Vec3>& targets,
+    const Vec3* ring, bool keep_point)
+  {
+    around_.clear();
+    for (int v : moved)
+    {
+      for (const int* f = topo_.vertex_faces_begin(v); f != topo_.vertex_faces_end(v); ++f)
+      {
+        if (!in_around_[*f])
+        {
+          in_around_[*f] = 1;
+          around_.push_back(*f);
+        }
+      }
+    }
+    before_.clear();
+    int folded_before = 0;
+    for (int f : around_)
+    {
+      const Face& t = mesh_.faces[f];
+      const bool folded = face_folded_against(mesh_, f, query_);
+      before_.push_back({ face_normal(mesh_, t), face_min_angle(mesh_, t), folded });
+      folded_before += folded;
+      in_around_[f] = 0;
+    }
+    old_.resize(moved.size());
+    for (std::size_t i = 0; i < moved.size(); ++i)
+    {
+      old_[i] = mesh_.points[moved[i]];
+      mesh_.points[moved[i]] = targets[i];
+    }
+    int folded_after = 0;
+    bool ok = true;
+    for (std::size_t i = 0; ok && i < around_.size(); ++i)
+    {
+      ok = keeps_shape(mesh_.faces[around_[i]], before_[i], ring);
+      folded_after += ok && face_folded_against(mesh_, around_[i], query_);
+    }
+    ok = ok && (!keep_point || keeps_point(moved[0], old_[0]));
     if (!ok || folded_after >= folded_before)
     {
-      mesh_.points[v] = old;
+      for (std::size_t i = 0; i < moved.size(); ++i)
+      {
+        mesh_.points[moved[i]] = old_[i];
+      }
       return false;
     }
     return true;
   }
-
 
   TriMesh& mesh_;
   const ClosestPointQuery& query_;
   Topology topo_;
   const std::vector<char>* fixed_;
   const UnfoldOptions& o_;
-  std::vector<Shape> before_;
+  std::vector<char> in_around_; ///< per face: listed in around_ (cleared after each try)
+  std::vector<int> around_;     ///< the faces of the vertices a try moves
+  std::vector<Shape> before_;   ///< their shape before it
+  std::vector<Vec3> old_;       ///< the moved vertices' positions before it
 };
 
 } // namespace
