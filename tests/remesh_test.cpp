@@ -186,6 +186,7 @@ TEST(Remesh, TwoLevelsFourTimesTheTriangles)
   s.sites = 40;
   s.fit.levels = 1;
   s.pin_threshold = 0.0; // the same layout at both levels (pinning depends on the result)
+  s.stitch.features.enabled = false; // the feature band splits and collapses edges
   const TriMesh in = bridge::to_trimesh(cli::read_mesh(test::data_path("kitten.ply")));
   const RemeshResult one = srmesh::remesh(in, s);
   s.fit.levels = 2;

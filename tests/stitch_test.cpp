@@ -4,6 +4,7 @@
 #include "stitch/projection.h"
 #include "remesh/remesh.h"
 #include "stitch/stitch.h"
+#include "stitch/normal_fit.h"
 #include "stitch/unfold.h"
 #include "test_meshes.h"
 
@@ -607,6 +608,38 @@ TEST(SplitFarBoundaryEdges, ChordsAcrossARoundHoleAreSplitOnTheInputRim)
   EXPECT_EQ(split_far_boundary_edges(sphere, SurfaceProjector(test::icosphere(3))), 0);
 }
 
+TEST(SplitFarBoundaryEdges, ATriangleOverTheHoleGoesWithItsApexOntoTheRim)
+{
+  // The chord A-B is a diameter of the input's unit hole; its triangle's apex C sits inside the
+  // hole near the top of the rim, so the triangle covers the upper half of the hole, and the
+  // output's hole is the lower half (A-B-D). Neither arc's farthest rim vertex is C: the
+  // triangle goes and C moves onto the rim.
+  const TriMesh input = annulus(96, 9);
+  const SurfaceProjector projector(input);
+  TriMesh m;
+  m.points = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, 0.95, 0 }, { 0, -1, 0 }, { -3, -3, 0 },
+    { 3, -3, 0 }, { 3, 3, 0 }, { -3, 3, 0 } };
+  enum { A, B, C, D, E, F, G, H };
+  m.faces = { { A, B, C }, { C, B, G }, { C, G, H }, { C, H, A }, { D, F, B }, { B, F, G },
+    { E, F, D }, { E, D, A }, { E, A, H } };
+  const Topology before(m);
+  ASSERT_TRUE(before.is_manifold());
+  ASSERT_FALSE(before.is_boundary_vertex(C));
+  EXPECT_GE(split_far_boundary_edges(m, projector), 1);
+  const Topology after(m);
+  EXPECT_TRUE(after.is_manifold());
+  EXPECT_TRUE(after.is_consistently_oriented(m));
+  EXPECT_EQ(after.euler_characteristic(), before.euler_characteristic());
+  EXPECT_EQ(after.boundary_loops().size(), 2u);
+  EXPECT_TRUE(after.is_boundary_vertex(C));
+  EXPECT_NEAR(m.points[C].norm(), 1.0, 1.0 - std::cos(M_PI / 96));
+  for (const Face& f : m.faces)
+  {
+    EXPECT_FALSE(std::count(f.begin(), f.end(), A) && std::count(f.begin(), f.end(), B) &&
+      std::count(f.begin(), f.end(), C));
+  }
+}
+
 TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
 {
   const TriMesh plane = test::grid(4, 4, 4.0, 4.0);
@@ -836,4 +869,111 @@ TEST(Unfold, AVertexPushedPastItsNeighbourGoesBackToTheCentroidOfItsRing)
   EXPECT_EQ(r.folded_after, 0);
   EXPECT_EQ(r.moves, 1);
   EXPECT_NEAR((moved.points[v] - plane.points[v]).norm(), 0.0, 1e-12);
+}
+
+namespace
+{
+// The largest distance from the vertices of `from` to the surface of `to`.
+double largest_distance(const TriMesh& from, const TriMesh& to)
+{
+  const ClosestPointQuery query(to);
+  double d2 = 0;
+  for (const Vec3& p : from.points)
+  {
+    d2 = std::max(d2, query.closest(p).distance2);
+  }
+  return std::sqrt(d2);
+}
+
+// A grid over [0,1]^2 raised to the dome z = 0.2 sin(pi x) sin(pi y).
+TriMesh dome(int n)
+{
+  TriMesh m = test::grid(n, n);
+  for (Vec3& p : m.points)
+  {
+    p.z() = 0.2 * std::sin(M_PI * p.x()) * std::sin(M_PI * p.y());
+  }
+  return m;
+}
+} // namespace
+
+TEST(NormalFit, AnIcosahedronOnASphereMovesOutAlongItsRays)
+{
+  // The icosahedron inscribed in the unit sphere cuts under it by 1 - 0.795 = 0.205 at its face
+  // centres. Moving its vertices out along their normals (its rays, by symmetry) to balance the
+  // two squared distances leaves every vertex on its ray at one radius, above the sphere, and
+  // the largest distance from the sphere to it lower.
+  const TriMesh sphere = test::icosphere(4);
+  const SurfaceProjector projector(sphere);
+  TriMesh ico = test::icosphere(0);
+  const TriMesh before = ico;
+  const double miss_before = largest_distance(sphere, ico);
+  ASSERT_NEAR(miss_before, 0.205, 0.01);
+  NormalFitOptions o;
+  o.rounds = 10;
+  const NormalFitResult r = fit_along_normals(ico, projector, nullptr, o);
+  EXPECT_GE(r.moves, 12);
+  EXPECT_EQ(r.refused, 0);
+  const double radius = ico.points[0].norm();
+  for (int v = 0; v < ico.num_vertices(); ++v)
+  {
+    EXPECT_NEAR(ico.points[v].norm(), radius, 1e-6);
+    EXPECT_NEAR((ico.points[v].normalized() - before.points[v].normalized()).norm(), 0.0, 1e-12);
+  }
+  EXPECT_GT(radius, 1.05);
+  EXPECT_LT(radius, 1.15);
+  // The sphere's farthest points from it are over its face centres (at 0.795 of its radius).
+  EXPECT_NEAR(largest_distance(sphere, ico), 1.0 - 0.7947 * radius, 0.01);
+  EXPECT_LT(largest_distance(sphere, ico), 0.7 * miss_before);
+  EXPECT_LT(largest_distance(ico, sphere), 0.15);
+}
+
+TEST(NormalFit, BoundaryFixedAndFlatVerticesStay)
+{
+  // A coarse grid on a dome: its chords run under the dome, so its inner vertices rise (or stay,
+  // where the offset is under min_move) and its rim (boundary) stays.
+  const TriMesh input = dome(24);
+  const SurfaceProjector projector(input);
+  TriMesh coarse = dome(4);
+  const TriMesh before = coarse;
+  const NormalFitResult r = fit_along_normals(coarse, projector);
+  EXPECT_GT(r.moves, 0);
+  const Topology topo(coarse);
+  for (int v = 0; v < coarse.num_vertices(); ++v)
+  {
+    if (topo.is_boundary_vertex(v))
+    {
+      EXPECT_EQ(coarse.points[v], before.points[v]);
+    }
+    else
+    {
+      EXPECT_GE(coarse.points[v].z(), before.points[v].z());
+    }
+  }
+  const int centre = 2 * 5 + 2;
+  EXPECT_GT(coarse.points[centre].z() - before.points[centre].z(), 0.005);
+  EXPECT_LT(largest_distance(input, coarse), largest_distance(input, before));
+
+  TriMesh held = before;
+  const std::vector<char> all(held.num_vertices(), 1);
+  EXPECT_EQ(fit_along_normals(held, projector, &all).moves, 0);
+  EXPECT_EQ(held.points, before.points);
+
+  const TriMesh plane = test::grid(12, 12);
+  TriMesh flat = test::grid(4, 4);
+  const TriMesh flat_before = flat;
+  EXPECT_EQ(fit_along_normals(flat, SurfaceProjector(plane)).moves, 0);
+  EXPECT_EQ(flat.points, flat_before.points);
+
+  NormalFitOptions bad;
+  bad.rounds = -1;
+  try
+  {
+    fit_along_normals(flat, SurfaceProjector(plane), nullptr, bad);
+    FAIL() << "no exception";
+  }
+  catch (const InvalidParameter& e)
+  {
+    EXPECT_STREQ(e.what(), "normal fit rounds must be >= 0");
+  }
 }

@@ -388,6 +388,7 @@ void Remesher::fit_and_stitch(Pass& pass)
   so.keep_connectivity = so.keep_connectivity || semi_regular;
   so.threads = threads();
   so.snap.threads = threads();
+  so.normal_fit.threads = threads();
   so.keep_pass_meshes = so.keep_pass_meshes || o_.keep_stages;
   so.count_folded = so.count_folded || o_.keep_stages;
   so.progress = pass_progress("stitching", 0.8, 1.0);

@@ -186,6 +186,51 @@ private:
 
 } // namespace
 
+namespace
+{
+
+// Moves apex c of face f onto the rim point `rim` when every other triangle of c keeps its
+// orientation and a smallest angle of min(min_angle, its angle before); false (and c stays)
+// otherwise. A point within 1e-9 of the rim is there already.
+bool apex_onto_rim(TriMesh& mesh, const Topology& topo, int f, int c, const Vec3& rim,
+  double min_angle)
+{
+  const Vec3 old = mesh.points[c];
+  if ((rim - old).norm() <= 1e-9 * std::max(1.0, old.norm()))
+  {
+    return true;
+  }
+  std::vector<Vec3> normal;
+  std::vector<double> angle;
+  for (const int* g = topo.vertex_faces_begin(c); g != topo.vertex_faces_end(c); ++g)
+  {
+    const Face& t = mesh.faces[*g];
+    normal.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
+    angle.push_back(triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+  }
+  mesh.points[c] = rim;
+  int k = 0;
+  for (const int* g = topo.vertex_faces_begin(c); g != topo.vertex_faces_end(c); ++g, ++k)
+  {
+    if (*g == f)
+    {
+      continue;
+    }
+    const Face& t = mesh.faces[*g];
+    const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+    if (n.dot(normal[k]) <= 0 ||
+      triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]) <
+        std::min(min_angle, angle[k]))
+    {
+      mesh.points[c] = old;
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
 int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
   const HoleChordOptions& options, std::vector<int>* face_data)
 {
@@ -225,6 +270,18 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
         if ((surface.onto_boundary(mid) - mid).norm() <= tau)
         {
           continue;
+        }
+        // The centroid over the hole: the triangle covers part of it whichever arc the chord
+        // cuts off (a chord near a diameter of a small hole). It goes, its apex onto the rim.
+        const Vec3 centroid = (pa + pb + pc) / 3.0;
+        if (!topo.is_boundary_vertex(c) && !dropped[c] &&
+          (surface.onto_surface(centroid).point - centroid).norm() > tau &&
+          apex_onto_rim(mesh, topo, f, c, surface.onto_boundary(pc), min_angle))
+        {
+          drop[f] = 1;
+          dropped[a] = dropped[b] = dropped[c] = 1;
+          ++done;
+          break;
         }
         const int far = rim.farthest_vertex(pa, pb, tau);
         if (far < 0)

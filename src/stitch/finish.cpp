@@ -142,6 +142,8 @@ void second_snap(FinishResult& r, const SurfaceProjector& projector,
 void finish_boundary(FinishResult& r, const SurfaceProjector& projector, const FinishOptions& o,
   PassLog& pass, const std::vector<char>* fixed = nullptr)
 {
+  r.normal_fit_moves +=
+    pass("fit_along_normals", fit_along_normals(r.mesh, projector, fixed, o.normal_fit).moves);
   const UnfoldResult unfold = unfold_against_input(r.mesh, projector, fixed, o.unfold);
   r.unfold_moves = pass("unfold_against_input", unfold.moves);
   if (!o.keep_connectivity)
@@ -269,6 +271,9 @@ void finish_plain(FinishResult& r, const SurfaceProjector& projector,
         pass("relax_on_surface", relax_on_surface(mesh, projector, relax).moves_rejected);
     }
   }
+  // The chord error first: fewer points are missed by more than the snap's threshold.
+  r.normal_fit_moves +=
+    pass("fit_along_normals", fit_along_normals(mesh, projector, nullptr, o.normal_fit).moves);
   r.snap = snap_to_missed_points(mesh, projector.surface_query(), snap_options(o));
   pass("snap_to_missed_points", r.snap.snapped);
   if (r.snap.snapped > 0 && o.relax.iterations > 0)
@@ -374,6 +379,11 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
       r.relax_rejected_moves +=
         pass("relax_with_features", relax_with_features(mesh, projector, fp, fc, half));
     }
+  }
+  {
+    const std::vector<char> held = constrained_vertices(mesh, fc);
+    r.normal_fit_moves +=
+      pass("fit_along_normals", fit_along_normals(mesh, projector, &held, o.normal_fit).moves);
   }
   const std::vector<Vec3> before_snap = mesh.points;
   r.snap = snap_to_missed_points(mesh, projector.surface_query(), snap_options(o));

@@ -13,6 +13,7 @@
 #include "stitch/flips.h"
 #include "stitch/relaxation.h"
 #include "stitch/repair.h"
+#include "stitch/normal_fit.h"
 #include "stitch/snapping.h"
 #include "stitch/unfold.h"
 
@@ -117,6 +118,10 @@ struct FinishOptions
   /// In the repair after the second snap, snapped vertices may shift this fraction of their
   /// mean edge per round in their tangent plane. Default 0.2.
   double second_repair_fixed_radius = 0.2;
+  /// Vertices move along their normals to halve the chord error of a coarse mesh
+  /// (fit_along_normals; both finishes, vertex moves only, the feature vertices held).
+  /// `rounds` 0 disables.
+  NormalFitOptions normal_fit;
   /// Triangles folded against the input, on the wrong side of a thin part, move back
   /// (unfold_against_input; both finishes, vertex moves only, the feature vertices held).
   /// `rounds` 0 disables.
@@ -167,6 +172,7 @@ struct FinishResult
   RepairResult repair;            ///< the last local repair of bad triangles
   int far_edge_flips = 0;         ///< edges flipped because they ran far from the input
   int far_edge_splits = 0;        ///< and split (one vertex each)
+  int normal_fit_moves = 0;       ///< vertex moves along the normals (fit_along_normals)
   int unfold_moves = 0;           ///< vertices moved back from the wrong side (unfold_against_input)
   int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
   int feature_chains = 0;         ///< input feature lines reproduced by an output edge chain
