@@ -71,6 +71,11 @@ void print_help()
        "                       from the result (default "
     << num(d.stitch.snap.threshold)
     << "; 0 = off)\n"
+       "  --normal-fit R       rounds of the fit along the normals: vertices move along their\n"
+       "                       normals towards the least squares of both distances to the\n"
+       "                       input (default "
+    << d.stitch.normal_fit.rounds
+    << "; 0 = every vertex on the input)\n"
        "  --pin-threshold P    when input points lie farther than P x bbox diagonal from the\n"
        "                       result, pin sites there and run again (up to "
     << d.pin_rounds
@@ -145,6 +150,8 @@ int remesh_main(int argc, char** argv)
   o.stitch.relax.iterations =
     static_cast<int>(args.get_int("relax-iterations", o.stitch.relax.iterations, 0, 1000));
   o.stitch.snap.threshold = args.get_double("snap-threshold", o.stitch.snap.threshold, 0.0, 1.0);
+  o.stitch.normal_fit.rounds =
+    static_cast<int>(args.get_int("normal-fit", o.stitch.normal_fit.rounds, 0, 100));
   o.pin_threshold = args.get_double("pin-threshold", o.pin_threshold, 0.0, 1.0);
   o.threads = static_cast<int>(args.get_int("threads", o.threads, 0, 1024));
   o.sampling_edge_ratio = args.get_double("sampling", o.sampling_edge_ratio, 0.0, 10.0);

@@ -37,6 +37,7 @@ vtkSRRemesher::vtkSRRemesher()
     d.stitch.mode == srmesh::StitchMode::PaperStrips ? PAPER_STRIPS : MERGE_MID_CURVE;
   this->RelaxationIterations = d.stitch.relax.iterations;
   this->SnapThreshold = d.stitch.snap.threshold;
+  this->NormalFitRounds = d.stitch.normal_fit.rounds;
   this->RepairBadTriangles = d.stitch.flip;
   this->PreserveFeatures = d.stitch.features.enabled;
   this->FeatureAngle = d.stitch.features.angle;
@@ -64,6 +65,7 @@ void vtkSRRemesher::PrintSelf(ostream& os, vtkIndent indent)
      << (this->StitchMode == MERGE_MID_CURVE ? "MergeMidCurve" : "PaperStrips") << "\n";
   os << indent << "RelaxationIterations: " << this->RelaxationIterations << "\n";
   os << indent << "SnapThreshold: " << this->SnapThreshold << "\n";
+  os << indent << "NormalFitRounds: " << this->NormalFitRounds << "\n";
   os << indent << "RepairBadTriangles: " << (this->RepairBadTriangles ? "On" : "Off") << "\n";
   os << indent << "PreserveFeatures: " << (this->PreserveFeatures ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
@@ -105,6 +107,7 @@ int vtkSRRemesher::RequestData(
                                                      : srmesh::StitchMode::MergeMidCurve;
     o.stitch.relax.iterations = this->RelaxationIterations;
     o.stitch.snap.threshold = this->SnapThreshold;
+    o.stitch.normal_fit.rounds = this->NormalFitRounds;
     o.stitch.flip = this->RepairBadTriangles != 0;
     o.stitch.features.enabled = this->PreserveFeatures != 0;
     o.stitch.features.angle = this->FeatureAngle;

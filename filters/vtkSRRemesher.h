@@ -124,6 +124,14 @@ public:
   ///@}
 
   ///@{
+  /// Rounds of the fit along the normals (vertices move along their normals towards the least
+  /// squares of both distances between the result and the input; before the snap and again at
+  /// the end of the finish). Default 2; 0 disables it and leaves every vertex on the input.
+  vtkSetClampMacro(NormalFitRounds, int, 0, 100);
+  vtkGetMacro(NormalFitRounds, int);
+  ///@}
+
+  ///@{
   /// Edge flips and local repairs of the last bad triangles. Default on.
   vtkSetMacro(RepairBadTriangles, vtkTypeBool);
   vtkGetMacro(RepairBadTriangles, vtkTypeBool);
@@ -215,6 +223,7 @@ protected:
   int StitchMode;
   int RelaxationIterations;
   double SnapThreshold;
+  int NormalFitRounds;
   vtkTypeBool RepairBadTriangles;
   vtkTypeBool PreserveFeatures;
   double FeatureAngle;

@@ -63,6 +63,7 @@ vtkSRStitcher::vtkSRStitcher()
   this->RelaxationStep = d.relax.step;
   this->SnapThreshold = d.snap.threshold;
   this->SnapMinAngle = d.snap.min_angle;
+  this->NormalFitRounds = d.normal_fit.rounds;
   this->RepairBadTriangles = d.flip;
   this->PreserveFeatures = d.features.enabled;
   this->FeatureAngle = d.features.angle;
@@ -89,6 +90,7 @@ void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelaxationStep: " << this->RelaxationStep << "\n";
   os << indent << "SnapThreshold: " << this->SnapThreshold << "\n";
   os << indent << "SnapMinAngle: " << this->SnapMinAngle << "\n";
+  os << indent << "NormalFitRounds: " << this->NormalFitRounds << "\n";
   os << indent << "RepairBadTriangles: " << (this->RepairBadTriangles ? "On" : "Off") << "\n";
   os << indent << "PreserveFeatures: " << (this->PreserveFeatures ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
@@ -124,6 +126,7 @@ int vtkSRStitcher::RequestData(
     options.relax.step = this->RelaxationStep;
     options.snap.threshold = this->SnapThreshold;
     options.snap.min_angle = this->SnapMinAngle;
+    options.normal_fit.rounds = this->NormalFitRounds;
     options.flip = this->RepairBadTriangles != 0;
     options.features.enabled = this->PreserveFeatures != 0;
     options.features.angle = this->FeatureAngle;

@@ -82,6 +82,14 @@ public:
   ///@}
 
   ///@{
+  /// Rounds of the fit along the normals (fit_along_normals: vertices move along their normals
+  /// towards the least squares of both distances between the result and the input; before the
+  /// snap and again at the end of both finishes). Default 2; 0 disables it.
+  vtkSetClampMacro(NormalFitRounds, int, 0, 100);
+  vtkGetMacro(NormalFitRounds, int);
+  ///@}
+
+  ///@{
   /// Flip the edges of badly shaped triangles and repair the last ones by vertex moves.
   /// Default on.
   vtkSetMacro(RepairBadTriangles, vtkTypeBool);
@@ -138,6 +146,7 @@ protected:
   double RelaxationStep;
   double SnapThreshold;
   double SnapMinAngle;
+  int NormalFitRounds;
   vtkTypeBool RepairBadTriangles;
   vtkTypeBool PreserveFeatures;
   double FeatureAngle;

@@ -63,6 +63,10 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Snap vertices onto input points farther than this fraction of the bounding-box diagonal from the result; 0 disables snapping.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NormalFitRounds" command="SetNormalFitRounds" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Rounds of the fit along the normals (vertices move along their normals towards the least squares of both distances to the input); 0 leaves every vertex on the input.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RepairBadTriangles" command="SetRepairBadTriangles" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Edge flips and local repairs of the last bad triangles.</Documentation>
@@ -350,6 +354,10 @@
         <DoubleRangeDomain name="range" min="0" max="60"/>
         <Documentation>Smallest angle (degrees) a snapped vertex's triangles must keep.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NormalFitRounds" command="SetNormalFitRounds" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Rounds of the fit along the normals, before the snap and at the end of both finishes; 0 disables it.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RepairBadTriangles" command="SetRepairBadTriangles" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Flip the edges of badly shaped triangles and repair the last ones by vertex moves.</Documentation>
