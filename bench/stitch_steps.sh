@@ -22,8 +22,9 @@ s = json.load(open(sys.argv[1]))
 print("| %s | %s | %d | %.3f | %.1f | %.2f | %.1f | %.2f |" % (sys.argv[2], sys.argv[3], s["vertices"], s["Qavg"], s["theta_min"], s["pct_theta_lt_30"], s["regular_vertex_pct"], s["hausdorff_pct_diag"]))
 PY
   done <<'CASES'
-1. merged on the mid-curve, projected|--relax-iterations 0 --snap-threshold 0 --no-repair --no-features --pin-threshold 0
-2. + relaxation (10 sweeps)|--snap-threshold 0 --no-repair --no-features --pin-threshold 0
+1. merged on the mid-curve, projected|--relax-iterations 0 --normal-fit 0 --snap-threshold 0 --no-repair --no-features --pin-threshold 0
+2. + relaxation (10 sweeps)|--normal-fit 0 --snap-threshold 0 --no-repair --no-features --pin-threshold 0
+2b. + fit along the normals|--snap-threshold 0 --no-repair --no-features --pin-threshold 0
 3. + snapping|--no-repair --no-features --pin-threshold 0
 4. + flips and local repairs|--no-features --pin-threshold 0
 5. + creases (segmentation density; crease-preserving finish where it scores better)|--pin-threshold 0
