@@ -91,7 +91,7 @@ public:
     int moves = 0;
     for (int v = 0; v < mesh_.num_vertices(); ++v)
     {
-      if (!movable_[v])
+      if (!movable_[v] || normal_[v].squaredNorm() == 0.0)
       {
         continue;
       }
@@ -139,35 +139,44 @@ private:
       const double len = n.norm();
       n = len > 0 ? Vec3(n / len) : Vec3::Zero();
     }
-    // The queries run on the workers; the sums are made in sample order, so the offsets do not
-    // depend on the number of threads.
+    // The queries run on the workers, a block of samples at a time; the sums are made in
+    // sample order, so the offsets do not depend on the number of threads.
     const ClosestPointQuery output(mesh_);
-    std::vector<ClosestPointQuery::Hit> hits(samples_.size());
-    const int threads = std::max(1, o_.threads);
-    {
-      ThreadGroup pool;
-      for (int t = 0; t < threads; ++t)
-      {
-        pool.run([&, t] {
-          for (std::size_t i = t; i < samples_.size(); i += threads)
-          {
-            hits[i] = output.closest(samples_[i].point);
-          }
-        });
-      }
-      pool.join();
-    }
+    const std::size_t block = 1 << 16;
+    std::vector<ClosestPointQuery::Hit> hits(std::min(block, samples_.size()));
     std::vector<double> num(nv, 0.0), den(nv, 0.0);
-    for (std::size_t i = 0; i < samples_.size(); ++i)
+    const int threads = std::max(1, o_.threads);
+    for (std::size_t begin = 0; begin < samples_.size(); begin += block)
     {
-      const Sample& s = samples_[i];
-      const ClosestPointQuery::Hit& hit = hits[i];
-      const double r = (s.point - hit.point).dot(face_unit[hit.face]);
-      const Face& t = mesh_.faces[hit.face];
-      for (int k = 0; k < 3; ++k)
+      const std::size_t end = std::min(samples_.size(), begin + block);
       {
-        num[t[k]] += s.weight * hit.bary[k] * r;
-        den[t[k]] += s.weight * hit.bary[k];
+        ThreadGroup pool;
+        for (int t = 0; t < threads; ++t)
+        {
+          pool.run([&, t] {
+            for (std::size_t i = begin + t; i < end; i += threads)
+            {
+              hits[i - begin] = output.closest(samples_[i].point);
+            }
+          });
+        }
+        pool.join();
+      }
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const Sample& s = samples_[i];
+        const ClosestPointQuery::Hit& hit = hits[i - begin];
+        if (hit.face < 0)
+        {
+          continue; // no finite distance (a non-finite point): nothing to pull
+        }
+        const double r = (s.point - hit.point).dot(face_unit[hit.face]);
+        const Face& t = mesh_.faces[hit.face];
+        for (int k = 0; k < 3; ++k)
+        {
+          num[t[k]] += s.weight * hit.bary[k] * r;
+          den[t[k]] += s.weight * hit.bary[k];
+        }
       }
     }
     std::vector<double> offset(nv, 0.0);
