@@ -640,6 +640,63 @@ TEST(SplitFarBoundaryEdges, ATriangleOverTheHoleGoesWithItsApexOntoTheRim)
   }
 }
 
+namespace
+{
+// An open cylinder of radius 1 along z from 0 to `height`: `na` vertices per ring, `nr` rings;
+// with `staggered` every ring turns by half a step and the first ring above the rim is at 0.3.
+TriMesh open_cylinder(int na, int nr, double height, bool staggered)
+{
+  TriMesh m;
+  for (int j = 0; j < nr; ++j)
+  {
+    for (int i = 0; i < na; ++i)
+    {
+      const double a = 2.0 * M_PI * (i + (staggered ? 0.5 * j : 0.0)) / na;
+      const double z = !staggered ? height * j / (nr - 1)
+        : j == 0                  ? 0.0
+                                  : 0.3 + (height - 0.3) * (j - 1) / (nr - 2);
+      m.points.emplace_back(std::cos(a), std::sin(a), z);
+    }
+  }
+  for (int j = 0; j + 1 < nr; ++j)
+  {
+    for (int i = 0; i < na; ++i)
+    {
+      const int a = j * na + i, b = j * na + (i + 1) % na, c = a + na, d = b + na;
+      if (staggered)
+      {
+        m.faces.push_back({ a, b, c });
+        m.faces.push_back({ b, d, c });
+      }
+      else
+      {
+        m.faces.push_back({ a, b, d });
+        m.faces.push_back({ a, d, c });
+      }
+    }
+  }
+  return m;
+}
+} // namespace
+
+TEST(SplitFarBoundaryEdges, ACurvedRimIsNotAHole)
+{
+  // A 12-sided cylinder on a fine one: its rim edges are chords 0.034 inside the rim circles
+  // (over the 0.4% threshold) and its rim triangles' centroids lie under the curved surface, not
+  // over a hole. The edges are split on the rim; no triangle goes and no vertex moves.
+  const TriMesh input = open_cylinder(384, 200, 2.0, false);
+  const SurfaceProjector projector(input);
+  TriMesh m = open_cylinder(12, 6, 2.0, true);
+  const TriMesh before = m;
+  const int splits = split_far_boundary_edges(m, projector);
+  EXPECT_EQ(splits, 24);
+  EXPECT_EQ(m.num_faces(), before.num_faces() + splits);
+  for (int v = 0; v < before.num_vertices(); ++v)
+  {
+    EXPECT_EQ(m.points[v], before.points[v]) << "vertex " << v;
+  }
+}
+
 TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
 {
   const TriMesh plane = test::grid(4, 4, 4.0, 4.0);

@@ -253,6 +253,7 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
     const Topology topo(mesh);
     const int faces_before = mesh.num_faces();
     std::vector<char> drop(faces_before, 0), dropped(mesh.points.size(), 0);
+    std::vector<char> split(mesh.points.size(), 0); ///< vertices of faces split in this pass
     int done = 0;
     for (int f = 0; f < faces_before; ++f)
     {
@@ -271,11 +272,16 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
         {
           continue;
         }
-        // The centroid over the hole: the triangle covers part of it whichever arc the chord
-        // cuts off (a chord near a diameter of a small hole). It goes, its apex onto the rim.
+        // The centroid over the hole: farther than tau from the input, which lies beside it
+        // (more than 45 degrees from the triangle's normal; under a curved part of the input
+        // it lies along the normal). The triangle covers part of the hole whichever arc the
+        // chord cuts off (a chord near a diameter of a small hole). It goes, its apex onto the
+        // rim, unless a split of this pass changed the apex's faces.
         const Vec3 centroid = (pa + pb + pc) / 3.0;
-        if (!topo.is_boundary_vertex(c) && !dropped[c] &&
-          (surface.onto_surface(centroid).point - centroid).norm() > tau &&
+        const Vec3 to_input = surface.onto_surface(centroid).point - centroid;
+        const Vec3 normal = (pb - pa).cross(pc - pa);
+        if (!topo.is_boundary_vertex(c) && !dropped[c] && !split[c] && to_input.norm() > tau &&
+          std::abs(to_input.dot(normal)) < std::sqrt(0.5) * to_input.norm() * normal.norm() &&
           apex_onto_rim(mesh, topo, f, c, surface.onto_boundary(pc), min_angle))
         {
           drop[f] = 1;
@@ -315,6 +321,7 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
         }
         const int v = mesh.num_vertices();
         mesh.points.push_back(m);
+        split[a] = split[b] = split[c] = 1;
         mesh.faces[f] = { a, v, c };
         mesh.faces.push_back({ v, b, c });
         if (face_data)

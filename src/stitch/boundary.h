@@ -47,10 +47,12 @@ struct HoleChordOptions
 /// farther than `threshold` x the input's bounding-box diagonal from the input's boundary). The
 /// input rim between the input boundary vertices nearest the edge's ends (the shorter way round)
 /// is searched for its vertex farthest from the edge, and
-/// - when the triangle's centroid lies farther than `threshold` from the input (over the hole,
-///   whichever arc the edge cuts off) and its apex is not on the boundary, the triangle goes and
-///   its apex moves onto the input's boundary, when its other triangles keep their orientation
-///   and a smallest angle of min(`min_angle`, before);
+/// - when the triangle's centroid lies over the hole (farther than `threshold` from the input,
+///   which lies beside it: more than 45 degrees from the triangle's normal, where under a curved
+///   part of the input it lies along the normal; whichever arc the edge cuts off) and
+///   its apex is not on the boundary, the triangle goes and its apex moves onto the input's
+///   boundary, when its other triangles keep their orientation and a smallest angle of
+///   min(`min_angle`, before);
 /// - when the triangle's apex already sits there, the triangle goes (it covers part of the hole;
 ///   the apex joins the boundary: one face and one edge fewer, Euler characteristic and loops
 ///   kept), unless the apex is on the boundary already;
