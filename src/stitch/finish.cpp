@@ -142,8 +142,13 @@ void second_snap(FinishResult& r, const SurfaceProjector& projector,
 void finish_boundary(FinishResult& r, const SurfaceProjector& projector, const FinishOptions& o,
   PassLog& pass, const std::vector<char>* fixed = nullptr)
 {
+  NormalFitOptions last_fit = o.normal_fit;
+  if (o.keep_connectivity)
+  {
+    last_fit.min_angle = std::max(last_fit.min_angle, o.keep_connectivity_fit_angle);
+  }
   r.normal_fit_moves +=
-    pass("fit_along_normals", fit_along_normals(r.mesh, projector, fixed, o.normal_fit).moves);
+    pass("fit_along_normals", fit_along_normals(r.mesh, projector, fixed, last_fit).moves);
   const UnfoldResult unfold = unfold_against_input(r.mesh, projector, fixed, o.unfold);
   r.unfold_moves = pass("unfold_against_input", unfold.moves);
   if (!o.keep_connectivity)

@@ -122,6 +122,10 @@ struct FinishOptions
   /// (fit_along_normals; both finishes, vertex moves only, the feature vertices held).
   /// `rounds` 0 disables.
   NormalFitOptions normal_fit;
+  /// With keep_connectivity no repair follows the second fit (before the unfolding): its moves
+  /// keep every smallest angle at min(max(this, normal_fit.min_angle), before); 20 degrees is
+  /// the semi-regular output's target (issue 15). Default 20.
+  double keep_connectivity_fit_angle = 20.0;
   /// Triangles folded against the input, on the wrong side of a thin part, move back
   /// (unfold_against_input; both finishes, vertex moves only, the feature vertices held).
   /// `rounds` 0 disables.
