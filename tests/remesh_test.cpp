@@ -181,7 +181,7 @@ TEST(Remesh, EveryThreadCountGivesTheSameMesh)
   EXPECT_THROW(srmesh::remesh(in, bad), InvalidParameter);
 }
 
-TEST(Remesh, TheNormalFitMovesVerticesOffTheInputToHalveTheChordError)
+TEST(Remesh, TheNormalFitMovesVerticesOffTheInputAndLowersTheChordError)
 {
   // At 300 vertices the kitten's chords cut under its curved parts. Without the fit most
   // vertices lie on the input (projected by the finish's passes); with it, most sit off the

@@ -83,7 +83,8 @@ public:
     }
   }
 
-  // One Gauss-Newton round; returns the moves kept.
+  // One round: every movable vertex towards its offset (clamped; half of it when the whole is
+  // refused); returns the moves kept.
   int round(NormalFitResult& result)
   {
     const std::vector<double> offset = offsets();
