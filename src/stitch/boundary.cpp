@@ -204,9 +204,8 @@ bool apex_onto_rim(TriMesh& mesh, const Topology& topo, int f, int c, const Vec3
   std::vector<double> angle;
   for (const int* g = topo.vertex_faces_begin(c); g != topo.vertex_faces_end(c); ++g)
   {
-    const Face& t = mesh.faces[*g];
-    normal.push_back((mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]));
-    angle.push_back(triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]));
+    normal.push_back(face_normal(mesh, mesh.faces[*g]));
+    angle.push_back(face_min_angle(mesh, mesh.faces[*g]));
   }
   mesh.points[c] = rim;
   int k = 0;
@@ -216,11 +215,8 @@ bool apex_onto_rim(TriMesh& mesh, const Topology& topo, int f, int c, const Vec3
     {
       continue;
     }
-    const Face& t = mesh.faces[*g];
-    const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
-    if (n.dot(normal[k]) <= 0 ||
-      triangle_min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]) <
-        std::min(min_angle, angle[k]))
+    if (face_normal(mesh, mesh.faces[*g]).dot(normal[k]) <= 0 ||
+      face_min_angle(mesh, mesh.faces[*g]) < std::min(min_angle, angle[k]))
     {
       mesh.points[c] = old;
       return false;
@@ -279,7 +275,7 @@ int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
         // rim, unless a split of this pass changed the apex's faces.
         const Vec3 centroid = (pa + pb + pc) / 3.0;
         const Vec3 to_input = surface.onto_surface(centroid).point - centroid;
-        const Vec3 normal = (pb - pa).cross(pc - pa);
+        const Vec3 normal = triangle_normal(pa, pb, pc);
         if (!topo.is_boundary_vertex(c) && !dropped[c] && !split[c] && to_input.norm() > tau &&
           std::abs(to_input.dot(normal)) < std::sqrt(0.5) * to_input.norm() * normal.norm() &&
           apex_onto_rim(mesh, topo, f, c, surface.onto_boundary(pc), min_angle))

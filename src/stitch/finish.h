@@ -118,7 +118,7 @@ struct FinishOptions
   /// In the repair after the second snap, snapped vertices may shift this fraction of their
   /// mean edge per round in their tangent plane. Default 0.2.
   double second_repair_fixed_radius = 0.2;
-  /// Vertices move along their normals to halve the chord error of a coarse mesh
+  /// Vertices move along their normals to lower the chord error of a coarse mesh
   /// (fit_along_normals; both finishes, vertex moves only, the feature vertices held).
   /// `rounds` 0 disables.
   NormalFitOptions normal_fit;
