@@ -76,6 +76,11 @@ void print_help()
        "                       input (default "
     << d.stitch.normal_fit.rounds
     << "; 0 = every vertex on the input)\n"
+       "  --bad-regions R      rounds of the local remeshing around the triangles still under\n"
+       "                       30 degrees after the flips (splits, collapses, flips, relaxation;\n"
+       "                       default "
+    << d.stitch.bad_regions.band.iterations
+    << "; 0 = off)\n"
        "  --pin-threshold P    when input points lie farther than P x bbox diagonal from the\n"
        "                       result, pin sites there and run again (up to "
     << d.pin_rounds
@@ -152,6 +157,8 @@ int remesh_main(int argc, char** argv)
   o.stitch.snap.threshold = args.get_double("snap-threshold", o.stitch.snap.threshold, 0.0, 1.0);
   o.stitch.normal_fit.rounds =
     static_cast<int>(args.get_int("normal-fit", o.stitch.normal_fit.rounds, 0, 100));
+  o.stitch.bad_regions.band.iterations = static_cast<int>(
+    args.get_int("bad-regions", o.stitch.bad_regions.band.iterations, 0, 100));
   o.pin_threshold = args.get_double("pin-threshold", o.pin_threshold, 0.0, 1.0);
   o.threads = static_cast<int>(args.get_int("threads", o.threads, 0, 1024));
   o.sampling_edge_ratio = args.get_double("sampling", o.sampling_edge_ratio, 0.0, 10.0);

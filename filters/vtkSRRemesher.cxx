@@ -38,6 +38,7 @@ vtkSRRemesher::vtkSRRemesher()
   this->RelaxationIterations = d.stitch.relax.iterations;
   this->SnapThreshold = d.stitch.snap.threshold;
   this->NormalFitRounds = d.stitch.normal_fit.rounds;
+  this->BadRegionRounds = d.stitch.bad_regions.band.iterations;
   this->RepairBadTriangles = d.stitch.flip;
   this->PreserveFeatures = d.stitch.features.enabled;
   this->FeatureAngle = d.stitch.features.angle;
@@ -66,6 +67,7 @@ void vtkSRRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelaxationIterations: " << this->RelaxationIterations << "\n";
   os << indent << "SnapThreshold: " << this->SnapThreshold << "\n";
   os << indent << "NormalFitRounds: " << this->NormalFitRounds << "\n";
+  os << indent << "BadRegionRounds: " << this->BadRegionRounds << "\n";
   os << indent << "RepairBadTriangles: " << (this->RepairBadTriangles ? "On" : "Off") << "\n";
   os << indent << "PreserveFeatures: " << (this->PreserveFeatures ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
@@ -108,6 +110,7 @@ int vtkSRRemesher::RequestData(
     o.stitch.relax.iterations = this->RelaxationIterations;
     o.stitch.snap.threshold = this->SnapThreshold;
     o.stitch.normal_fit.rounds = this->NormalFitRounds;
+    o.stitch.bad_regions.band.iterations = this->BadRegionRounds;
     o.stitch.flip = this->RepairBadTriangles != 0;
     o.stitch.features.enabled = this->PreserveFeatures != 0;
     o.stitch.features.angle = this->FeatureAngle;

@@ -132,6 +132,15 @@ public:
   ///@}
 
   ///@{
+  /// Rounds of the local remeshing around the triangles still under 30 degrees after the
+  /// flips of the plain finish (splits, collapses, valence flips and relaxation of the band
+  /// around them, refused where an input point would get farther away). Default 6; 0 disables
+  /// it. Not used with the semi-regular connectivity.
+  vtkSetClampMacro(BadRegionRounds, int, 0, 100);
+  vtkGetMacro(BadRegionRounds, int);
+  ///@}
+
+  ///@{
   /// Edge flips and local repairs of the last bad triangles. Default on.
   vtkSetMacro(RepairBadTriangles, vtkTypeBool);
   vtkGetMacro(RepairBadTriangles, vtkTypeBool);
@@ -224,6 +233,7 @@ protected:
   int RelaxationIterations;
   double SnapThreshold;
   int NormalFitRounds;
+  int BadRegionRounds;
   vtkTypeBool RepairBadTriangles;
   vtkTypeBool PreserveFeatures;
   double FeatureAngle;

@@ -64,6 +64,7 @@ vtkSRStitcher::vtkSRStitcher()
   this->SnapThreshold = d.snap.threshold;
   this->SnapMinAngle = d.snap.min_angle;
   this->NormalFitRounds = d.normal_fit.rounds;
+  this->BadRegionRounds = d.bad_regions.band.iterations;
   this->RepairBadTriangles = d.flip;
   this->PreserveFeatures = d.features.enabled;
   this->FeatureAngle = d.features.angle;
@@ -91,6 +92,7 @@ void vtkSRStitcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SnapThreshold: " << this->SnapThreshold << "\n";
   os << indent << "SnapMinAngle: " << this->SnapMinAngle << "\n";
   os << indent << "NormalFitRounds: " << this->NormalFitRounds << "\n";
+  os << indent << "BadRegionRounds: " << this->BadRegionRounds << "\n";
   os << indent << "RepairBadTriangles: " << (this->RepairBadTriangles ? "On" : "Off") << "\n";
   os << indent << "PreserveFeatures: " << (this->PreserveFeatures ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
@@ -127,6 +129,7 @@ int vtkSRStitcher::RequestData(
     options.snap.threshold = this->SnapThreshold;
     options.snap.min_angle = this->SnapMinAngle;
     options.normal_fit.rounds = this->NormalFitRounds;
+    options.bad_regions.band.iterations = this->BadRegionRounds;
     options.flip = this->RepairBadTriangles != 0;
     options.features.enabled = this->PreserveFeatures != 0;
     options.features.angle = this->FeatureAngle;

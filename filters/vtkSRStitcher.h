@@ -90,6 +90,15 @@ public:
   ///@}
 
   ///@{
+  /// Rounds of the local remeshing around the triangles still under 30 degrees after the
+  /// flips of the plain finish (remesh_bad_regions: splits, collapses, valence flips and
+  /// relaxation of the band around them, refused where an input point would get farther
+  /// away). Default 6; 0 disables it.
+  vtkSetClampMacro(BadRegionRounds, int, 0, 100);
+  vtkGetMacro(BadRegionRounds, int);
+  ///@}
+
+  ///@{
   /// Flip the edges of badly shaped triangles and repair the last ones by vertex moves.
   /// Default on.
   vtkSetMacro(RepairBadTriangles, vtkTypeBool);
@@ -147,6 +156,7 @@ protected:
   double SnapThreshold;
   double SnapMinAngle;
   int NormalFitRounds;
+  int BadRegionRounds;
   vtkTypeBool RepairBadTriangles;
   vtkTypeBool PreserveFeatures;
   double FeatureAngle;

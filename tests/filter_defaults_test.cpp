@@ -74,6 +74,7 @@ TEST(FilterDefaults, StitcherIsStitchOptions)
   EXPECT_EQ(f->GetRelaxationStep(), d.relax.step);
   EXPECT_EQ(f->GetSnapThreshold(), d.snap.threshold);
   EXPECT_EQ(f->GetNormalFitRounds(), d.normal_fit.rounds);
+  EXPECT_EQ(f->GetBadRegionRounds(), d.bad_regions.band.iterations);
   EXPECT_EQ(f->GetSnapMinAngle(), d.snap.min_angle);
   EXPECT_EQ(f->GetRepairBadTriangles() != 0, d.flip);
   EXPECT_EQ(f->GetPreserveFeatures() != 0, d.features.enabled);
@@ -92,6 +93,7 @@ TEST(FilterDefaults, RemesherIsRemeshOptions)
   EXPECT_EQ(f->GetRelaxationIterations(), d.stitch.relax.iterations);
   EXPECT_EQ(f->GetSnapThreshold(), d.stitch.snap.threshold);
   EXPECT_EQ(f->GetNormalFitRounds(), d.stitch.normal_fit.rounds);
+  EXPECT_EQ(f->GetBadRegionRounds(), d.stitch.bad_regions.band.iterations);
   EXPECT_EQ(f->GetPinThreshold(), d.pin_threshold);
   EXPECT_EQ(f->GetSamplingEdgeRatio(), d.sampling_edge_ratio);
   EXPECT_EQ(f->GetNumberOfThreads(), d.threads);

@@ -277,14 +277,15 @@ TEST(Remesh, PinnedSitesAtMissedTipsLowerTheHausdorffDistance)
   // The dinosaur at 30%: the first layout cuts fingers and the tail tip (4.5% of the diagonal).
   // Creases off in both runs (they change the first layout; this test is about pinning).
   // Resampling off too: the dinosaur's few long edges are split at this target, which gives
-  // a first layout that misses less (3.5%) and that pinning does not improve.
+  // a first layout that misses less (3.5%) and that pinning does not improve. So is the
+  // remeshing of the bad regions, with which the first pass already misses only 2.3%.
   RemeshOptions one_pass;
   one_pass.pin_threshold = 0.0;
   one_pass.stitch.features.enabled = false;
   one_pass.sampling_edge_ratio = 0.0;
-  RemeshOptions two_pass;
-  two_pass.stitch.features.enabled = false;
-  two_pass.sampling_edge_ratio = 0.0;
+  one_pass.stitch.bad_regions.band.iterations = 0;
+  RemeshOptions two_pass = one_pass;
+  two_pass.pin_threshold = RemeshOptions().pin_threshold;
   const RemeshRun a = remesh("dino.ply", 1175, one_pass);
   const RemeshRun b = remesh("dino.ply", 1175, two_pass);
   EXPECT_EQ(a.pipeline.core.pinned, 0);

@@ -67,6 +67,10 @@
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Rounds of the fit along the normals (vertices move along their normals towards the least squares of both distances to the input); 0 leaves every vertex on the input.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BadRegionRounds" command="SetBadRegionRounds" number_of_elements="1" default_values="6">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Rounds of the local remeshing around the triangles still under 30 degrees after the flips (splits, collapses, valence flips, relaxation; refused where an input point would get farther away); 0 disables it.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RepairBadTriangles" command="SetRepairBadTriangles" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Edge flips and local repairs of the last bad triangles.</Documentation>
@@ -357,6 +361,10 @@
       <IntVectorProperty name="NormalFitRounds" command="SetNormalFitRounds" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Rounds of the fit along the normals, before the snap and at the end of both finishes; 0 disables it.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BadRegionRounds" command="SetBadRegionRounds" number_of_elements="1" default_values="6">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Rounds of the local remeshing around the triangles still under 30 degrees after the flips (splits, collapses, valence flips, relaxation; refused where an input point would get farther away); 0 disables it.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RepairBadTriangles" command="SetRepairBadTriangles" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

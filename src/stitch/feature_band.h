@@ -33,6 +33,12 @@ struct FeatureBandOptions
   /// A collapse may not leave a triangle with a smallest angle below min(this, before)
   /// (degrees). Default 8.
   double collapse_min_angle = 8.0;
+  /// With an input guard (remesh_bad_regions): a collapse or relaxation move may not leave an
+  /// input point that one of the old triangles was nearest to farther from the new triangles
+  /// than it was and than this times the local target edge length. Default 0 (no guard).
+  double guard_tolerance = 0.0;
+  /// The same for a valence flip. Default 0 (no guard).
+  double flip_guard_tolerance = 0.0;
   int relax_iterations = 4;   ///< relaxation iterations after every round. Default 4.
   double relax_step = 0.5;    ///< relaxation step. Default 0.5.
 };

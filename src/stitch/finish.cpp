@@ -310,6 +310,12 @@ void finish_plain(FinishResult& r, const SurfaceProjector& projector,
     r.far_edge_flips = far.flips;
     r.far_edge_splits = far.splits;
     pass("flip_far_edges", far.flips + far.splits);
+    const FeatureBandResult band =
+      remesh_bad_regions(mesh, projector, o.bad_regions, &r.snap.moved, face_data(r));
+    r.band_splits = band.splits;
+    r.band_collapses = band.collapses;
+    r.band_flips = band.flips;
+    pass("remesh_bad_regions", band.splits + band.collapses + band.flips);
     RepairOptions repair = o.repair;
     repair.fixed = per_vertex(r.snap.moved, mesh);
     r.repair = repair_bad_triangles(mesh, projector, repair);

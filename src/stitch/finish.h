@@ -5,6 +5,7 @@
 #pragma once
 
 #include "mesh/tri_mesh.h"
+#include "stitch/bad_regions.h"
 #include "stitch/boundary.h"
 #include "stitch/feature_band.h"
 #include "stitch/feature_constraints.h"
@@ -105,6 +106,10 @@ struct FinishOptions
   SnapOptions snap;
   /// With `flip`: error-driven flips of edges far from the input (flip_far_edges).
   FarEdgeOptions far_edges;
+  /// With `flip`, in the plain finish: local remeshing around the triangles still bad after
+  /// the flips (remesh_bad_regions); the snapped vertices are held. `band.iterations` 0 turns it
+  /// off.
+  BadRegionOptions bad_regions;
   /// With `flip`: the local repair of the triangles still bad (repair_bad_triangles). Its
   /// `fixed` is set by the finish (the snapped vertices).
   RepairOptions repair;

@@ -70,6 +70,11 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
         moved = to.point;
         moved_normal = to.normal;
       }
+      if (options.accept && !options.accept(v, moved))
+      {
+        ++result.moves_rejected;
+        continue;
+      }
       // Never turn a triangle against the surface: a move is kept when every incident
       // triangle either faces the surface's way (cosine above 0.2) afterwards or faces it
       // no worse than before, so folded or sliver triangles can still be repaired.

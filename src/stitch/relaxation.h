@@ -6,6 +6,7 @@
 
 #include "mesh/tri_mesh.h"
 
+#include <functional>
 #include <vector>
 
 namespace srmesh
@@ -21,6 +22,9 @@ struct RelaxOptions
   double step = 0.5;
   /// Vertices that must not move (e.g. none by default); size 0 or mesh size.
   std::vector<char> fixed;
+  /// When set, a move of vertex v to `to` is made only when accept(v, to) is true (asked before
+  /// the move, with the mesh as it is). Default unset.
+  std::function<bool(int v, const Vec3& to)> accept;
   ProgressCallback progress;
 };
 

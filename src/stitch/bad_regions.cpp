@@ -1,0 +1,182 @@
+// Local isotropic remeshing around the bad triangles (docs/stitching-repair.md, "Bad regions").
+#include "stitch/bad_regions.h"
+
+#include "mesh/topology.h"
+#include "stitch/band_remesher.h"
+#include "stitch/mesh_geometry.h"
+#include "stitch/projection.h"
+#include "stitch/relaxation.h"
+
+#include <algorithm>
+#include <array>
+
+namespace srmesh
+{
+
+namespace
+{
+
+// Per vertex: within `rings` rings of a vertex of a triangle whose smallest angle is below
+// `bad_angle` degrees.
+std::vector<char> around_bad_triangles(const TriMesh& mesh, double bad_angle, int rings)
+{
+  std::vector<char> band = vertices_of_bad_triangles(mesh, bad_angle);
+  const Topology topo(mesh);
+  for (int r = 0; r < rings; ++r)
+  {
+    std::vector<char> next = band;
+    for (int v = 0; v < topo.num_vertices(); ++v)
+    {
+      if (band[v])
+      {
+        for (const int* w = topo.neighbors_begin(v); w != topo.neighbors_end(v); ++w)
+        {
+          next[*w] = 1;
+        }
+      }
+    }
+    band.swap(next);
+  }
+  return band;
+}
+
+// The input points the guard keeps near the output: the input's vertices, and the centroids of
+// its triangles larger than an eighth of the output's mean triangle (a long thin input triangle
+// has no vertex where the output could cut into it).
+std::vector<Vec3> guard_points(const TriMesh& input, const TriMesh& output)
+{
+  double area = 0;
+  for (const Face& t : output.faces)
+  {
+    area += 0.5 * face_normal(output, t).norm();
+  }
+  const double large = area / std::max<std::size_t>(1, output.faces.size()) / 8.0;
+  std::vector<Vec3> points = input.points;
+  for (const Face& t : input.faces)
+  {
+    if (0.5 * face_normal(input, t).norm() > large)
+    {
+      points.push_back((input.points[t[0]] + input.points[t[1]] + input.points[t[2]]) / 3.0);
+    }
+  }
+  return points;
+}
+
+// Every vertex smooth, in no region: the band remesher's constraints for a mesh without lines.
+FeatureConstraints no_constraints(const TriMesh& mesh)
+{
+  FeatureConstraints fc;
+  const std::size_t n = mesh.points.size();
+  fc.kind.assign(n, FeatureConstraints::Smooth);
+  fc.chain.assign(n, -1);
+  fc.region.assign(n, -1);
+  fc.line_neighbors.assign(n, { -1, -1 });
+  fc.corner_position.assign(n, Vec3::Zero());
+  return fc;
+}
+
+// Tangential relaxation of the band alone; held vertices stay, and with a guard a move is made
+// only when it keeps the input points near.
+void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const BadRegionOptions& o,
+  const std::vector<char>& held, const std::vector<double>& target, InputGuard* guard,
+  double guard_radius)
+{
+  const std::vector<char> band = around_bad_triangles(mesh, o.bad_angle, o.band.rings);
+  RelaxOptions relax;
+  relax.iterations = o.band.relax_iterations;
+  relax.step = o.band.relax_step;
+  relax.fixed.resize(band.size());
+  for (std::size_t v = 0; v < band.size(); ++v)
+  {
+    relax.fixed[v] = !band[v] || held[v];
+  }
+  const Topology topo(mesh);
+  if (guard)
+  {
+    guard->assign(mesh, band, guard_radius);
+    relax.accept = [&](int v, const Vec3& to) {
+      const std::vector<int> faces(topo.vertex_faces_begin(v), topo.vertex_faces_end(v));
+      std::vector<std::array<Vec3, 3>> after;
+      for (int f : faces)
+      {
+        std::array<Vec3, 3> t;
+        for (int k = 0; k < 3; ++k)
+        {
+          const int w = mesh.faces[f][k];
+          t[k] = w == v ? to : mesh.points[w];
+        }
+        after.push_back(t);
+      }
+      return guard->keeps(mesh, faces, after, o.band.guard_tolerance * target[v]);
+    };
+  }
+  relax_on_surface(mesh, surface, relax);
+}
+
+} // namespace
+
+FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
+  const BadRegionOptions& options, std::vector<char>* held, std::vector<int>* face_data)
+{
+  FeatureBandResult result;
+  if (options.band.iterations <= 0 || mesh.faces.empty())
+  {
+    return result;
+  }
+  if (face_data && face_data->size() != mesh.faces.size())
+  {
+    face_data = nullptr;
+  }
+  std::vector<char> own_held;
+  if (!held || held->size() != mesh.points.size())
+  {
+    own_held.assign(mesh.points.size(), 0);
+    held = &own_held;
+  }
+  const FeatureLines no_lines;
+  const FeatureProjector fp(surface.surface_query(), no_lines);
+  FeatureConstraints fc = no_constraints(mesh);
+  std::vector<double> target = smoothed_edge_lengths(mesh);
+  const std::vector<Vec3> points = guard_points(surface.surface_query().mesh(), mesh);
+  InputGuard input_guard(points);
+  InputGuard* guard = options.band.guard_tolerance > 0 ? &input_guard : nullptr;
+  // No edit of the band reaches farther than two of its longest target edges.
+  const double guard_radius = 2.0 * *std::max_element(target.begin(), target.end());
+  for (int it = 0; it < options.band.iterations; ++it)
+  {
+    const std::vector<char> seeds = vertices_of_bad_triangles(mesh, options.bad_angle);
+    if (std::find(seeds.begin(), seeds.end(), 1) == seeds.end())
+    {
+      break;
+    }
+    if (guard)
+    {
+      guard->assign(mesh, around_bad_triangles(mesh, options.bad_angle, options.band.rings),
+        guard_radius);
+    }
+    BandRound round;
+    {
+      BandRemesher band(mesh, fp, fc, options.band, face_data, target, &seeds, held, guard);
+      if (it == 0)
+      {
+        result.band_vertices = band.band_size();
+      }
+      round = band.run_round(options.band.flip_passes);
+      band.compact();
+    }
+    result.splits += round.splits;
+    result.collapses += round.collapses;
+    result.flips += round.flips;
+    if (options.band.relax_iterations > 0)
+    {
+      relax_band(mesh, surface, options, *held, target, guard, guard_radius);
+    }
+    if (round.changes() == 0)
+    {
+      break;
+    }
+  }
+  return result;
+}
+
+} // namespace srmesh

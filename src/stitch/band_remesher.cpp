@@ -1,0 +1,638 @@
+#include "stitch/band_remesher.h"
+
+#include "mesh/closest_point.h"
+#include "quality/quality.h"
+#include "stitch/feature_flips.h"
+#include "stitch/mesh_geometry.h"
+#include "stitch/projection.h"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace srmesh
+{
+
+namespace
+{
+
+Face replaced(Face t, int from, int to)
+{
+  for (int& v : t)
+  {
+    if (v == from)
+    {
+      v = to;
+    }
+  }
+  return t;
+}
+
+} // namespace
+
+InputGuard::InputGuard(const std::vector<Vec3>& points)
+  : points_(points)
+{
+}
+
+void InputGuard::assign(const TriMesh& mesh, const std::vector<char>& band, double radius)
+{
+  owned_.assign(mesh.faces.size(), {});
+  std::vector<int> faces;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+  {
+    const Face& t = mesh.faces[f];
+    if (band[t[0]] || band[t[1]] || band[t[2]])
+    {
+      faces.push_back(f);
+    }
+  }
+  if (faces.empty())
+  {
+    return;
+  }
+  const ClosestPointQuery q(mesh, std::move(faces));
+  const double r2 = radius * radius;
+  for (int i = 0; i < static_cast<int>(points_.size()); ++i)
+  {
+    const int f = q.closest_within(points_[i], r2).face;
+    if (f >= 0)
+    {
+      owned_[f].push_back(i);
+    }
+  }
+}
+
+bool InputGuard::keeps(const TriMesh& m, const std::vector<int>& old_faces,
+  const std::vector<std::array<Vec3, 3>>& new_triangles, double tol) const
+{
+  const double tol2 = tol * tol;
+  for (int f : old_faces)
+  {
+    if (f >= static_cast<int>(owned_.size()))
+    {
+      continue; // a face made this round owns nothing yet
+    }
+    for (int i : owned_[f])
+    {
+      const Vec3& p = points_[i];
+      double after = std::numeric_limits<double>::infinity();
+      for (const auto& t : new_triangles)
+      {
+        after = std::min(after, (closest_point_on_triangle(p, t[0], t[1], t[2]) - p).squaredNorm());
+      }
+      if (after <= tol2)
+      {
+        continue;
+      }
+      double before = std::numeric_limits<double>::infinity();
+      for (int g : old_faces)
+      {
+        const Face& t = m.faces[g];
+        before = std::min(before, (closest_point_on_triangle(p, m.points[t[0]], m.points[t[1]],
+          m.points[t[2]]) - p).squaredNorm());
+      }
+      if (after > before)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+BandRemesher::BandRemesher(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
+  const FeatureBandOptions& options, std::vector<int>* face_data, std::vector<double>& target,
+  const std::vector<char>* seeds, std::vector<char>* held,
+  const InputGuard* guard)
+  : em_(mesh)
+  , fp_(features)
+  , fc_(fc)
+  , o_(options)
+  , face_data_(face_data)
+  , target_(target)
+  , held_(held)
+  , guard_(guard)
+{
+  for (const auto& e : fc_.line_edges)
+  {
+    line_.insert(edge_key(e[0], e[1]));
+  }
+  mark_band(seeds);
+}
+
+int BandRemesher::split_long()
+{
+  TriMesh& m = em_.mesh();
+  std::vector<std::pair<double, std::pair<int, int>>> cand;
+  for (const Face& t : m.faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b && in_band(a) && in_band(b))
+      {
+        const double ratio = (m.points[a] - m.points[b]).norm() / edge_target(a, b);
+        if (ratio > o_.split_ratio)
+        {
+          cand.push_back({ -ratio, { a, b } });
+        }
+      }
+    }
+  }
+  std::sort(cand.begin(), cand.end());
+  int done = 0;
+  for (const auto& c : cand)
+  {
+    done += split(c.second.first, c.second.second);
+  }
+  return done;
+}
+
+int BandRemesher::collapse_short()
+{
+  TriMesh& m = em_.mesh();
+  std::vector<std::pair<double, std::pair<int, int>>> cand;
+  for (int f = 0; f < m.num_faces(); ++f)
+  {
+    if (!em_.alive(f))
+    {
+      continue;
+    }
+    const Face& t = m.faces[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b && in_band(a) && in_band(b))
+      {
+        const double ratio = (m.points[a] - m.points[b]).norm() / edge_target(a, b);
+        if (ratio < o_.collapse_ratio)
+        {
+          cand.push_back({ ratio, { a, b } });
+        }
+      }
+    }
+  }
+  std::sort(cand.begin(), cand.end());
+  int done = 0;
+  for (const auto& c : cand)
+  {
+    const int a = c.second.first, b = c.second.second;
+    if (!em_.used(a) || !em_.used(b) || !em_.has_edge(a, b))
+    {
+      continue;
+    }
+    if ((m.points[a] - m.points[b]).norm() >= o_.collapse_ratio * edge_target(a, b))
+    {
+      continue;
+    }
+    done += collapse(a, b) || collapse(b, a);
+  }
+  return done;
+}
+
+int BandRemesher::flip_valence()
+{
+  TriMesh& m = em_.mesh();
+  int done = 0;
+  for (int f = 0; f < m.num_faces(); ++f)
+  {
+    if (!em_.alive(f))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const Face t = m.faces[f];
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b && (in_band(a) || in_band(b)) && flip(a, b))
+      {
+        ++done;
+        break; // the face changed
+      }
+    }
+  }
+  return done;
+}
+
+void BandRemesher::compact()
+{
+  TriMesh& m = em_.mesh();
+  const int nv = m.num_vertices();
+  std::vector<int> map(nv, -1);
+  int next = 0;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (em_.used(v))
+    {
+      map[v] = next++;
+    }
+  }
+  TriMesh out;
+  out.points.resize(next);
+  FeatureConstraints fc = fc_;
+  fc.kind.assign(next, FeatureConstraints::Smooth);
+  fc.chain.assign(next, -1);
+  fc.region.assign(next, -1);
+  fc.line_neighbors.assign(next, { -1, -1 });
+  fc.corner_position.assign(next, Vec3::Zero());
+  std::vector<double> target(next, 0.0);
+  std::vector<char> held(held_ ? next : 0, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    const int w = map[v];
+    if (w < 0)
+    {
+      continue;
+    }
+    out.points[w] = m.points[v];
+    fc.kind[w] = fc_.kind[v];
+    fc.chain[w] = fc_.chain[v];
+    fc.region[w] = fc_.region[v];
+    for (int k = 0; k < 2; ++k)
+    {
+      const int x = fc_.line_neighbors[v][k];
+      fc.line_neighbors[w][k] = x >= 0 ? map[x] : -1;
+    }
+    fc.corner_position[w] = fc_.corner_position[v];
+    target[w] = target_[v];
+    if (held_)
+    {
+      held[w] = (*held_)[v];
+    }
+  }
+  std::vector<int> data;
+  for (int f = 0; f < m.num_faces(); ++f)
+  {
+    if (em_.alive(f))
+    {
+      const Face& t = m.faces[f];
+      out.faces.push_back({ map[t[0]], map[t[1]], map[t[2]] });
+      if (face_data_)
+      {
+        data.push_back((*face_data_)[f]);
+      }
+    }
+  }
+  fc.line_edges.clear();
+  for (std::uint64_t e : line_)
+  {
+    const int a = map[e & 0xffffffffu], b = map[e >> 32];
+    if (a >= 0 && b >= 0)
+    {
+      fc.line_edges.push_back({ std::min(a, b), std::max(a, b) });
+    }
+  }
+  std::sort(fc.line_edges.begin(), fc.line_edges.end());
+  m = std::move(out);
+  fc_ = std::move(fc);
+  target_ = std::move(target);
+  if (held_)
+  {
+    *held_ = std::move(held);
+  }
+  if (face_data_)
+  {
+    *face_data_ = std::move(data);
+  }
+}
+
+void BandRemesher::mark_band(const std::vector<char>* seeds)
+{
+  const TriMesh& m = em_.mesh();
+  const int nv = m.num_vertices();
+  band_.assign(nv, 0);
+  std::vector<int> front, next, nb;
+  for (int v = 0; v < nv; ++v)
+  {
+    if (em_.used(v) && (seeds ? (*seeds)[v] != 0 : constrained(v)))
+    {
+      band_[v] = 1;
+      front.push_back(v);
+    }
+  }
+  for (int r = 0; r < o_.rings; ++r)
+  {
+    next.clear();
+    for (int v : front)
+    {
+      em_.neighbors(v, nb);
+      for (int w : nb)
+      {
+        if (!band_[w])
+        {
+          band_[w] = 1;
+          next.push_back(w);
+        }
+      }
+    }
+    front.swap(next);
+  }
+}
+
+int BandRemesher::region_between(int a, int b, const Vec3& p) const
+{
+  for (int v : { a, b })
+  {
+    if (!constrained(v) && fc_.region[v] >= 0)
+    {
+      return fc_.region[v];
+    }
+  }
+  if (fp_.lines().face_region.empty())
+  {
+    return -1;
+  }
+  int face = -1;
+  fp_.onto_region(-1, p, nullptr, &face);
+  return face >= 0 ? fp_.lines().face_region[face] : -1;
+}
+
+bool BandRemesher::split(int a, int b)
+{
+  TriMesh& m = em_.mesh();
+  int c = -1, d = -1;
+  const int f = em_.directed_face(a, b, &c);
+  const int g = em_.directed_face(b, a, &d);
+  if (f < 0 || g < 0 || c == d)
+  {
+    return false;
+  }
+  const bool is_line = line_.count(edge_key(a, b)) > 0;
+  const Vec3 mid = 0.5 * (m.points[a] + m.points[b]);
+  Vec3 p;
+  int chain = -1, region = -1;
+  if (is_line)
+  {
+    chain = fc_.chain[a] >= 0 ? fc_.chain[a] : fc_.chain[b];
+    if (chain < 0)
+    {
+      return false; // an edge between two corners: no chain to put the vertex on
+    }
+    p = fp_.onto_chain(chain, mid);
+  }
+  else
+  {
+    region = region_between(a, b, mid);
+    p = fp_.onto_region(region, mid);
+  }
+  // The four new triangles must face the way the two old ones did.
+  const Vec3 nf = triangle_normal(m.points[a], m.points[b], m.points[c]);
+  const Vec3 ng = triangle_normal(m.points[b], m.points[a], m.points[d]);
+  if (triangle_normal(m.points[a], p, m.points[c]).dot(nf) <= 0 ||
+    triangle_normal(p, m.points[b], m.points[c]).dot(nf) <= 0 ||
+    triangle_normal(m.points[b], p, m.points[d]).dot(ng) <= 0 ||
+    triangle_normal(p, m.points[a], m.points[d]).dot(ng) <= 0)
+  {
+    return false;
+  }
+  const int v = em_.add_vertex(p);
+  fc_.kind.push_back(is_line ? FeatureConstraints::OnLine : FeatureConstraints::Smooth);
+  fc_.chain.push_back(chain);
+  fc_.region.push_back(region);
+  fc_.line_neighbors.push_back(is_line ? std::array<int, 2>{ a, b } : std::array<int, 2>{ -1, -1 });
+  fc_.corner_position.push_back(Vec3::Zero());
+  target_.push_back(edge_target(a, b));
+  band_.push_back(1);
+  if (held_)
+  {
+    held_->push_back(0);
+  }
+  const Face tf = m.faces[f], tg = m.faces[g];
+  em_.set_face(f, replaced(tf, b, v));
+  em_.add_face(replaced(tf, a, v));
+  em_.set_face(g, replaced(tg, a, v));
+  em_.add_face(replaced(tg, b, v));
+  if (face_data_)
+  {
+    face_data_->push_back((*face_data_)[f]);
+    face_data_->push_back((*face_data_)[g]);
+  }
+  if (is_line)
+  {
+    line_.erase(edge_key(a, b));
+    line_.insert(edge_key(a, v));
+    line_.insert(edge_key(v, b));
+    for (int x : { a, b })
+    {
+      if (fc_.kind[x] == FeatureConstraints::OnLine)
+      {
+        for (int& y : fc_.line_neighbors[x])
+        {
+          if (y == (x == a ? b : a))
+          {
+            y = v;
+          }
+        }
+      }
+    }
+  }
+  return true;
+}
+
+bool BandRemesher::collapse(int x, int y)
+{
+  TriMesh& m = em_.mesh();
+  if (em_.boundary(x) || em_.boundary(y) || fc_.kind[x] == FeatureConstraints::Corner ||
+    held(x))
+  {
+    return false;
+  }
+  int other = -1;
+  if (fc_.kind[x] == FeatureConstraints::OnLine)
+  {
+    // Only along its own line, onto a line neighbour.
+    const auto& ln = fc_.line_neighbors[x];
+    if (!line_.count(edge_key(x, y)) || (ln[0] != y && ln[1] != y))
+    {
+      return false;
+    }
+    other = ln[0] == y ? ln[1] : ln[0];
+    if (other < 0 || other == y || line_.count(edge_key(y, other)))
+    {
+      return false;
+    }
+  }
+  else if (!constrained(y) && fc_.region[x] >= 0 && fc_.region[y] >= 0 &&
+    fc_.region[x] != fc_.region[y])
+  {
+    return false;
+  }
+  int c = -1, d = -1;
+  if (em_.directed_face(x, y, &c) < 0 || em_.directed_face(y, x, &d) < 0 || c == d)
+  {
+    return false;
+  }
+  // Link condition: x and y share exactly the two opposite vertices.
+  em_.neighbors(x, nx_);
+  em_.neighbors(y, ny_);
+  int common = 0;
+  for (int w : nx_)
+  {
+    common += std::find(ny_.begin(), ny_.end(), w) != ny_.end();
+  }
+  if (common != 2)
+  {
+    return false;
+  }
+  const int vx = static_cast<int>(nx_.size()), vy = static_cast<int>(ny_.size());
+  auto min_valence = [&](int v) { return constrained(v) ? 3 : 4; };
+  if (vx + vy - 4 > 9 || em_.valence(c) - 1 < min_valence(c) || em_.valence(d) - 1 < min_valence(d))
+  {
+    return false;
+  }
+  const Vec3& py = m.points[y];
+  for (int w : nx_)
+  {
+    if (w != y && (m.points[w] - py).norm() > o_.split_ratio * edge_target(w, y))
+    {
+      return false; // would make an edge to split again
+    }
+  }
+  for (int f : em_.faces_of(x))
+  {
+    const Face& t = m.faces[f];
+    if (t[0] == y || t[1] == y || t[2] == y)
+    {
+      continue;
+    }
+    const Face u = replaced(t, x, y);
+    const Vec3 n0 = triangle_normal(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
+    const Vec3 n1 = triangle_normal(m.points[u[0]], m.points[u[1]], m.points[u[2]]);
+    if (n1.dot(n0) <= 0.5 * n0.norm() * n1.norm())
+    {
+      return false;
+    }
+    const double after = face_min_angle(m, u);
+    if (after < o_.collapse_min_angle && after < face_min_angle(m, t))
+    {
+      return false;
+    }
+  }
+  const std::vector<int> faces = em_.faces_of(x);
+  if (guard_)
+  {
+    std::vector<std::array<Vec3, 3>> after;
+    for (int f : faces)
+    {
+      const Face u = replaced(m.faces[f], x, y);
+      if (u[0] != u[1] && u[1] != u[2] && u[0] != u[2])
+      {
+        after.push_back({ m.points[u[0]], m.points[u[1]], m.points[u[2]] });
+      }
+    }
+    if (!guard_->keeps(m, faces, after, o_.guard_tolerance * edge_target(x, y)))
+    {
+      return false;
+    }
+  }
+  for (int f : faces)
+  {
+    const Face& t = m.faces[f];
+    if (t[0] == y || t[1] == y || t[2] == y)
+    {
+      em_.kill_face(f);
+    }
+    else
+    {
+      em_.set_face(f, replaced(t, x, y));
+    }
+  }
+  if (other >= 0)
+  {
+    line_.erase(edge_key(x, y));
+    line_.erase(edge_key(x, other));
+    line_.insert(edge_key(y, other));
+    for (int z : { y, other })
+    {
+      if (fc_.kind[z] == FeatureConstraints::OnLine)
+      {
+        for (int& w : fc_.line_neighbors[z])
+        {
+          if (w == x)
+          {
+            w = z == y ? other : y;
+          }
+        }
+      }
+    }
+  }
+  fc_.kind[x] = FeatureConstraints::Smooth;
+  fc_.chain[x] = -1;
+  fc_.line_neighbors[x] = { -1, -1 };
+  return true;
+}
+
+bool BandRemesher::flip(int a, int b)
+{
+  TriMesh& m = em_.mesh();
+  if (line_.count(edge_key(a, b)) || em_.boundary(a) || em_.boundary(b))
+  {
+    return false;
+  }
+  int c = -1, d = -1;
+  const int f = em_.directed_face(a, b, &c);
+  const int g = em_.directed_face(b, a, &d);
+  if (f < 0 || g < 0 || c == d || em_.has_edge(c, d))
+  {
+    return false;
+  }
+  const int va = em_.valence(a), vb = em_.valence(b), vc = em_.valence(c), vd = em_.valence(d);
+  auto min_valence = [&](int v) { return constrained(v) || em_.boundary(v) ? 3 : 4; };
+  if (va - 1 < min_valence(a) || vb - 1 < min_valence(b))
+  {
+    return false;
+  }
+  // Valence deviation from 6 (4 on the boundary); corners have no ideal valence.
+  auto dev = [&](int v, int val) {
+    if (fc_.kind[v] == FeatureConstraints::Corner)
+    {
+      return 0;
+    }
+    const int ideal = em_.boundary(v) ? 4 : 6;
+    return (val - ideal) * (val - ideal);
+  };
+  const int before = dev(a, va) + dev(b, vb) + dev(c, vc) + dev(d, vd);
+  const int after = dev(a, va - 1) + dev(b, vb - 1) + dev(c, vc + 1) + dev(d, vd + 1);
+  if (after >= before)
+  {
+    return false;
+  }
+  const Vec3 &pa = m.points[a], &pb = m.points[b], &pc = m.points[c], &pd = m.points[d];
+  const bool near_line = constrained(a) || constrained(b) || constrained(c) || constrained(d);
+  if (!flip_keeps_facing(pa, pb, pc, pd, near_line ? kNearLineFlatness : 0.0))
+  {
+    return false;
+  }
+  const FlipAngles q = flip_angles(pa, pb, pc, pd);
+  if (q.after < std::min(q.before, o_.flip_min_angle))
+  {
+    return false;
+  }
+  if (guard_ && !guard_->keeps(m, { f, g }, { { pa, pd, pc }, { pd, pb, pc } },
+                  o_.flip_guard_tolerance * edge_target(a, b)))
+  {
+    return false;
+  }
+  em_.flip(f, g, a, b, c, d);
+  return true;
+}
+
+BandRound BandRemesher::run_round(int flip_passes)
+{
+  BandRound r;
+  r.splits = split_long();
+  r.collapses = collapse_short();
+  for (int pass = 0; pass < flip_passes; ++pass)
+  {
+    const int n = flip_valence();
+    r.flips += n;
+    if (n == 0)
+    {
+      break;
+    }
+  }
+  return r;
+}
+
+} // namespace srmesh

@@ -1,0 +1,115 @@
+// The local isotropic remeshing the two band passes share (remesh_feature_band next to the
+// feature lines, remesh_bad_regions around the bad triangles): rounds of splits, collapses and
+// valence flips on a band of vertices, every change through one EdgeMesh. Internal to the
+// stitching passes.
+#pragma once
+
+#include "mesh/tri_mesh.h"
+#include "stitch/edit_mesh.h"
+#include "stitch/feature_band.h"
+#include "stitch/feature_constraints.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+namespace srmesh
+{
+
+// The input points each output face is nearest to, so an edit can be refused when it would
+// leave one of them farther from the output than it was (and than a tolerance): the shape the
+// earlier passes fitted stays.
+class InputGuard
+{
+public:
+  explicit InputGuard(const std::vector<Vec3>& points);
+
+  // Assigns the input points within `radius` of a face of `mesh` with a vertex in `band` to
+  // the nearest such face; points farther away cannot be affected by the band's edits.
+  void assign(const TriMesh& mesh, const std::vector<char>& band, double radius);
+
+  // True when every point owned by `old_faces` of `m` stays within max(its distance to them,
+  // tol) of `new_triangles` (corner positions given).
+  bool keeps(const TriMesh& m, const std::vector<int>& old_faces,
+    const std::vector<std::array<Vec3, 3>>& new_triangles, double tol) const;
+
+private:
+  const std::vector<Vec3>& points_;
+  std::vector<std::vector<int>> owned_;
+};
+
+/// What one round of a BandRemesher did.
+struct BandRound
+{
+  int splits = 0;
+  int collapses = 0;
+  int flips = 0;
+  int changes() const { return splits + collapses + flips; }
+};
+
+// The band remeshing of one round on `mesh`: the band is the `seeds` vertices (by default the
+// constrained ones) and options.rings rings around them, without boundary vertices. Line edges
+// are split into line edges; a line vertex only collapses onto a neighbour along its line;
+// corners, boundary and `held` vertices never go. With a `guard`, collapses and flips keep the
+// input points near (FeatureBandOptions::guard_tolerance, flip_guard_tolerance). compact()
+// renumbers the mesh and everything that follows it (fc, targets, held flags, face data).
+class BandRemesher
+{
+public:
+  BandRemesher(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
+    const FeatureBandOptions& options, std::vector<int>* face_data, std::vector<double>& target,
+    const std::vector<char>* seeds = nullptr, std::vector<char>* held = nullptr,
+    const InputGuard* guard = nullptr);
+
+  int band_size() const { return static_cast<int>(std::count(band_.begin(), band_.end(), 1)); }
+
+  int split_long();
+
+  int collapse_short();
+
+  int flip_valence();
+
+  // One round: the long edges split, the short ones collapsed, then up to `flip_passes` passes
+  // of valence flips (until one flips nothing).
+  BandRound run_round(int flip_passes);
+
+  // Renumbers the mesh without dead faces and unused vertices; fc, the targets and the face
+  // data follow.
+  void compact();
+
+private:
+  bool constrained(int v) const { return fc_.kind[v] != FeatureConstraints::Smooth; }
+  bool in_band(int v) const { return band_[v] != 0 && !em_.boundary(v); }
+  double edge_target(int a, int b) const { return 0.5 * (target_[a] + target_[b]); }
+
+  bool held(int v) const { return held_ && (*held_)[v]; }
+
+  // The band: the seed vertices (by default the constrained ones) and `rings` rings around.
+  void mark_band(const std::vector<char>* seeds);
+
+  // Region of a new smooth vertex at p between a and b.
+  int region_between(int a, int b, const Vec3& p) const;
+
+  bool split(int a, int b);
+
+  // Collapses x into y (y stays where it is).
+  bool collapse(int x, int y);
+
+  bool flip(int a, int b);
+
+  EdgeMesh em_;
+  const FeatureProjector& fp_;
+  FeatureConstraints& fc_;
+  const FeatureBandOptions& o_;
+  std::vector<int>* face_data_;
+  std::vector<double>& target_;
+  std::vector<char>* held_;
+  const InputGuard* guard_;
+  std::unordered_set<std::uint64_t> line_;
+  std::vector<char> band_;
+  std::vector<int> nx_, ny_;
+};
+
+} // namespace srmesh

@@ -1,0 +1,173 @@
+// remesh_bad_regions: the local remeshing around the bad triangles of the plain finish.
+#include "mesh/closest_point.h"
+#include "mesh/topology.h"
+#include "quality/quality.h"
+#include "stitch/bad_regions.h"
+#include "stitch/projection.h"
+#include "test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace srmesh;
+
+namespace
+{
+
+double mesh_min_angle(const TriMesh& m)
+{
+  double worst = 180.0;
+  for (const Face& f : m.faces)
+  {
+    worst = std::min(worst, triangle_min_angle(m.points[f[0]], m.points[f[1]], m.points[f[2]]));
+  }
+  return worst;
+}
+
+double distance_to(const TriMesh& m, const Vec3& p)
+{
+  return std::sqrt(ClosestPointQuery(m).closest(p).distance2);
+}
+
+// The unit square's 8 x 8 grid with its row y = 4/8 pushed up to y = 4.85/8: the triangles
+// between it and the next row are slivers (height 0.15 of their base: smallest angles under
+// 10 degrees), those below it are stretched.
+TriMesh squeezed_grid()
+{
+  TriMesh m = test::grid(8, 8);
+  for (Vec3& p : m.points)
+  {
+    if (std::abs(p.y() - 0.5) < 1e-9)
+    {
+      p.y() += 0.85 / 8.0;
+    }
+  }
+  return m;
+}
+
+// A cone of height 0.5 and base radius 0.25 standing on the unit square at its centre.
+double cone(const Vec3& p)
+{
+  const double r = std::hypot(p.x() - 0.5, p.y() - 0.5);
+  return 0.5 * std::max(0.0, 1.0 - 4.0 * r);
+}
+
+TriMesh with_cone(TriMesh m)
+{
+  for (Vec3& p : m.points)
+  {
+    p.z() = cone(p);
+  }
+  return m;
+}
+
+} // namespace
+
+TEST(BadRegions, SliversOfAPlaneAreRemeshedOnItsPlaneWithTheSameTopology)
+{
+  const TriMesh plane = test::grid(24, 24);
+  const SurfaceProjector projector(plane);
+  TriMesh m = squeezed_grid();
+  ASSERT_LT(mesh_min_angle(m), 10.0);
+  const int nv = m.num_vertices();
+  std::vector<int> data(m.faces.size(), 7);
+  const FeatureBandResult r = remesh_bad_regions(m, projector, {}, nullptr, &data);
+  EXPECT_GT(r.band_vertices, 0);
+  EXPECT_GT(r.splits + r.collapses + r.flips, 0);
+  EXPECT_GT(mesh_min_angle(m), 30.0) << "no bad triangle is left";
+  EXPECT_NEAR(m.num_vertices(), nv, 0.1 * nv) << "the density is kept";
+  for (const Vec3& p : m.points)
+  {
+    EXPECT_NEAR(p.z(), 0.0, 1e-12);
+    EXPECT_GE(p.x(), -1e-12);
+    EXPECT_LE(p.x(), 1.0 + 1e-12);
+    EXPECT_GE(p.y(), -1e-12);
+    EXPECT_LE(p.y(), 1.0 + 1e-12);
+  }
+  const Topology topo(m);
+  EXPECT_TRUE(topo.is_manifold());
+  EXPECT_TRUE(topo.is_consistently_oriented(m));
+  EXPECT_EQ(topo.euler_characteristic(), 1);
+  EXPECT_EQ(topo.boundary_loops().size(), 1u);
+  for (int v = 0; v < m.num_vertices(); ++v)
+  {
+    EXPECT_TRUE(topo.is_used(v)) << "vertex " << v;
+  }
+  EXPECT_EQ(data.size(), m.faces.size()) << "the face data follows the faces";
+  EXPECT_TRUE(std::all_of(data.begin(), data.end(), [](int d) { return d == 7; }));
+}
+
+TEST(BadRegions, HeldVerticesNeitherMoveNorGo)
+{
+  const TriMesh plane = test::grid(24, 24);
+  const SurfaceProjector projector(plane);
+  TriMesh m = squeezed_grid();
+  std::vector<char> held(m.points.size(), 0);
+  std::vector<Vec3> kept;
+  for (int v = 0; v < m.num_vertices(); ++v)
+  {
+    if (std::abs(m.points[v].y() - 4.85 / 8.0) < 1e-9 && m.points[v].x() > 0.1 &&
+      m.points[v].x() < 0.9)
+    {
+      held[v] = 1;
+      kept.push_back(m.points[v]);
+    }
+  }
+  ASSERT_EQ(kept.size(), 7u);
+  remesh_bad_regions(m, projector, {}, &held);
+  ASSERT_EQ(held.size(), m.points.size()) << "the flags follow the renumbering";
+  EXPECT_EQ(std::count(held.begin(), held.end(), 1), 7);
+  for (int v = 0; v < m.num_vertices(); ++v)
+  {
+    if (held[v])
+    {
+      EXPECT_NE(std::find(kept.begin(), kept.end(), m.points[v]), kept.end()) << "vertex " << v;
+    }
+  }
+}
+
+TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)
+{
+  // The coarse grid on the cone has its centre vertex on the tip and narrow triangles (26
+  // degree corners) on the flanks. Unguarded, the band's edits take the tip in by 0.36 of the
+  // cone's 0.5 (measured); the guard refuses every edit that takes an input point farther away
+  // than it was and than a tenth of an edge.
+  const TriMesh input = with_cone(test::grid(48, 48));
+  const SurfaceProjector projector(input);
+  const Vec3 tip(0.5, 0.5, 0.5);
+  const TriMesh coarse = with_cone(test::grid(8, 8));
+  ASSERT_NEAR(distance_to(coarse, tip), 0.0, 1e-12);
+  ASSERT_LT(mesh_min_angle(coarse), 30.0);
+
+  TriMesh guarded = coarse;
+  const FeatureBandResult g = remesh_bad_regions(guarded, projector);
+  EXPECT_GT(g.splits + g.collapses + g.flips, 0);
+  EXPECT_LT(distance_to(guarded, tip), 0.1 * 0.125);
+
+  TriMesh free = coarse;
+  BadRegionOptions off;
+  off.band.guard_tolerance = 0.0;
+  off.band.flip_guard_tolerance = 0.0;
+  remesh_bad_regions(free, projector, off);
+  EXPECT_GT(distance_to(free, tip), 2.0 * distance_to(guarded, tip) + 0.01);
+}
+
+TEST(BadRegions, OffWithoutIterationsOrBadTriangles)
+{
+  const TriMesh plane = test::grid(24, 24);
+  const SurfaceProjector projector(plane);
+  TriMesh m = squeezed_grid();
+  const TriMesh before = m;
+  BadRegionOptions off;
+  off.band.iterations = 0;
+  EXPECT_EQ(remesh_bad_regions(m, projector, off).band_vertices, 0);
+  EXPECT_EQ(m.points, before.points);
+  EXPECT_EQ(m.faces, before.faces);
+  TriMesh good = test::grid(8, 8);
+  const TriMesh good_before = good;
+  remesh_bad_regions(good, projector);
+  EXPECT_EQ(good.points, good_before.points) << "a grid of right isosceles triangles (45 deg)";
+  EXPECT_EQ(good.faces, good_before.faces);
+}
