@@ -26,7 +26,8 @@ PY
 2. + relaxation (10 sweeps)|--normal-fit 0 --snap-threshold 0 --no-repair --no-features --pin-threshold 0
 2b. + fit along the normals|--snap-threshold 0 --no-repair --no-features --pin-threshold 0
 3. + snapping|--no-repair --no-features --pin-threshold 0
-4. + flips and local repairs|--no-features --pin-threshold 0
+4. + flips and local repairs|--no-features --pin-threshold 0 --bad-regions 0
+4b. + remeshing around the bad triangles|--no-features --pin-threshold 0
 5. + creases (segmentation density; crease-preserving finish where it scores better)|--pin-threshold 0
 6. + pinned second pass at missed tips (default)|
 paper strips (Q/R rule + corner faces), all steps|--stitch paper

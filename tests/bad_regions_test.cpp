@@ -3,6 +3,7 @@
 #include "mesh/topology.h"
 #include "quality/quality.h"
 #include "stitch/bad_regions.h"
+#include "stitch/band_remesher.h"
 #include "stitch/projection.h"
 #include "test_meshes.h"
 
@@ -15,16 +16,6 @@ using namespace srmesh;
 
 namespace
 {
-
-double mesh_min_angle(const TriMesh& m)
-{
-  double worst = 180.0;
-  for (const Face& f : m.faces)
-  {
-    worst = std::min(worst, triangle_min_angle(m.points[f[0]], m.points[f[1]], m.points[f[2]]));
-  }
-  return worst;
-}
 
 double distance_to(const TriMesh& m, const Vec3& p)
 {
@@ -70,13 +61,13 @@ TEST(BadRegions, SliversOfAPlaneAreRemeshedOnItsPlaneWithTheSameTopology)
   const TriMesh plane = test::grid(24, 24);
   const SurfaceProjector projector(plane);
   TriMesh m = squeezed_grid();
-  ASSERT_LT(mesh_min_angle(m), 10.0);
+  ASSERT_LT(test::min_angle(m), 10.0);
   const int nv = m.num_vertices();
   std::vector<int> data(m.faces.size(), 7);
   const FeatureBandResult r = remesh_bad_regions(m, projector, {}, nullptr, &data);
   EXPECT_GT(r.band_vertices, 0);
   EXPECT_GT(r.splits + r.collapses + r.flips, 0);
-  EXPECT_GT(mesh_min_angle(m), 30.0) << "no bad triangle is left";
+  EXPECT_GT(test::min_angle(m), 30.0) << "no bad triangle is left";
   EXPECT_NEAR(m.num_vertices(), nv, 0.1 * nv) << "the density is kept";
   for (const Vec3& p : m.points)
   {
@@ -139,7 +130,7 @@ TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)
   const Vec3 tip(0.5, 0.5, 0.5);
   const TriMesh coarse = with_cone(test::grid(8, 8));
   ASSERT_NEAR(distance_to(coarse, tip), 0.0, 1e-12);
-  ASSERT_LT(mesh_min_angle(coarse), 30.0);
+  ASSERT_LT(test::min_angle(coarse), 30.0);
 
   TriMesh guarded = coarse;
   const FeatureBandResult g = remesh_bad_regions(guarded, projector);
@@ -170,4 +161,28 @@ TEST(BadRegions, OffWithoutIterationsOrBadTriangles)
   remesh_bad_regions(good, projector);
   EXPECT_EQ(good.points, good_before.points) << "a grid of right isosceles triangles (45 deg)";
   EXPECT_EQ(good.faces, good_before.faces);
+}
+
+TEST(InputGuard, RefusesAPointLeftBehindAndATriangleTurnedAgainstTheInput)
+{
+  // The input: the unit square in z = 0, with one input point at its centre. The output: the
+  // same square as two triangles, which own that point.
+  const TriMesh plane = test::grid(4, 4);
+  const ClosestPointQuery input(plane);
+  const std::vector<Vec3> points = { Vec3(0.5, 0.5, 0.0) };
+  InputGuard guard(points, input);
+  TriMesh out;
+  out.points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0) };
+  out.faces = { { 0, 1, 2 }, { 0, 2, 3 } };
+  guard.assign(out, std::vector<char>(4, 1), 10.0);
+  const std::vector<int> old_faces = { 0, 1 };
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(1, 1, 0), d(0, 1, 0);
+  // The other diagonal: the same square, the point still on it.
+  EXPECT_TRUE(guard.keeps(out, old_faces, { { a, b, d }, { b, c, d } }, 0.01));
+  // Lifted by 0.2: the point is left 0.2 below, more than it was (0) and than the tolerance.
+  const Vec3 up(0, 0, 0.2);
+  EXPECT_FALSE(guard.keeps(out, old_faces, { { a + up, b + up, c + up }, { a + up, c + up, d + up } }, 0.1));
+  EXPECT_TRUE(guard.keeps(out, old_faces, { { a + up, b + up, c + up }, { a + up, c + up, d + up } }, 0.3));
+  // Turned over: the same plane, but facing -z against the input's +z.
+  EXPECT_FALSE(guard.keeps(out, old_faces, { { a, c, b }, { a, d, c } }, 0.01));
 }

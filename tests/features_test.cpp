@@ -103,16 +103,6 @@ double max_distance_from(const TriMesh& input, const TriMesh& mesh)
   return d;
 }
 
-double min_angle(const TriMesh& m)
-{
-  double a = 180;
-  for (const Face& f : m.faces)
-  {
-    a = std::min(a, triangle_min_angle(m.points[f[0]], m.points[f[1]], m.points[f[2]]));
-  }
-  return a;
-}
-
 } // namespace
 
 TEST(FeatureLines, BoxHasTwelveCreasesAndSixSides)
@@ -228,7 +218,7 @@ TEST(FeatureConstraints, ReproduceTheCreasesOfABox)
     }
   }
   // Shapes: no sliver, still a closed manifold with the same connectivity size.
-  EXPECT_GT(min_angle(feat), 15.0);
+  EXPECT_GT(test::min_angle(feat), 15.0);
   const Topology topo(feat);
   EXPECT_TRUE(topo.is_manifold());
   EXPECT_EQ(topo.euler_characteristic(), 2);
@@ -393,7 +383,7 @@ TEST(FeatureBand, BetterTrianglesNextToTheCreasesSameTopology)
   EXPECT_GT(q_after, q_before + 0.04) << "before " << q_before << " after " << q_after;
   EXPECT_GT(q_lines_after, q_lines_before + 0.04)
     << "at the lines before " << q_lines_before << " after " << q_lines_after;
-  EXPECT_GT(min_angle(b.mesh), 15.0);
+  EXPECT_GT(test::min_angle(b.mesh), 15.0);
   // The density is kept: the vertex count changes by a few percent at most.
   EXPECT_NEAR(b.mesh.num_vertices(), nv_before, 0.1 * nv_before);
   // Still a closed, consistently oriented manifold sphere without unused vertices.

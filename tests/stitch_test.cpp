@@ -235,19 +235,6 @@ TEST(Prediction, LoopVertexCounts)
   EXPECT_EQ(initial_sites_for_target(1200, 1), 100);
 }
 
-namespace
-{
-double mesh_min_angle(const TriMesh& m)
-{
-  double worst = 180.0;
-  for (const Face& f : m.faces)
-  {
-    worst = std::min(worst, triangle_min_angle(m.points[f[0]], m.points[f[1]], m.points[f[2]]));
-  }
-  return worst;
-}
-} // namespace
-
 TEST(Repair, MovesAnInteriorSliverVertexBack)
 {
   // A 6 x 6 grid (all triangles 45-45-90) with interior vertex (3, 3) pushed almost onto its
@@ -256,14 +243,14 @@ TEST(Repair, MovesAnInteriorSliverVertexBack)
   TriMesh m = input;
   const int v = 3 * 7 + 3;
   m.points[v] = Vec3(3.85 / 6, 3.05 / 6, 0.0);
-  ASSERT_LT(mesh_min_angle(m), 10.0);
+  ASSERT_LT(test::min_angle(m), 10.0);
   const std::vector<Face> faces = m.faces;
   const SurfaceProjector surface(input);
   const RepairResult r = repair_bad_triangles(m, surface);
   EXPECT_GE(r.bad_before, 4);
   EXPECT_EQ(r.bad_after, 0);
-  EXPECT_GE(mesh_min_angle(m), 30.0);
-  EXPECT_NEAR(r.min_angle_after, mesh_min_angle(m), 1e-9);
+  EXPECT_GE(test::min_angle(m), 30.0);
+  EXPECT_NEAR(r.min_angle_after, test::min_angle(m), 1e-9);
   EXPECT_EQ(r.flips, 0) << "vertex moves alone repair this; no flip may cost regularity";
   EXPECT_EQ(m.faces, faces);
   for (const Vec3& p : m.points)
@@ -279,11 +266,11 @@ TEST(Repair, BoundaryVertexSlidesAlongTheBoundary)
   const TriMesh input = test::grid(6, 6);
   TriMesh m = input;
   m.points[3] = Vec3(3.9 / 6, 0.0, 0.0);
-  ASSERT_LT(mesh_min_angle(m), 10.0);
+  ASSERT_LT(test::min_angle(m), 10.0);
   const SurfaceProjector surface(input);
   const RepairResult r = repair_bad_triangles(m, surface);
   EXPECT_EQ(r.bad_after, 0);
-  EXPECT_GE(mesh_min_angle(m), 30.0);
+  EXPECT_GE(test::min_angle(m), 30.0);
   EXPECT_NEAR(m.points[3].y(), 0.0, 1e-12);
   EXPECT_NEAR(m.points[3].z(), 0.0, 1e-12);
   EXPECT_LT(m.points[3].x(), 3.6 / 6);
@@ -322,7 +309,7 @@ TEST(Repair, CurvedSurfaceVerticesStayOnTheSurface)
   const int w = *topo.neighbors_begin(v);
   const SurfaceProjector surface(input);
   m.points[v] = surface.onto_surface(m.points[w] + 0.1 * (m.points[v] - m.points[w])).point;
-  ASSERT_LT(mesh_min_angle(m), 15.0);
+  ASSERT_LT(test::min_angle(m), 15.0);
   const RepairResult r = repair_bad_triangles(m, surface);
   EXPECT_GT(r.moves, 0);
   EXPECT_GE(r.min_angle_after, 30.0);

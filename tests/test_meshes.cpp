@@ -1,5 +1,8 @@
 #include "test_meshes.h"
 
+#include "quality/quality.h"
+
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -86,6 +89,16 @@ TriMesh torus(int nu, int nv, double R, double r)
     }
   }
   return m;
+}
+
+double min_angle(const TriMesh& m)
+{
+  double worst = 180.0;
+  for (const Face& f : m.faces)
+  {
+    worst = std::min(worst, triangle_min_angle(m.points[f[0]], m.points[f[1]], m.points[f[2]]));
+  }
+  return worst;
 }
 
 TriMesh grid(int nx, int ny, double sx, double sy, bool alternate)

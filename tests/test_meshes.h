@@ -21,6 +21,9 @@ TriMesh torus(int nu, int nv, double R, double r);
 /// point to +z). `alternate` flips the diagonal in a checkerboard.
 TriMesh grid(int nx, int ny, double sx = 1.0, double sy = 1.0, bool alternate = false);
 
+/// Smallest angle (degrees) of the triangles of `m` (180 for a mesh without faces).
+double min_angle(const TriMesh& m);
+
 /// Absolute path of a file in testing_data/.
 std::string data_path(const std::string& name);
 

@@ -107,7 +107,7 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const BadRegionO
         }
         after.push_back(t);
       }
-      return guard->keeps(mesh, faces, after, o.band.guard_tolerance * target[v]);
+      return guard->keeps(mesh, faces, after, o.band.guard_tolerance * target[v], true);
     };
   }
   relax_on_surface(mesh, surface, relax);
@@ -138,7 +138,7 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
   FeatureConstraints fc = no_constraints(mesh);
   std::vector<double> target = smoothed_edge_lengths(mesh);
   const std::vector<Vec3> points = guard_points(surface.surface_query().mesh(), mesh);
-  InputGuard input_guard(points);
+  InputGuard input_guard(points, surface.surface_query());
   InputGuard* guard = options.band.guard_tolerance > 0 ? &input_guard : nullptr;
   // No edit of the band reaches farther than two of its longest target edges.
   const double guard_radius = 2.0 * *std::max_element(target.begin(), target.end());

@@ -16,6 +16,8 @@ namespace srmesh
 namespace
 {
 
+constexpr double kSameSideCos = 0.8660254037844386; // cos 30 deg
+
 Face replaced(Face t, int from, int to)
 {
   for (int& v : t)
@@ -30,9 +32,18 @@ Face replaced(Face t, int from, int to)
 
 } // namespace
 
-InputGuard::InputGuard(const std::vector<Vec3>& points)
+InputGuard::InputGuard(const std::vector<Vec3>& points, const ClosestPointQuery& input)
   : points_(points)
+  , input_(input)
 {
+}
+
+int InputGuard::folded(const std::array<Vec3, 3>& t) const
+{
+  const Vec3 n = triangle_normal(t[0], t[1], t[2]);
+  const Face& hit = input_.mesh().faces[input_.closest((t[0] + t[1] + t[2]) / 3.0).face];
+  const TriMesh& in = input_.mesh();
+  return n.dot(triangle_normal(in.points[hit[0]], in.points[hit[1]], in.points[hit[2]])) < 0.0;
 }
 
 void InputGuard::assign(const TriMesh& mesh, const std::vector<char>& band, double radius)
@@ -64,8 +75,39 @@ void InputGuard::assign(const TriMesh& mesh, const std::vector<char>& band, doub
 }
 
 bool InputGuard::keeps(const TriMesh& m, const std::vector<int>& old_faces,
-  const std::vector<std::array<Vec3, 3>>& new_triangles, double tol) const
+  const std::vector<std::array<Vec3, 3>>& new_triangles, double tol, bool same_faces) const
 {
+  // Folds: with `same_faces` (new_triangles[i] is old_faces[i] moved) a triangle that turns by
+  // less than 30 degrees keeps its side of the input, and only the others are looked up.
+  int folded_after = 0, folded_before = 0;
+  for (std::size_t i = 0; i < new_triangles.size(); ++i)
+  {
+    const auto& t = new_triangles[i];
+    if (same_faces)
+    {
+      const Face& o = m.faces[old_faces[i]];
+      const Vec3 n0 = triangle_normal(m.points[o[0]], m.points[o[1]], m.points[o[2]]);
+      const Vec3 n1 = triangle_normal(t[0], t[1], t[2]);
+      if (n0.dot(n1) > kSameSideCos * n0.norm() * n1.norm())
+      {
+        continue;
+      }
+      folded_before += folded({ m.points[o[0]], m.points[o[1]], m.points[o[2]] });
+    }
+    folded_after += folded(t);
+  }
+  if (folded_after > 0 && !same_faces)
+  {
+    for (int f : old_faces)
+    {
+      const Face& t = m.faces[f];
+      folded_before += folded({ m.points[t[0]], m.points[t[1]], m.points[t[2]] });
+    }
+  }
+  if (folded_after > folded_before)
+  {
+    return false;
+  }
   const double tol2 = tol * tol;
   for (int f : old_faces)
   {

@@ -4,6 +4,7 @@
 // stitching passes.
 #pragma once
 
+#include "mesh/closest_point.h"
 #include "mesh/tri_mesh.h"
 #include "stitch/edit_mesh.h"
 #include "stitch/feature_band.h"
@@ -24,19 +25,27 @@ namespace srmesh
 class InputGuard
 {
 public:
-  explicit InputGuard(const std::vector<Vec3>& points);
+  // `points` are sampled on the surface `input` answers closest-point queries for.
+  InputGuard(const std::vector<Vec3>& points, const ClosestPointQuery& input);
 
   // Assigns the input points within `radius` of a face of `mesh` with a vertex in `band` to
   // the nearest such face; points farther away cannot be affected by the band's edits.
   void assign(const TriMesh& mesh, const std::vector<char>& band, double radius);
 
   // True when every point owned by `old_faces` of `m` stays within max(its distance to them,
-  // tol) of `new_triangles` (corner positions given).
+  // tol) of `new_triangles` (corner positions given), and no more of the new triangles than of
+  // the old ones are folded against the input (normal opposite to that of the input triangle
+  // nearest to the centroid).
+  // With `same_faces`, new_triangles[i] is old_faces[i] with a corner moved.
   bool keeps(const TriMesh& m, const std::vector<int>& old_faces,
-    const std::vector<std::array<Vec3, 3>>& new_triangles, double tol) const;
+    const std::vector<std::array<Vec3, 3>>& new_triangles, double tol,
+    bool same_faces = false) const;
 
 private:
+  int folded(const std::array<Vec3, 3>& t) const;
+
   const std::vector<Vec3>& points_;
+  const ClosestPointQuery& input_;
   std::vector<std::vector<int>> owned_;
 };
 
