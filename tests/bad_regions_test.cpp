@@ -90,33 +90,39 @@ TEST(BadRegions, SliversOfAPlaneAreRemeshedOnItsPlaneWithTheSameTopology)
   EXPECT_TRUE(std::all_of(data.begin(), data.end(), [](int d) { return d == 7; }));
 }
 
-TEST(BadRegions, HeldVerticesNeitherMoveNorGo)
+TEST(BadRegions, VertexFlagsFollowTheRenumbering)
 {
+  // The boundary vertices are flagged: they never go, and no boundary edge is split, so after
+  // the pass the flagged vertices are the boundary vertices. The flags miss the last vertex (as
+  // when a split added it after they were made): it gets 0.
   const TriMesh plane = test::grid(24, 24);
   const SurfaceProjector projector(plane);
   TriMesh m = squeezed_grid();
-  std::vector<char> held(m.points.size(), 0);
-  std::vector<Vec3> kept;
+  const Topology before(m);
+  std::vector<char> flags(m.points.size(), 0);
   for (int v = 0; v < m.num_vertices(); ++v)
   {
-    if (std::abs(m.points[v].y() - 4.85 / 8.0) < 1e-9 && m.points[v].x() > 0.1 &&
-      m.points[v].x() < 0.9)
-    {
-      held[v] = 1;
-      kept.push_back(m.points[v]);
-    }
+    flags[v] = before.is_boundary_vertex(v);
   }
-  ASSERT_EQ(kept.size(), 7u);
-  remesh_bad_regions(m, projector, {}, &held);
-  ASSERT_EQ(held.size(), m.points.size()) << "the flags follow the renumbering";
-  EXPECT_EQ(std::count(held.begin(), held.end(), 1), 7);
+  ASSERT_EQ(flags.back(), 1);
+  flags.pop_back();
+  const FeatureBandResult r = remesh_bad_regions(m, projector, {}, &flags);
+  ASSERT_GT(r.collapses, 0) << "the mesh was renumbered";
+  ASSERT_EQ(flags.size(), m.points.size());
+  const Topology after(m);
+  int boundary_unflagged = 0;
   for (int v = 0; v < m.num_vertices(); ++v)
   {
-    if (held[v])
+    if (after.is_boundary_vertex(v))
     {
-      EXPECT_NE(std::find(kept.begin(), kept.end(), m.points[v]), kept.end()) << "vertex " << v;
+      boundary_unflagged += flags[v] == 0;
+    }
+    else
+    {
+      EXPECT_EQ(flags[v], 0) << "interior vertex " << v;
     }
   }
+  EXPECT_EQ(boundary_unflagged, 1);
 }
 
 TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)

@@ -227,6 +227,7 @@ TEST(Remesh, TwoLevelsFourTimesTheTriangles)
   s.fit.levels = 1;
   s.pin_threshold = 0.0; // the same layout at both levels (pinning depends on the result)
   s.stitch.features.enabled = false; // the feature band splits and collapses edges
+  s.stitch.bad_regions.band.iterations = 0; // and so does the remeshing of bad regions
   const TriMesh in = bridge::to_trimesh(cli::read_mesh(test::data_path("kitten.ply")));
   const RemeshResult one = srmesh::remesh(in, s);
   s.fit.levels = 2;

@@ -75,11 +75,10 @@ FeatureConstraints no_constraints(const TriMesh& mesh)
   return fc;
 }
 
-// Tangential relaxation of the band alone; held vertices stay, and with a guard a move is made
-// only when it keeps the input points near.
+// Tangential relaxation of the band alone; with a guard a move is made only when it keeps the
+// input points near.
 void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const BadRegionOptions& o,
-  const std::vector<char>& held, const std::vector<double>& target, InputGuard* guard,
-  double guard_radius)
+  const std::vector<double>& target, InputGuard* guard, double guard_radius)
 {
   const std::vector<char> band = around_bad_triangles(mesh, o.bad_angle, o.band.rings);
   RelaxOptions relax;
@@ -88,7 +87,7 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const BadRegionO
   relax.fixed.resize(band.size());
   for (std::size_t v = 0; v < band.size(); ++v)
   {
-    relax.fixed[v] = !band[v] || held[v];
+    relax.fixed[v] = !band[v];
   }
   const Topology topo(mesh);
   if (guard)
@@ -116,7 +115,7 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const BadRegionO
 } // namespace
 
 FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
-  const BadRegionOptions& options, std::vector<char>* held, std::vector<int>* face_data)
+  const BadRegionOptions& options, std::vector<char>* vertex_flags, std::vector<int>* face_data)
 {
   FeatureBandResult result;
   if (options.band.iterations <= 0 || mesh.faces.empty())
@@ -127,12 +126,13 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
   {
     face_data = nullptr;
   }
-  std::vector<char> own_held;
-  if (!held || held->size() != mesh.points.size())
+  // Flags made before vertices were added (the far-edge splits) are extended with 0.
+  std::vector<char> own_flags;
+  if (!vertex_flags || vertex_flags->size() > mesh.points.size())
   {
-    own_held.assign(mesh.points.size(), 0);
-    held = &own_held;
+    vertex_flags = &own_flags;
   }
+  vertex_flags->resize(mesh.points.size(), 0);
   const FeatureLines no_lines;
   const FeatureProjector fp(surface.surface_query(), no_lines);
   FeatureConstraints fc = no_constraints(mesh);
@@ -156,7 +156,8 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     }
     BandRound round;
     {
-      BandRemesher band(mesh, fp, fc, options.band, face_data, target, &seeds, held, guard);
+      BandRemesher band(mesh, fp, fc, options.band, face_data, target, &seeds, vertex_flags,
+        guard);
       if (it == 0)
       {
         result.band_vertices = band.band_size();
@@ -169,7 +170,7 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     result.flips += round.flips;
     if (options.band.relax_iterations > 0)
     {
-      relax_band(mesh, surface, options, *held, target, guard, guard_radius);
+      relax_band(mesh, surface, options, target, guard, guard_radius);
     }
     if (round.changes() == 0)
     {

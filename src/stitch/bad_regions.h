@@ -18,10 +18,12 @@ class SurfaceProjector;
 /// smallest angle is below `bad_angle`; its long edges are split (midpoints projected onto the
 /// input), short ones collapsed, edges flipped towards valence 6, then the band relaxes
 /// (relax_on_surface, the rest of the mesh stays). An input guard keeps the shape the earlier
-/// passes fitted: a collapse, flip or relaxation move is refused when it would leave an input
-/// point (a vertex, or the centroid of an input triangle larger than an eighth of the output's
-/// mean triangle) farther from the new triangles than it was from the old ones and than the
-/// guard tolerance times the local target edge length.
+/// passes fitted (on when band.guard_tolerance > 0): a collapse, flip or relaxation move is
+/// refused when it would leave an input point (a vertex, or the centroid of an input triangle
+/// larger than an eighth of the output's mean triangle) farther from the new triangles than it
+/// was from the old ones and than the guard tolerance (flips: flip_guard_tolerance) times the
+/// local target edge length, or when more of the new triangles than of the old ones would be
+/// folded against the input.
 struct BadRegionOptions
 {
   /// A triangle with a smallest angle under this (degrees) is bad. Default 30.
@@ -43,12 +45,15 @@ struct BadRegionOptions
   }
 };
 
-/// `held` (optional, one flag per vertex of `mesh`): vertices that neither move nor go (the
-/// snapped ones); it is renumbered with the mesh, as is `face_data` (one value per face; split
-/// faces' halves keep theirs). Unused vertices are removed. Boundary vertices are never split,
+/// `vertex_flags` (optional, one flag per vertex; shorter when vertices were added since it was
+/// made, which get 0) follow the mesh: resized, renumbered, 0 for new vertices, as the snapped
+/// flags the later passes hold must. No vertex is held: the guard keeps the input points a
+/// snapped vertex sits on (holding the snapped vertices gave Qavg 0.01 lower and Hausdorff 0.2
+/// higher on 11 hard runs). `face_data` (one value per face) follows the faces: split faces'
+/// halves keep theirs. Unused vertices are removed. Boundary vertices are never split,
 /// collapsed or flipped away; in the relaxation they slide along the input's boundary.
 FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
-  const BadRegionOptions& options = {}, std::vector<char>* held = nullptr,
+  const BadRegionOptions& options = {}, std::vector<char>* vertex_flags = nullptr,
   std::vector<int>* face_data = nullptr);
 
 } // namespace srmesh

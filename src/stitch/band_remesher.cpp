@@ -38,6 +38,35 @@ InputGuard::InputGuard(const std::vector<Vec3>& points, const ClosestPointQuery&
 {
 }
 
+void InputGuard::inherit(int face, int parent)
+{
+  if (parent < static_cast<int>(owned_.size()))
+  {
+    if (face >= static_cast<int>(owned_.size()))
+    {
+      owned_.resize(face + 1);
+    }
+    owned_[face] = owned_[parent];
+  }
+}
+
+void InputGuard::hand_over(int from, const std::vector<int>& to)
+{
+  if (from >= static_cast<int>(owned_.size()) || owned_[from].empty())
+  {
+    return;
+  }
+  for (int f : to)
+  {
+    if (f >= static_cast<int>(owned_.size()))
+    {
+      owned_.resize(f + 1);
+    }
+    owned_[f].insert(owned_[f].end(), owned_[from].begin(), owned_[from].end());
+  }
+  owned_[from].clear();
+}
+
 int InputGuard::folded(const std::array<Vec3, 3>& t) const
 {
   const Vec3 n = triangle_normal(t[0], t[1], t[2]);
@@ -145,15 +174,15 @@ bool InputGuard::keeps(const TriMesh& m, const std::vector<int>& old_faces,
 
 BandRemesher::BandRemesher(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
   const FeatureBandOptions& options, std::vector<int>* face_data, std::vector<double>& target,
-  const std::vector<char>* seeds, std::vector<char>* held,
-  const InputGuard* guard)
+  const std::vector<char>* seeds, std::vector<char>* flags,
+  InputGuard* guard)
   : em_(mesh)
   , fp_(features)
   , fc_(fc)
   , o_(options)
   , face_data_(face_data)
   , target_(target)
-  , held_(held)
+  , flags_(flags)
   , guard_(guard)
 {
   for (const auto& e : fc_.line_edges)
@@ -279,7 +308,7 @@ void BandRemesher::compact()
   fc.line_neighbors.assign(next, { -1, -1 });
   fc.corner_position.assign(next, Vec3::Zero());
   std::vector<double> target(next, 0.0);
-  std::vector<char> held(held_ ? next : 0, 0);
+  std::vector<char> flags(flags_ ? next : 0, 0);
   for (int v = 0; v < nv; ++v)
   {
     const int w = map[v];
@@ -298,9 +327,9 @@ void BandRemesher::compact()
     }
     fc.corner_position[w] = fc_.corner_position[v];
     target[w] = target_[v];
-    if (held_)
+    if (flags_)
     {
-      held[w] = (*held_)[v];
+      flags[w] = (*flags_)[v];
     }
   }
   std::vector<int> data;
@@ -329,9 +358,9 @@ void BandRemesher::compact()
   m = std::move(out);
   fc_ = std::move(fc);
   target_ = std::move(target);
-  if (held_)
+  if (flags_)
   {
-    *held_ = std::move(held);
+    *flags_ = std::move(flags);
   }
   if (face_data_)
   {
@@ -436,15 +465,20 @@ bool BandRemesher::split(int a, int b)
   fc_.corner_position.push_back(Vec3::Zero());
   target_.push_back(edge_target(a, b));
   band_.push_back(1);
-  if (held_)
+  if (flags_)
   {
-    held_->push_back(0);
+    flags_->push_back(0);
   }
   const Face tf = m.faces[f], tg = m.faces[g];
   em_.set_face(f, replaced(tf, b, v));
-  em_.add_face(replaced(tf, a, v));
+  const int f2 = em_.add_face(replaced(tf, a, v));
   em_.set_face(g, replaced(tg, a, v));
-  em_.add_face(replaced(tg, b, v));
+  const int g2 = em_.add_face(replaced(tg, b, v));
+  if (guard_)
+  {
+    guard_->inherit(f2, f);
+    guard_->inherit(g2, g);
+  }
   if (face_data_)
   {
     face_data_->push_back((*face_data_)[f]);
@@ -475,8 +509,7 @@ bool BandRemesher::split(int a, int b)
 bool BandRemesher::collapse(int x, int y)
 {
   TriMesh& m = em_.mesh();
-  if (em_.boundary(x) || em_.boundary(y) || fc_.kind[x] == FeatureConstraints::Corner ||
-    held(x))
+  if (em_.boundary(x) || em_.boundary(y) || fc_.kind[x] == FeatureConstraints::Corner)
   {
     return false;
   }
@@ -568,16 +601,26 @@ bool BandRemesher::collapse(int x, int y)
       return false;
     }
   }
+  std::vector<int> killed, kept;
   for (int f : faces)
   {
     const Face& t = m.faces[f];
     if (t[0] == y || t[1] == y || t[2] == y)
     {
       em_.kill_face(f);
+      killed.push_back(f);
     }
     else
     {
       em_.set_face(f, replaced(t, x, y));
+      kept.push_back(f);
+    }
+  }
+  if (guard_)
+  {
+    for (int f : killed)
+    {
+      guard_->hand_over(f, kept);
     }
   }
   if (other >= 0)

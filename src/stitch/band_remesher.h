@@ -35,11 +35,18 @@ public:
   // True when every point owned by `old_faces` of `m` stays within max(its distance to them,
   // tol) of `new_triangles` (corner positions given), and no more of the new triangles than of
   // the old ones are folded against the input (normal opposite to that of the input triangle
-  // nearest to the centroid).
-  // With `same_faces`, new_triangles[i] is old_faces[i] with a corner moved.
+  // nearest to the centroid). With `same_faces`, new_triangles[i] is old_faces[i] with a corner
+  // moved, and a triangle that turns by less than 30 degrees is taken to keep its side of the
+  // input without a lookup (relax_on_surface's own facing test covers what that misses).
   bool keeps(const TriMesh& m, const std::vector<int>& old_faces,
     const std::vector<std::array<Vec3, 3>>& new_triangles, double tol,
     bool same_faces = false) const;
+
+  // The edits of a round keep the ownership up to date: a face a split appends owns what its
+  // parent did (the points are measured against both halves), a collapse hands the points of
+  // the faces it kills to those that stay.
+  void inherit(int face, int parent);
+  void hand_over(int from, const std::vector<int>& to);
 
 private:
   int folded(const std::array<Vec3, 3>& t) const;
@@ -61,16 +68,18 @@ struct BandRound
 // The band remeshing of one round on `mesh`: the band is the `seeds` vertices (by default the
 // constrained ones) and options.rings rings around them, without boundary vertices. Line edges
 // are split into line edges; a line vertex only collapses onto a neighbour along its line;
-// corners, boundary and `held` vertices never go. With a `guard`, collapses and flips keep the
-// input points near (FeatureBandOptions::guard_tolerance, flip_guard_tolerance). compact()
-// renumbers the mesh and everything that follows it (fc, targets, held flags, face data).
+// corners and boundary vertices never go. With a `guard` (remesh_bad_regions passes one
+// when FeatureBandOptions::guard_tolerance > 0), collapses and flips keep the input points near
+// (guard_tolerance, flip_guard_tolerance) and splits and collapses keep its ownership. compact()
+// renumbers the mesh and everything that follows it (fc, targets, the per-vertex `flags`, face
+// data).
 class BandRemesher
 {
 public:
   BandRemesher(TriMesh& mesh, const FeatureProjector& features, FeatureConstraints& fc,
     const FeatureBandOptions& options, std::vector<int>* face_data, std::vector<double>& target,
-    const std::vector<char>* seeds = nullptr, std::vector<char>* held = nullptr,
-    const InputGuard* guard = nullptr);
+    const std::vector<char>* seeds = nullptr, std::vector<char>* flags = nullptr,
+    InputGuard* guard = nullptr);
 
   int band_size() const { return static_cast<int>(std::count(band_.begin(), band_.end(), 1)); }
 
@@ -93,7 +102,6 @@ private:
   bool in_band(int v) const { return band_[v] != 0 && !em_.boundary(v); }
   double edge_target(int a, int b) const { return 0.5 * (target_[a] + target_[b]); }
 
-  bool held(int v) const { return held_ && (*held_)[v]; }
 
   // The band: the seed vertices (by default the constrained ones) and `rings` rings around.
   void mark_band(const std::vector<char>* seeds);
@@ -114,8 +122,9 @@ private:
   const FeatureBandOptions& o_;
   std::vector<int>* face_data_;
   std::vector<double>& target_;
-  std::vector<char>* held_;
-  const InputGuard* guard_;
+  std::vector<char>* flags_; ///< per vertex, renumbered and extended (0) with the mesh
+
+  InputGuard* guard_;
   std::unordered_set<std::uint64_t> line_;
   std::vector<char> band_;
   std::vector<int> nx_, ny_;

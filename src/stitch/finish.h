@@ -107,8 +107,8 @@ struct FinishOptions
   /// With `flip`: error-driven flips of edges far from the input (flip_far_edges).
   FarEdgeOptions far_edges;
   /// With `flip`, in the plain finish: local remeshing around the triangles still bad after
-  /// the flips (remesh_bad_regions); the snapped vertices are held. `band.iterations` 0 turns it
-  /// off.
+  /// the flips (remesh_bad_regions); the snapped flags follow its renumbering.
+  /// `band.iterations` 0 turns it off.
   BadRegionOptions bad_regions;
   /// With `flip`: the local repair of the triangles still bad (repair_bad_triangles). Its
   /// `fixed` is set by the finish (the snapped vertices).
