@@ -149,15 +149,14 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     {
       break;
     }
-    if (guard)
-    {
-      guard->assign(mesh, around_bad_triangles(mesh, options.bad_angle, options.band.rings),
-        guard_radius);
-    }
     BandRound round;
     {
       BandRemesher band(mesh, fp, fc, options.band, face_data, target, &seeds, vertex_flags,
         guard);
+      if (guard)
+      {
+        guard->assign(mesh, band.band(), guard_radius);
+      }
       if (it == 0)
       {
         result.band_vertices = band.band_size();

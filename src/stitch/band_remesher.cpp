@@ -401,6 +401,21 @@ void BandRemesher::mark_band(const std::vector<char>* seeds)
   }
 }
 
+void BandRemesher::relink(int z, int from, int to)
+{
+  if (fc_.kind[z] != FeatureConstraints::OnLine)
+  {
+    return;
+  }
+  for (int& w : fc_.line_neighbors[z])
+  {
+    if (w == from)
+    {
+      w = to;
+    }
+  }
+}
+
 int BandRemesher::region_between(int a, int b, const Vec3& p) const
 {
   for (int v : { a, b })
@@ -489,19 +504,8 @@ bool BandRemesher::split(int a, int b)
     line_.erase(edge_key(a, b));
     line_.insert(edge_key(a, v));
     line_.insert(edge_key(v, b));
-    for (int x : { a, b })
-    {
-      if (fc_.kind[x] == FeatureConstraints::OnLine)
-      {
-        for (int& y : fc_.line_neighbors[x])
-        {
-          if (y == (x == a ? b : a))
-          {
-            y = v;
-          }
-        }
-      }
-    }
+    relink(a, b, v);
+    relink(b, a, v);
   }
   return true;
 }
@@ -628,19 +632,8 @@ bool BandRemesher::collapse(int x, int y)
     line_.erase(edge_key(x, y));
     line_.erase(edge_key(x, other));
     line_.insert(edge_key(y, other));
-    for (int z : { y, other })
-    {
-      if (fc_.kind[z] == FeatureConstraints::OnLine)
-      {
-        for (int& w : fc_.line_neighbors[z])
-        {
-          if (w == x)
-          {
-            w = z == y ? other : y;
-          }
-        }
-      }
-    }
+    relink(y, x, other);
+    relink(other, x, y);
   }
   fc_.kind[x] = FeatureConstraints::Smooth;
   fc_.chain[x] = -1;

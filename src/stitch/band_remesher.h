@@ -82,6 +82,8 @@ public:
     InputGuard* guard = nullptr);
 
   int band_size() const { return static_cast<int>(std::count(band_.begin(), band_.end(), 1)); }
+  /// Per vertex: in the band (boundary vertices included; they are never edited).
+  const std::vector<char>& band() const { return band_; }
 
   int split_long();
 
@@ -105,6 +107,9 @@ private:
 
   // The band: the seed vertices (by default the constrained ones) and `rings` rings around.
   void mark_band(const std::vector<char>* seeds);
+
+  // Line vertex z (if it is one) has `to` instead of `from` as its neighbour along the line.
+  void relink(int z, int from, int to);
 
   // Region of a new smooth vertex at p between a and b.
   int region_between(int a, int b, const Vec3& p) const;
