@@ -48,8 +48,8 @@ struct BadRegionOptions
 /// `vertex_flags` (optional, one flag per vertex; shorter when vertices were added since it was
 /// made, which get 0) follow the mesh: resized, renumbered, 0 for new vertices, as the snapped
 /// flags the later passes hold must. No vertex is held: the guard keeps the input points a
-/// snapped vertex sits on (holding the snapped vertices gave Qavg 0.01 lower and Hausdorff 0.2
-/// higher on 11 hard runs). `face_data` (one value per face) follows the faces: split faces'
+/// snapped vertex sits on (holding the snapped vertices gave a mean Qavg 0.01 lower and 1.2
+/// points more triangles under 30 degrees on 11 hard runs). `face_data` (one value per face) follows the faces: split faces'
 /// halves keep theirs. Unused vertices are removed. Boundary vertices are never split,
 /// collapsed or flipped away; in the relaxation they slide along the input's boundary.
 FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
