@@ -128,9 +128,10 @@ TEST(BadRegions, VertexFlagsFollowTheRenumbering)
 TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)
 {
   // The coarse grid on the cone has its centre vertex on the tip and narrow triangles (26
-  // degree corners) on the flanks. Unguarded, the band's edits take the tip in by 0.36 of the
-  // cone's 0.5 (measured); the guard refuses every edit that takes an input point farther away
-  // than it was and than a tenth of an edge.
+  // degree corners) on the flanks, whose edges next to the tip are 0.177 long. Unguarded, the
+  // band's edits take the tip in by 0.15-0.36 of the cone's 0.5 (measured); the guard refuses
+  // every edit that takes an input point farther away than it was and than its tolerance times
+  // the local target edge (0.5 by default, 0.1 here as well).
   const TriMesh input = with_cone(test::grid(48, 48));
   const SurfaceProjector projector(input);
   const Vec3 tip(0.5, 0.5, 0.5);
@@ -141,14 +142,21 @@ TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)
   TriMesh guarded = coarse;
   const FeatureBandResult g = remesh_bad_regions(guarded, projector);
   EXPECT_GT(g.splits + g.collapses + g.flips, 0);
-  EXPECT_LT(distance_to(guarded, tip), 0.1 * 0.125);
+  EXPECT_LT(distance_to(guarded, tip), 0.5 * 0.177);
+
+  TriMesh strict = coarse;
+  BadRegionOptions tenth;
+  tenth.band.guard_tolerance = 0.1;
+  tenth.band.flip_guard_tolerance = 0.1;
+  remesh_bad_regions(strict, projector, tenth);
+  EXPECT_LT(distance_to(strict, tip), 0.1 * 0.125);
 
   TriMesh free = coarse;
   BadRegionOptions off;
   off.band.guard_tolerance = 0.0;
   off.band.flip_guard_tolerance = 0.0;
   remesh_bad_regions(free, projector, off);
-  EXPECT_GT(distance_to(free, tip), 2.0 * distance_to(guarded, tip) + 0.01);
+  EXPECT_GT(distance_to(free, tip), distance_to(guarded, tip) + 0.05);
 }
 
 TEST(BadRegions, OffWithoutIterationsOrBadTriangles)

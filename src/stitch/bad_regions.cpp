@@ -136,7 +136,7 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
   const FeatureLines no_lines;
   const FeatureProjector fp(surface.surface_query(), no_lines);
   FeatureConstraints fc = no_constraints(mesh);
-  std::vector<double> target = smoothed_edge_lengths(mesh);
+  std::vector<double> target = smoothed_edge_lengths(mesh, options.band.target_smoothing);
   const std::vector<Vec3> points = guard_points(surface.surface_query().mesh(), mesh);
   InputGuard input_guard(points, surface.surface_query());
   InputGuard* guard = options.band.guard_tolerance > 0 ? &input_guard : nullptr;

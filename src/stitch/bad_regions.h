@@ -17,30 +17,30 @@ class SurfaceProjector;
 /// round the band is found again: the vertices within `band.rings` rings of a triangle whose
 /// smallest angle is below `bad_angle`; its long edges are split (midpoints projected onto the
 /// input), short ones collapsed, edges flipped towards valence 6, then the band relaxes
-/// (relax_on_surface, the rest of the mesh stays). An input guard keeps the shape the earlier
-/// passes fitted (on when band.guard_tolerance > 0): a collapse, flip or relaxation move is
-/// refused when it would leave an input point (a vertex, or the centroid of an input triangle
-/// larger than an eighth of the output's mean triangle) farther from the new triangles than it
-/// was from the old ones and than the guard tolerance (flips: flip_guard_tolerance) times the
-/// local target edge length, or when more of the new triangles than of the old ones would be
-/// folded against the input.
+/// (relax_on_surface, the rest of the mesh stays). The target edge lengths are the mesh's own,
+/// smoothed `band.target_smoothing` times, so the density stays and the jumps of size between
+/// neighbouring patches go. An input guard keeps the shape the earlier passes fitted (on when
+/// band.guard_tolerance > 0): a collapse, flip or relaxation move is refused when it would leave
+/// an input point (a vertex, or the centroid of an input triangle larger than an eighth of the
+/// output's mean triangle) farther from the new triangles than it was from the old ones and than
+/// the guard tolerance (flips: flip_guard_tolerance) times the local target edge length, or when
+/// more of the new triangles than of the old ones would be folded against the input.
 struct BadRegionOptions
 {
   /// A triangle with a smallest angle under this (degrees) is bad. Default 30.
   double bad_angle = 30.0;
-  /// The remeshing: 6 rounds of splits over 1.5 and collapses under 0.9 times the local target
-  /// edge length (the mesh's own, smoothed: the density is kept), 3 valence flip passes, 4
-  /// relaxation sweeps; guard tolerance 0.1 for collapses and moves, 0.5 for flips. `iterations`
-  /// 0 turns the pass off.
+  /// The remeshing: 6 rounds of splits over 4/3 and collapses under 0.8 times the local target
+  /// edge length (the mesh's own, smoothed 10 times), 3 valence flip passes, 4 relaxation
+  /// sweeps; guard tolerance 0.5 for collapses, moves and flips. `iterations` 0 turns the pass
+  /// off.
   FeatureBandOptions band = default_band();
 
   static FeatureBandOptions default_band()
   {
     FeatureBandOptions b;
-    b.split_ratio = 1.5;
-    b.collapse_ratio = 0.9;
-    b.guard_tolerance = 0.1;
+    b.guard_tolerance = 0.5;
     b.flip_guard_tolerance = 0.5;
+    b.target_smoothing = 10;
     return b;
   }
 };

@@ -22,7 +22,7 @@ FeatureBandResult remesh_feature_band(TriMesh& mesh, const SurfaceProjector& sur
   {
     face_data = nullptr;
   }
-  std::vector<double> target = smoothed_edge_lengths(mesh);
+  std::vector<double> target = smoothed_edge_lengths(mesh, options.target_smoothing);
   for (int it = 0; it < options.iterations; ++it)
   {
     int changes = 0;

@@ -39,6 +39,10 @@ struct FeatureBandOptions
   double guard_tolerance = 0.0;
   /// The same for a valence flip. Default 0 (no guard).
   double flip_guard_tolerance = 0.0;
+  /// Passes of smoothing of the target edge lengths over the neighbours (smoothed_edge_lengths):
+  /// the mesh's own local lengths carry the density the segmentation chose, and also the
+  /// unevenness of the patches (remesh_bad_regions smooths 10 times to take it out). Default 2.
+  int target_smoothing = 2;
   int relax_iterations = 4;   ///< relaxation iterations after every round. Default 4.
   double relax_step = 0.5;    ///< relaxation step. Default 0.5.
 };

@@ -6,7 +6,7 @@
 namespace srmesh
 {
 
-std::vector<double> smoothed_edge_lengths(const TriMesh& mesh)
+std::vector<double> smoothed_edge_lengths(const TriMesh& mesh, int passes)
 {
   const int nv = mesh.num_vertices();
   std::vector<double> sum(nv, 0.0), size(nv, 0.0);
@@ -41,7 +41,7 @@ std::vector<double> smoothed_edge_lengths(const TriMesh& mesh)
   {
     size[v] = n[v] > 0 ? sum[v] / n[v] : 0.0;
   }
-  for (int pass = 0; pass < 2; ++pass)
+  for (int pass = 0; pass < passes; ++pass)
   {
     std::fill(sum.begin(), sum.end(), 0.0);
     for (const auto& e : edges)

@@ -52,8 +52,8 @@ inline double polyline_length(const TriMesh& m, const std::vector<int>& chain)
 /// degrees.
 std::vector<char> vertices_of_bad_triangles(const TriMesh& mesh, double max_min_angle);
 
-/// The mean length of every vertex's edges, smoothed twice over its neighbours (halfway to
-/// their mean); 0 for unused vertices.
-std::vector<double> smoothed_edge_lengths(const TriMesh& mesh);
+/// The mean length of every vertex's edges, smoothed `passes` times over its neighbours (each
+/// pass halfway to their mean); 0 for unused vertices.
+std::vector<double> smoothed_edge_lengths(const TriMesh& mesh, int passes = 2);
 
 } // namespace srmesh
