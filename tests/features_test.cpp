@@ -3,6 +3,7 @@
 #include "mesh/closest_point.h"
 #include "mesh/topology.h"
 #include "quality/quality.h"
+#include "stitch/bad_regions.h"
 #include "stitch/feature_relax.h"
 #include "stitch/projection.h"
 #include "stitch/stitch.h"
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -424,6 +426,64 @@ TEST(FeatureBand, BetterTrianglesNextToTheCreasesSameTopology)
     EXPECT_GE(topo.find_edge(e[0], e[1]), 0) << "line edge " << e[0] << "-" << e[1];
   }
   EXPECT_LT(max_distance_from(b.input, b.mesh), 0.004 * bounding_box_diagonal(b.input.points));
+}
+
+// The share of triangles whose smallest angle is under 30 degrees.
+double share_under_30(const TriMesh& m)
+{
+  int bad = 0;
+  for (const Face& t : m.faces)
+  {
+    bad += triangle_min_angle(m.points[t[0]], m.points[t[1]], m.points[t[2]]) < 30.0;
+  }
+  return double(bad) / double(m.faces.size());
+}
+
+TEST(BadRegionsWithFeatures, FewerBadTrianglesOnABoxWhoseLinesAndCornersStay)
+{
+  ConstrainedBox b;
+  const double bad_before = share_under_30(b.mesh);
+  ASSERT_GT(bad_before, 0.01);
+  const int nv_before = b.mesh.num_vertices();
+  // Flags on the corners, which never move or go: they must end on the corners again.
+  std::vector<char> held(b.mesh.points.size(), 0);
+  for (int v = 0; v < b.mesh.num_vertices(); ++v)
+  {
+    held[v] = b.fc.kind[v] == FeatureConstraints::Corner;
+  }
+  const FeatureBandResult r = remesh_bad_regions(b.mesh, b.projector, b.fp, b.fc, {}, &held);
+  EXPECT_GT(r.splits + r.collapses + r.flips, 0);
+  const double bad_after = share_under_30(b.mesh);
+  std::cout << "under 30 deg " << bad_before << " -> " << bad_after << "\n";
+  EXPECT_LT(bad_after, 0.5 * bad_before);
+  EXPECT_NEAR(b.mesh.num_vertices(), nv_before, 0.1 * nv_before);
+  const Topology topo(b.mesh);
+  EXPECT_TRUE(topo.is_manifold());
+  EXPECT_TRUE(topo.is_consistently_oriented(b.mesh));
+  EXPECT_EQ(topo.euler_characteristic(), 2);
+  // The flags and the constraints follow the renumbering.
+  ASSERT_EQ(held.size(), b.mesh.points.size());
+  ASSERT_EQ(b.fc.kind.size(), b.mesh.points.size());
+  int corners = 0;
+  for (int v = 0; v < b.mesh.num_vertices(); ++v)
+  {
+    EXPECT_GE(b.sides(b.mesh.points[v]), 1) << "vertex " << v << " is on the box";
+    if (b.fc.kind[v] == FeatureConstraints::Corner)
+    {
+      ++corners;
+      EXPECT_EQ(b.sides(b.mesh.points[v]), 3);
+    }
+    else if (b.fc.kind[v] == FeatureConstraints::OnLine)
+    {
+      EXPECT_EQ(b.sides(b.mesh.points[v]), 2) << "vertex " << v;
+    }
+    EXPECT_EQ(held[v] != 0, b.fc.kind[v] == FeatureConstraints::Corner) << "vertex " << v;
+  }
+  EXPECT_EQ(corners, 8);
+  for (const auto& e : b.fc.line_edges)
+  {
+    EXPECT_GE(topo.find_edge(e[0], e[1]), 0) << "line edge " << e[0] << "-" << e[1];
+  }
 }
 
 TEST(FeatureBand, OffWithoutIterationsOrConstraints)

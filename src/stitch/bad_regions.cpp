@@ -3,6 +3,7 @@
 
 #include "mesh/topology.h"
 #include "stitch/band_remesher.h"
+#include "stitch/feature_relax.h"
 #include "stitch/mesh_geometry.h"
 #include "stitch/projection.h"
 #include "stitch/relaxation.h"
@@ -75,10 +76,16 @@ FeatureConstraints no_constraints(const TriMesh& mesh)
   return fc;
 }
 
-// Tangential relaxation of the band alone; with a guard a move is made only when it keeps the
-// input points near.
-void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const BadRegionOptions& o,
-  const std::vector<double>& target, InputGuard* guard, double guard_radius)
+// A relaxation move may not leave a triangle with a smallest angle under this (degrees) that
+// was larger before.
+constexpr double kSliverAngle = 5.0;
+
+// Tangential relaxation of the band alone (along the lines and within the regions when there
+// are feature constraints); with a guard a move is made only when it keeps the input points
+// near.
+void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const FeatureProjector& fp,
+  const FeatureConstraints* fc, const BadRegionOptions& o, const std::vector<double>& target,
+  InputGuard* guard, double guard_radius)
 {
   const std::vector<char> band = around_bad_triangles(mesh, o.bad_angle, o.band.rings);
   RelaxOptions relax;
@@ -105,17 +112,30 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const BadRegionO
           t[k] = w == v ? to : mesh.points[w];
         }
         after.push_back(t);
+        // No sliver made worse (the looser guard lets moves reach the input's own slivers).
+        const double m = triangle_min_angle(t[0], t[1], t[2]);
+        if (m < kSliverAngle && m < face_min_angle(mesh, mesh.faces[f]))
+        {
+          return false;
+        }
       }
       return guard->keeps(mesh, faces, after, o.band.guard_tolerance * target[v], true);
     };
   }
-  relax_on_surface(mesh, surface, relax);
+  if (fc)
+  {
+    relax_with_features(mesh, surface, fp, *fc, relax);
+  }
+  else
+  {
+    relax_on_surface(mesh, surface, relax);
+  }
 }
 
-} // namespace
-
-FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
-  const BadRegionOptions& options, std::vector<char>* vertex_flags, std::vector<int>* face_data)
+// The rounds of both entry points; `lines` says whether fc holds feature constraints.
+FeatureBandResult remesh_rounds(TriMesh& mesh, const SurfaceProjector& surface,
+  const FeatureProjector& fp, FeatureConstraints& fc, bool lines, const BadRegionOptions& options,
+  std::vector<char>* vertex_flags, std::vector<int>* face_data)
 {
   FeatureBandResult result;
   if (options.band.iterations <= 0 || mesh.faces.empty())
@@ -133,9 +153,6 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     vertex_flags = &own_flags;
   }
   vertex_flags->resize(mesh.points.size(), 0);
-  const FeatureLines no_lines;
-  const FeatureProjector fp(surface.surface_query(), no_lines);
-  FeatureConstraints fc = no_constraints(mesh);
   std::vector<double> target = smoothed_edge_lengths(mesh, options.band.target_smoothing);
   const std::vector<Vec3> points = guard_points(surface.surface_query().mesh(), mesh);
   InputGuard input_guard(points, surface.surface_query());
@@ -169,7 +186,7 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     result.flips += round.flips;
     if (options.band.relax_iterations > 0)
     {
-      relax_band(mesh, surface, options, target, guard, guard_radius);
+      relax_band(mesh, surface, fp, lines ? &fc : nullptr, options, target, guard, guard_radius);
     }
     if (round.changes() == 0)
     {
@@ -177,6 +194,24 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     }
   }
   return result;
+}
+
+} // namespace
+
+FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
+  const BadRegionOptions& options, std::vector<char>* vertex_flags, std::vector<int>* face_data)
+{
+  const FeatureLines no_lines;
+  const FeatureProjector fp(surface.surface_query(), no_lines);
+  FeatureConstraints fc = no_constraints(mesh);
+  return remesh_rounds(mesh, surface, fp, fc, false, options, vertex_flags, face_data);
+}
+
+FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
+  const FeatureProjector& features, FeatureConstraints& fc, const BadRegionOptions& options,
+  std::vector<char>* vertex_flags, std::vector<int>* face_data)
+{
+  return remesh_rounds(mesh, surface, features, fc, true, options, vertex_flags, face_data);
 }
 
 } // namespace srmesh

@@ -10,6 +10,8 @@ namespace srmesh
 {
 
 class SurfaceProjector;
+class FeatureProjector;
+struct FeatureConstraints;
 
 /// The band remeshing of remesh_feature_band on a mesh without feature lines, around its bad
 /// triangles. The snap onto missed input points and the repairs after it leave bad triangles
@@ -55,5 +57,13 @@ struct BadRegionOptions
 FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
   const BadRegionOptions& options = {}, std::vector<char>* vertex_flags = nullptr,
   std::vector<int>* face_data = nullptr);
+
+/// The same on a mesh with feature lines (the feature finish): as in remesh_feature_band, line
+/// edges are split into line edges, a line vertex only collapses onto a neighbour along its
+/// line, corners never go, and the band relaxes with relax_with_features (line vertices along
+/// their line, smooth ones within their region). `fc` is renumbered with the mesh.
+FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
+  const FeatureProjector& features, FeatureConstraints& fc, const BadRegionOptions& options,
+  std::vector<char>* vertex_flags = nullptr, std::vector<int>* face_data = nullptr);
 
 } // namespace srmesh

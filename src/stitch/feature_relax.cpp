@@ -149,7 +149,8 @@ int relax_with_features(TriMesh& mesh, const SurfaceProjector& surface,
         continue;
       }
       Vec3 moved, n_surface;
-      if (!constrained_move(mesh, topo, bnb, surface, features, fc, v, step, moved, n_surface))
+      if (!constrained_move(mesh, topo, bnb, surface, features, fc, v, step, moved, n_surface) ||
+        (options.accept && !options.accept(v, moved)))
       {
         continue;
       }

@@ -414,6 +414,13 @@ bool finish_with_features(FinishResult& r, const TriMesh& input, const SurfacePr
       last.max_min_angle = std::min(o.flips.max_min_angle, o.last_flip_angle);
       r.flips += pass("flip_worst_with_features", flip_with_features(mesh, fc, last));
       pass("absorb_flat_apexes", absorb_flat_apexes(mesh, fp, fc, fo.flat_apexes));
+      const FeatureBandResult band =
+        remesh_bad_regions(mesh, projector, fp, fc, o.bad_regions, &around.fixed, face_data(r));
+      r.band_splits += band.splits;
+      r.band_collapses += band.collapses;
+      r.band_flips += band.flips;
+      pass("remesh_bad_regions", band.splits + band.collapses + band.flips);
+      r.feature_vertices = count_constrained(fc);
     }
     pass("optimize_with_features", optimize_with_features(mesh, projector, fp, fc, fo.optimize));
     r.repair =
