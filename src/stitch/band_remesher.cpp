@@ -472,6 +472,16 @@ bool BandRemesher::split(int a, int b)
   {
     return false;
   }
+  // Nor may they be slivers worse than the old ones (splitting the long edge of a flat
+  // triangle puts the new vertex next to its apex).
+  const double before = std::min(face_min_angle(m, m.faces[f]), face_min_angle(m, m.faces[g]));
+  const double after = std::min({ triangle_min_angle(m.points[a], p, m.points[c]),
+    triangle_min_angle(p, m.points[b], m.points[c]), triangle_min_angle(m.points[b], p, m.points[d]),
+    triangle_min_angle(p, m.points[a], m.points[d]) });
+  if (after < o_.collapse_min_angle && after < before)
+  {
+    return false;
+  }
   const int v = em_.add_vertex(p);
   fc_.kind.push_back(is_line ? FeatureConstraints::OnLine : FeatureConstraints::Smooth);
   fc_.chain.push_back(chain);

@@ -30,8 +30,8 @@ struct FeatureBandOptions
   double flip_min_angle = 15.0;
   double split_ratio = 4.0 / 3.0;  ///< edges longer than this times the local target are split
   double collapse_ratio = 0.8;     ///< edges shorter than this times the target are collapsed
-  /// A collapse may not leave a triangle with a smallest angle below min(this, before)
-  /// (degrees). Default 8.
+  /// A collapse or a split may not leave a triangle with a smallest angle below min(this,
+  /// before) (degrees). Default 8.
   double collapse_min_angle = 8.0;
   /// With an input guard (remesh_bad_regions): a collapse or relaxation move may not leave an
   /// input point that one of the old triangles was nearest to farther from the new triangles
