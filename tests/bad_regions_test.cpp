@@ -64,7 +64,9 @@ TEST(BadRegions, SliversOfAPlaneAreRemeshedOnItsPlaneWithTheSameTopology)
   ASSERT_LT(test::min_angle(m), 10.0);
   const int nv = m.num_vertices();
   std::vector<int> data(m.faces.size(), 7);
-  const FeatureBandResult r = remesh_bad_regions(m, projector, {}, nullptr, &data);
+  BadRegionOptions local; // the band around the slivers, not the whole mesh
+  local.whole_mesh_share = 0.0;
+  const FeatureBandResult r = remesh_bad_regions(m, projector, local, nullptr, &data);
   EXPECT_GT(r.band_vertices, 0);
   EXPECT_GT(r.splits + r.collapses + r.flips, 0);
   EXPECT_GT(test::min_angle(m), 30.0) << "no bad triangle is left";
@@ -157,6 +159,31 @@ TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)
   off.band.flip_guard_tolerance = 0.0;
   remesh_bad_regions(free, projector, off);
   EXPECT_GT(distance_to(free, tip), distance_to(guarded, tip) + 0.05);
+}
+
+TEST(BadRegions, TheBandIsTheWholeMeshWhenTheBadTrianglesAreEverywhere)
+{
+  // The squeezed row's 16 slivers and the triangles around them touch 48 of the 128
+  // triangles (37.5%): over the default share of 10% the band is every vertex, under a share
+  // of 0.5 (or with the rule off) it is the vertices within two rings of the slivers.
+  const TriMesh plane = test::grid(24, 24);
+  const SurfaceProjector projector(plane);
+  const int nv = squeezed_grid().num_vertices();
+  TriMesh whole = squeezed_grid();
+  EXPECT_EQ(remesh_bad_regions(whole, projector).band_vertices, nv);
+  // Remeshing every vertex moves the good triangles too; the later repairs of the finish take
+  // what is left under 30 degrees (measured: 22).
+  EXPECT_GT(test::min_angle(whole), 20.0);
+  for (const double share : { 0.0, 0.5 })
+  {
+    TriMesh local = squeezed_grid();
+    BadRegionOptions o;
+    o.whole_mesh_share = share;
+    const int band = remesh_bad_regions(local, projector, o).band_vertices;
+    EXPECT_GT(band, 0) << share;
+    EXPECT_LT(band, nv - 9) << share;
+    EXPECT_GT(test::min_angle(local), 30.0) << share;
+  }
 }
 
 TEST(BadRegions, OffWithoutIterationsOrBadTriangles)

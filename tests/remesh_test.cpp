@@ -163,7 +163,7 @@ TEST(Remesh, EveryThreadCountGivesTheSameMesh)
   for (const Connectivity c : { Connectivity::Free, Connectivity::SemiRegular })
   {
     RemeshOptions o;
-    o.target_vertices = 1500;
+    o.target_vertices = 1942; // 30%: the feature finish is kept there
     o.connectivity = c;
     o.threads = 1;
     const RemeshResult one = srmesh::remesh(in, o);
@@ -255,16 +255,21 @@ TEST(Remesh, PaperStripsAreValidAndOnTarget)
 
 TEST(Remesh, EveryStageImprovesWhatItIsFor)
 {
+  // The band remeshing after the snap is off in all three: it relaxes the band on the input
+  // again and has a guard of its own against missed points, which is not what is measured here.
   RemeshOptions raw;
   raw.stitch.relax.iterations = 0;
   raw.stitch.snap.threshold = 0;
   raw.stitch.flip = false;
+  raw.stitch.bad_regions.band.iterations = 0;
   const RemeshRun bare = remesh("kitten.ply", 1500, raw);
   RemeshOptions relaxed = raw;
   relaxed.stitch.relax.iterations = 10;
   relaxed.stitch.flip = true;
   const RemeshRun rel = remesh("kitten.ply", 1500, relaxed);
-  const RemeshRun full = remesh("kitten.ply", 1500);
+  RemeshOptions snapped;
+  snapped.stitch.bad_regions.band.iterations = 0;
+  const RemeshRun full = remesh("kitten.ply", 1500, snapped);
   EXPECT_GT(rel.quality->GetQavg(), bare.quality->GetQavg()) << "relaxation improves shapes";
   EXPECT_GT(rel.quality->GetThetaMin(), bare.quality->GetThetaMin());
   EXPECT_LT(full.quality->GetHausdorffPctDiag(), rel.quality->GetHausdorffPctDiag())

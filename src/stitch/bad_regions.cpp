@@ -17,11 +17,31 @@ namespace srmesh
 namespace
 {
 
-// Per vertex: within `rings` rings of a vertex of a triangle whose smallest angle is below
-// `bad_angle` degrees.
-std::vector<char> around_bad_triangles(const TriMesh& mesh, double bad_angle, int rings)
+// Per vertex: a corner of a triangle whose smallest angle is below `bad_angle` degrees; every
+// vertex when more than `whole_share` of the triangles have such a corner (0: never).
+std::vector<char> bad_seeds(const TriMesh& mesh, double bad_angle, double whole_share)
 {
-  std::vector<char> band = vertices_of_bad_triangles(mesh, bad_angle);
+  std::vector<char> bad = vertices_of_bad_triangles(mesh, bad_angle);
+  if (whole_share > 0)
+  {
+    std::size_t touched = 0;
+    for (const Face& t : mesh.faces)
+    {
+      touched += bad[t[0]] || bad[t[1]] || bad[t[2]];
+    }
+    if (touched > whole_share * mesh.faces.size())
+    {
+      std::fill(bad.begin(), bad.end(), 1);
+    }
+  }
+  return bad;
+}
+
+// Per vertex: within `rings` rings of a seed (bad_seeds).
+std::vector<char> around_bad_triangles(const TriMesh& mesh, const BadRegionOptions& o)
+{
+  std::vector<char> band = bad_seeds(mesh, o.bad_angle, o.whole_mesh_share);
+  const int rings = o.band.rings;
   const Topology topo(mesh);
   for (int r = 0; r < rings; ++r)
   {
@@ -87,7 +107,7 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const FeaturePro
   const FeatureConstraints* fc, const BadRegionOptions& o, const std::vector<double>& target,
   InputGuard* guard, double guard_radius)
 {
-  const std::vector<char> band = around_bad_triangles(mesh, o.bad_angle, o.band.rings);
+  const std::vector<char> band = around_bad_triangles(mesh, o);
   RelaxOptions relax;
   relax.iterations = o.band.relax_iterations;
   relax.step = o.band.relax_step;
@@ -161,7 +181,8 @@ FeatureBandResult remesh_rounds(TriMesh& mesh, const SurfaceProjector& surface,
   const double guard_radius = 2.0 * *std::max_element(target.begin(), target.end());
   for (int it = 0; it < options.band.iterations; ++it)
   {
-    const std::vector<char> seeds = vertices_of_bad_triangles(mesh, options.bad_angle);
+    const std::vector<char> seeds =
+      bad_seeds(mesh, options.bad_angle, options.whole_mesh_share);
     if (std::find(seeds.begin(), seeds.end(), 1) == seeds.end())
     {
       break;

@@ -17,7 +17,8 @@ struct FeatureConstraints;
 /// triangles. The snap onto missed input points and the repairs after it leave bad triangles
 /// where a row of vertices has one vertex too many or too few, which no vertex move fixes. Each
 /// round the band is found again: the vertices within `band.rings` rings of a triangle whose
-/// smallest angle is below `bad_angle`; its long edges are split (midpoints projected onto the
+/// smallest angle is below `bad_angle` (the whole mesh when such triangles are everywhere, see
+/// whole_mesh_share); its long edges are split (midpoints projected onto the
 /// input), short ones collapsed, edges flipped towards valence 6, then the band relaxes
 /// (relax_on_surface, the rest of the mesh stays). The target edge lengths are the mesh's own,
 /// smoothed `band.target_smoothing` times, so the density stays and the jumps of size between
@@ -31,6 +32,11 @@ struct BadRegionOptions
 {
   /// A triangle with a smallest angle under this (degrees) is bad. Default 30.
   double bad_angle = 30.0;
+  /// When more than this share of the triangles has a corner on a bad one at the start of a
+  /// round, the band of that round is the whole mesh: the defects are everywhere, and rings
+  /// around each would leave the triangles between them as uneven as the patches made them.
+  /// 0 keeps the band local. Default 0.1.
+  double whole_mesh_share = 0.1;
   /// The remeshing: 6 rounds of splits over 4/3 and collapses under 0.8 times the local target
   /// edge length (the mesh's own, smoothed 10 times), 3 valence flip passes, 4 relaxation
   /// sweeps; guard tolerance 0.5 for collapses, moves and flips. `iterations` 0 turns the pass
