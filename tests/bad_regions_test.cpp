@@ -164,7 +164,7 @@ TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)
 TEST(BadRegions, TheBandIsTheWholeMeshWhenTheBadTrianglesAreEverywhere)
 {
   // The squeezed row's 16 slivers and the triangles around them touch 48 of the 128
-  // triangles (37.5%): over the default share of 10% the band is every vertex, under a share
+  // triangles (37.5%): over the default share of 20% the band is every vertex, under a share
   // of 0.5 (or with the rule off) it is the vertices within two rings of the slivers.
   const TriMesh plane = test::grid(24, 24);
   const SurfaceProjector projector(plane);

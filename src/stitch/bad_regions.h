@@ -35,8 +35,8 @@ struct BadRegionOptions
   /// When more than this share of the triangles has a corner on a bad one at the start of a
   /// round, the band of that round is the whole mesh: the defects are everywhere, and rings
   /// around each would leave the triangles between them as uneven as the patches made them.
-  /// 0 keeps the band local. Default 0.1.
-  double whole_mesh_share = 0.1;
+  /// 0 keeps the band local. Default 0.2.
+  double whole_mesh_share = 0.2;
   /// The remeshing: 6 rounds of splits over 4/3 and collapses under 0.8 times the local target
   /// edge length (the mesh's own, smoothed 10 times), 3 valence flip passes, 4 relaxation
   /// sweeps; guard tolerance 0.5 for collapses, moves and flips. `iterations` 0 turns the pass
