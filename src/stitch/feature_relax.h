@@ -13,7 +13,8 @@ class FeatureProjector;
 struct FeatureConstraints;
 
 /// Tangential relaxation that respects `constraints` (`options.iterations` sweeps of
-/// `options.step`; `options.fixed` vertices stay): corners stay, line vertices move along
+/// `options.step`; `options.fixed` vertices stay; a move `options.accept` refuses is not
+/// made): corners stay, line vertices move along
 /// their line, smooth vertices move in the tangent plane and back onto their region. A move that
 /// flips a triangle is undone. Returns the number of rejected moves.
 int relax_with_features(TriMesh& mesh, const SurfaceProjector& surface,
