@@ -54,6 +54,16 @@ TriMesh with_cone(TriMesh m)
   return m;
 }
 
+// `mesh` after remesh_bad_regions with the guard tolerance `tolerance` for every edit (0: off).
+TriMesh with_guard(TriMesh mesh, const SurfaceProjector& projector, double tolerance)
+{
+  BadRegionOptions o;
+  o.band.guard_tolerance = tolerance;
+  o.band.flip_guard_tolerance = tolerance;
+  remesh_bad_regions(mesh, projector, o);
+  return mesh;
+}
+
 } // namespace
 
 TEST(BadRegions, SliversOfAPlaneAreRemeshedOnItsPlaneWithTheSameTopology)
@@ -131,9 +141,10 @@ TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)
 {
   // The coarse grid on the cone has its centre vertex on the tip and narrow triangles (26
   // degree corners) on the flanks, whose edges next to the tip are 0.177 long. Unguarded, the
-  // band's edits take the tip in by 0.15-0.36 of the cone's 0.5 (measured); the guard refuses
-  // every edit that takes an input point farther away than it was and than its tolerance times
-  // the local target edge (0.5 by default, 0.1 here as well).
+  // band's edits take the tip in by 0.15 of the cone's 0.5 (measured; 0.36 with the first
+  // version's ratios and targets); the guard refuses every edit that takes an input point
+  // farther away than it was and than its tolerance times the local target edge (0.5 by
+  // default: 0.073 in, measured; 0.1 here as well: 0).
   const TriMesh input = with_cone(test::grid(48, 48));
   const SurfaceProjector projector(input);
   const Vec3 tip(0.5, 0.5, 0.5);
@@ -146,26 +157,19 @@ TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)
   EXPECT_GT(g.splits + g.collapses + g.flips, 0);
   EXPECT_LT(distance_to(guarded, tip), 0.5 * 0.177);
 
-  TriMesh strict = coarse;
-  BadRegionOptions tenth;
-  tenth.band.guard_tolerance = 0.1;
-  tenth.band.flip_guard_tolerance = 0.1;
-  remesh_bad_regions(strict, projector, tenth);
+  const TriMesh strict = with_guard(coarse, projector, 0.1);
   EXPECT_LT(distance_to(strict, tip), 0.1 * 0.125);
 
-  TriMesh free = coarse;
-  BadRegionOptions off;
-  off.band.guard_tolerance = 0.0;
-  off.band.flip_guard_tolerance = 0.0;
-  remesh_bad_regions(free, projector, off);
+  const TriMesh free = with_guard(coarse, projector, 0.0);
   EXPECT_GT(distance_to(free, tip), distance_to(guarded, tip) + 0.05);
 }
 
 TEST(BadRegions, TheBandIsTheWholeMeshWhenTheBadTrianglesAreEverywhere)
 {
-  // The squeezed row's 16 slivers and the triangles around them touch 48 of the 128
-  // triangles (37.5%): over the default share of 20% the band is every vertex, under a share
-  // of 0.5 (or with the rule off) it is the vertices within two rings of the slivers.
+  // The squeezed row's 16 slivers and the 16 stretched triangles below it (28 degrees) touch
+  // 64 of the 128 triangles (50%, measured): over the default share of 20% the band is every
+  // vertex; at a share of 0.5 (the rule needs more than the share) or with the rule off it is
+  // the vertices within two rings of the bad triangles.
   const TriMesh plane = test::grid(24, 24);
   const SurfaceProjector projector(plane);
   const int nv = squeezed_grid().num_vertices();

@@ -152,12 +152,15 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const FeaturePro
   }
 }
 
-// The rounds of both entry points; `lines` says whether fc holds feature constraints.
-FeatureBandResult remesh_rounds(TriMesh& mesh, const SurfaceProjector& surface,
-  const FeatureProjector& fp, FeatureConstraints& fc, bool lines, const BadRegionOptions& options,
+} // namespace
+
+FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
+  const FeatureProjector& fp, FeatureConstraints& fc, const BadRegionOptions& options,
   std::vector<char>* vertex_flags, std::vector<int>* face_data)
 {
   FeatureBandResult result;
+  // Without line or corner vertices the band relaxes on the whole surface (relax_on_surface).
+  const bool lines = fc.any();
   if (options.band.iterations <= 0 || mesh.faces.empty())
   {
     return result;
@@ -217,22 +220,13 @@ FeatureBandResult remesh_rounds(TriMesh& mesh, const SurfaceProjector& surface,
   return result;
 }
 
-} // namespace
-
 FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
   const BadRegionOptions& options, std::vector<char>* vertex_flags, std::vector<int>* face_data)
 {
   const FeatureLines no_lines;
   const FeatureProjector fp(surface.surface_query(), no_lines);
   FeatureConstraints fc = no_constraints(mesh);
-  return remesh_rounds(mesh, surface, fp, fc, false, options, vertex_flags, face_data);
-}
-
-FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
-  const FeatureProjector& features, FeatureConstraints& fc, const BadRegionOptions& options,
-  std::vector<char>* vertex_flags, std::vector<int>* face_data)
-{
-  return remesh_rounds(mesh, surface, features, fc, true, options, vertex_flags, face_data);
+  return remesh_bad_regions(mesh, surface, fp, fc, options, vertex_flags, face_data);
 }
 
 } // namespace srmesh

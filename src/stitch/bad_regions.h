@@ -67,7 +67,8 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
 /// The same on a mesh with feature lines (the feature finish): as in remesh_feature_band, line
 /// edges are split into line edges, a line vertex only collapses onto a neighbour along its
 /// line, corners never go, and the band relaxes with relax_with_features (line vertices along
-/// their line, smooth ones within their region). `fc` is renumbered with the mesh.
+/// their line, smooth ones within their region). `fc` is renumbered with the mesh. With no line
+/// or corner vertex in `fc` this is the overload above.
 FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
   const FeatureProjector& features, FeatureConstraints& fc, const BadRegionOptions& options,
   std::vector<char>* vertex_flags = nullptr, std::vector<int>* face_data = nullptr);

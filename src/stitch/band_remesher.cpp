@@ -462,25 +462,24 @@ bool BandRemesher::split(int a, int b)
     region = region_between(a, b, mid);
     p = fp_.onto_region(region, mid);
   }
-  // The four new triangles must face the way the two old ones did.
-  const Vec3 nf = triangle_normal(m.points[a], m.points[b], m.points[c]);
-  const Vec3 ng = triangle_normal(m.points[b], m.points[a], m.points[d]);
-  if (triangle_normal(m.points[a], p, m.points[c]).dot(nf) <= 0 ||
-    triangle_normal(p, m.points[b], m.points[c]).dot(nf) <= 0 ||
-    triangle_normal(m.points[b], p, m.points[d]).dot(ng) <= 0 ||
-    triangle_normal(p, m.points[a], m.points[d]).dot(ng) <= 0)
-  {
-    return false;
-  }
-  // Nor may they be slivers worse than the old ones (splitting the long edge of a flat
-  // triangle puts the new vertex next to its apex).
+  // The four new triangles must face the way the two old ones did, and may not be slivers
+  // worse than the old ones (splitting the long edge of a flat triangle puts the new vertex
+  // next to its apex).
+  const Vec3 &pa = m.points[a], &pb = m.points[b], &pc = m.points[c], &pd = m.points[d];
+  const Vec3 nf = triangle_normal(pa, pb, pc);
+  const Vec3 ng = triangle_normal(pb, pa, pd);
+  const std::array<std::array<Vec3, 3>, 4> halves = { { { pa, p, pc }, { p, pb, pc },
+    { pb, p, pd }, { p, pa, pd } } };
   const double before = std::min(face_min_angle(m, m.faces[f]), face_min_angle(m, m.faces[g]));
-  const double after = std::min({ triangle_min_angle(m.points[a], p, m.points[c]),
-    triangle_min_angle(p, m.points[b], m.points[c]), triangle_min_angle(m.points[b], p, m.points[d]),
-    triangle_min_angle(p, m.points[a], m.points[d]) });
-  if (after < o_.collapse_min_angle && after < before)
+  for (int k = 0; k < 4; ++k)
   {
-    return false;
+    const std::array<Vec3, 3>& t = halves[k];
+    const double after = triangle_min_angle(t[0], t[1], t[2]);
+    if (triangle_normal(t[0], t[1], t[2]).dot(k < 2 ? nf : ng) <= 0 ||
+      (after < o_.collapse_min_angle && after < before))
+    {
+      return false;
+    }
   }
   const int v = em_.add_vertex(p);
   fc_.kind.push_back(is_line ? FeatureConstraints::OnLine : FeatureConstraints::Smooth);
