@@ -104,8 +104,8 @@ TEST(BadRegions, SliversOfAPlaneAreRemeshedOnItsPlaneWithTheSameTopology)
 
 TEST(BadRegions, VertexFlagsFollowTheRenumbering)
 {
-  // The boundary vertices are flagged: they never go, and no boundary edge is split, so after
-  // the pass the flagged vertices are the boundary vertices. The flags miss the last vertex (as
+  // The boundary vertices are flagged: without boundary edits they never go, and no boundary
+  // edge is split, so after the pass the flagged vertices are the boundary vertices. The flags miss the last vertex (as
   // when a split added it after they were made): it gets 0.
   const TriMesh plane = test::grid(24, 24);
   const SurfaceProjector projector(plane);
@@ -118,7 +118,9 @@ TEST(BadRegions, VertexFlagsFollowTheRenumbering)
   }
   ASSERT_EQ(flags.back(), 1);
   flags.pop_back();
-  const FeatureBandResult r = remesh_bad_regions(m, projector, {}, &flags);
+  BadRegionOptions o; // boundary vertices kept, as the flags test needs
+  o.band.boundary_edits = false;
+  const FeatureBandResult r = remesh_bad_regions(m, projector, o, &flags);
   ASSERT_GT(r.collapses, 0) << "the mesh was renumbered";
   ASSERT_EQ(flags.size(), m.points.size());
   const Topology after(m);
@@ -135,6 +137,47 @@ TEST(BadRegions, VertexFlagsFollowTheRenumbering)
     }
   }
   EXPECT_EQ(boundary_unflagged, 1);
+}
+
+TEST(BadRegions, AStripOfBoundaryVerticesIsRemeshedAlongItsRim)
+{
+  // A 16 x 1 strip of the rectangle [0, 1] x [0, 0.5]: every vertex is on the boundary, the
+  // boundary edges along x are 0.0625 long and the triangles have 7 degree corners. Without
+  // boundary edits nothing may change; with them the short boundary edges collapse along the
+  // rim and the long ones split onto it.
+  const TriMesh input = test::grid(24, 12, 1.0, 0.5);
+  const SurfaceProjector projector(input);
+  const TriMesh strip = test::grid(16, 1, 1.0, 0.5);
+  ASSERT_LT(test::min_angle(strip), 8.0);
+  TriMesh kept = strip;
+  BadRegionOptions off;
+  off.band.boundary_edits = false;
+  remesh_bad_regions(kept, projector, off);
+  EXPECT_LT(test::min_angle(kept), 8.0);
+  TriMesh m = strip;
+  const FeatureBandResult r = remesh_bad_regions(m, projector);
+  EXPECT_GT(r.collapses, 0);
+  EXPECT_GT(r.splits, 0);
+  EXPECT_GT(test::min_angle(m), 12.0) << "7 before; 13.1 measured";
+  const Topology topo(m);
+  EXPECT_TRUE(topo.is_manifold());
+  EXPECT_TRUE(topo.is_consistently_oriented(m));
+  EXPECT_EQ(topo.euler_characteristic(), 1);
+  EXPECT_EQ(topo.boundary_loops().size(), 1u);
+  int corners = 0;
+  for (int v = 0; v < m.num_vertices(); ++v)
+  {
+    const Vec3& p = m.points[v];
+    EXPECT_NEAR(p.z(), 0.0, 1e-12);
+    const double rim = std::min({ p.x(), 1.0 - p.x(), p.y(), 0.5 - p.y() });
+    EXPECT_GE(rim, -1e-12);
+    if (topo.is_boundary_vertex(v))
+    {
+      EXPECT_NEAR(rim, 0.0, 1e-12) << "boundary vertex " << v << " on the rim";
+    }
+    corners += (std::abs(p.x() - 0.5) > 0.5 - 1e-12) && (std::abs(p.y() - 0.25) > 0.25 - 1e-12);
+  }
+  EXPECT_EQ(corners, 4) << "the rectangle's corners stay";
 }
 
 TEST(BadRegions, TheInputGuardKeepsTheTipOfACone)

@@ -3,6 +3,7 @@
 
 #include "mesh/topology.h"
 #include "stitch/band_remesher.h"
+#include "stitch/boundary.h"
 #include "stitch/feature_relax.h"
 #include "stitch/mesh_geometry.h"
 #include "stitch/projection.h"
@@ -35,6 +36,23 @@ std::vector<char> bad_seeds(const TriMesh& mesh, double bad_angle, double whole_
     }
   }
   return bad;
+}
+
+// Marks the ends of the boundary edges that cut across the input's rim (boundary_edge_distance
+// over `tolerance`): the band splits them onto the rim.
+void add_far_boundary_seeds(const TriMesh& mesh, const SurfaceProjector& surface,
+  double tolerance, std::vector<char>& seeds)
+{
+  const Topology topo(mesh);
+  for (int e = 0; e < topo.num_edges(); ++e)
+  {
+    const std::array<int, 2>& ab = topo.edge_vertices(e);
+    if (topo.is_boundary_edge(e) && (!seeds[ab[0]] || !seeds[ab[1]]) &&
+      boundary_edge_distance(surface, mesh.points[ab[0]], mesh.points[ab[1]]) > tolerance)
+    {
+      seeds[ab[0]] = seeds[ab[1]] = 1;
+    }
+  }
 }
 
 // Per vertex: within `rings` rings of a seed (bad_seeds).
@@ -117,6 +135,9 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const FeaturePro
     relax.fixed[v] = !band[v];
   }
   const Topology topo(mesh);
+  // A boundary vertex keeps the input's rim as near as split_far_boundary_edges wants it.
+  const double rim_tolerance =
+    o.band.boundary_tolerance * bounding_box_diagonal(surface.surface().points);
   if (guard)
   {
     guard->assign(mesh, band, guard_radius);
@@ -139,7 +160,9 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const FeaturePro
           return false;
         }
       }
-      return guard->keeps(mesh, faces, after, o.band.guard_tolerance * target[v], true);
+      const double tol = o.band.guard_tolerance * target[v];
+      return guard->keeps(mesh, faces, after,
+        topo.is_boundary_vertex(v) ? std::min(tol, rim_tolerance) : tol, true);
     };
   }
   if (fc)
@@ -180,12 +203,18 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
   const std::vector<Vec3> points = guard_points(surface.surface_query().mesh(), mesh);
   InputGuard input_guard(points, surface.surface_query());
   InputGuard* guard = options.band.guard_tolerance > 0 ? &input_guard : nullptr;
+  const InputRim rim(surface);
+  const double rim_tolerance =
+    options.band.boundary_tolerance * bounding_box_diagonal(surface.surface().points);
   // No edit of the band reaches farther than two of its longest target edges.
   const double guard_radius = 2.0 * *std::max_element(target.begin(), target.end());
   for (int it = 0; it < options.band.iterations; ++it)
   {
-    const std::vector<char> seeds =
-      bad_seeds(mesh, options.bad_angle, options.whole_mesh_share);
+    std::vector<char> seeds = bad_seeds(mesh, options.bad_angle, options.whole_mesh_share);
+    if (options.band.boundary_edits && surface.has_boundary())
+    {
+      add_far_boundary_seeds(mesh, surface, rim_tolerance, seeds);
+    }
     if (std::find(seeds.begin(), seeds.end(), 1) == seeds.end())
     {
       break;
@@ -194,6 +223,7 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     {
       BandRemesher band(mesh, fp, fc, options.band, face_data, target, &seeds, vertex_flags,
         guard);
+      band.edit_boundary(surface, rim);
       if (guard)
       {
         guard->assign(mesh, band.band(), guard_radius);

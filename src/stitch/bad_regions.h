@@ -39,8 +39,8 @@ struct BadRegionOptions
   double whole_mesh_share = 0.2;
   /// The remeshing: 6 rounds of splits over 4/3 and collapses under 0.8 times the local target
   /// edge length (the mesh's own, smoothed 10 times), 3 valence flip passes, 4 relaxation
-  /// sweeps; guard tolerance 0.5 for collapses, moves and flips. `iterations` 0 turns the pass
-  /// off.
+  /// sweeps; guard tolerance 0.5 for collapses, moves and flips; boundary edits on.
+  /// `iterations` 0 turns the pass off.
   FeatureBandOptions band = default_band();
 
   static FeatureBandOptions default_band()
@@ -49,6 +49,7 @@ struct BadRegionOptions
     b.guard_tolerance = 0.5;
     b.flip_guard_tolerance = 0.5;
     b.target_smoothing = 10;
+    b.boundary_edits = true;
     return b;
   }
 };
@@ -58,8 +59,14 @@ struct BadRegionOptions
 /// flags the later passes hold must. No vertex is held: the guard keeps the input points a
 /// snapped vertex sits on (holding the snapped vertices gave a mean Qavg 0.01 lower and 1.2
 /// points more triangles under 30 degrees on 11 hard runs). `face_data` (one value per face) follows the faces: split faces'
-/// halves keep theirs. Unused vertices are removed. Boundary vertices are never split,
-/// collapsed or flipped away; in the relaxation they slide along the input's boundary.
+/// halves keep theirs. Unused vertices are removed. The boundary is remeshed too
+/// (band.boundary_edits): boundary edges split onto the input's rim (long ones at their middle,
+/// those cutting across the rim, and their ends seeded into the band, at the rim vertex
+/// farthest from them) and collapse along it; a loop keeps three vertices, a new boundary edge
+/// stays within band.boundary_tolerance of the rim, a triangle at the boundary may not span a
+/// hole, and a collapse along the boundary or a relaxation move of a boundary vertex keeps the
+/// input points within that tolerance too. In the relaxation boundary vertices slide along the
+/// input's boundary.
 FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surface,
   const BadRegionOptions& options = {}, std::vector<char>* vertex_flags = nullptr,
   std::vector<int>* face_data = nullptr);

@@ -4,6 +4,7 @@
 #include "quality/quality.h"
 #include "stitch/feature_flips.h"
 #include "stitch/mesh_geometry.h"
+#include "stitch/boundary.h"
 #include "stitch/projection.h"
 
 #include <cmath>
@@ -204,7 +205,9 @@ int BandRemesher::split_long()
       if (a < b && in_band(a) && in_band(b))
       {
         const double ratio = (m.points[a] - m.points[b]).norm() / edge_target(a, b);
-        if (ratio > o_.split_ratio)
+        // A boundary edge also when it cuts across the input's rim.
+        if (ratio > o_.split_ratio || (boundary_ && em_.boundary(a) && em_.boundary(b) &&
+              boundary_edge(a, b) && !near_boundary(m.points[a], m.points[b])))
         {
           cand.push_back({ -ratio, { a, b } });
         }
@@ -434,9 +437,132 @@ int BandRemesher::region_between(int a, int b, const Vec3& p) const
   return face >= 0 ? fp_.lines().face_region[face] : -1;
 }
 
+void BandRemesher::edit_boundary(const SurfaceProjector& surface, const InputRim& rim)
+{
+  if (o_.boundary_edits && surface.has_boundary())
+  {
+    boundary_ = &surface;
+    rim_ = &rim;
+    boundary_tolerance_ = o_.boundary_tolerance * bounding_box_diagonal(surface.surface().points);
+  }
+}
+
+bool BandRemesher::over_input(const std::array<Vec3, 3>& t) const
+{
+  for (const Vec3& x : { Vec3((t[0] + t[1] + t[2]) / 3.0), Vec3(0.5 * (t[0] + t[1])),
+         Vec3(0.5 * (t[1] + t[2])), Vec3(0.5 * (t[2] + t[0])) })
+  {
+    if ((boundary_->onto_surface(x).point - x).norm() > boundary_tolerance_)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool BandRemesher::near_boundary(const Vec3& p, const Vec3& q) const
+{
+  return boundary_edge_distance(*boundary_, p, q) <= boundary_tolerance_;
+}
+
+bool BandRemesher::boundary_edge(int a, int b) const
+{
+  int faces[2];
+  return em_.edge_faces(a, b, faces) == 1;
+}
+
+int BandRemesher::boundary_loop_size(int x, int limit) const
+{
+  std::vector<int> nb, ends;
+  int prev = -1, cur = x, count = 0;
+  do
+  {
+    em_.neighbors(cur, nb);
+    ends.clear();
+    for (int w : nb)
+    {
+      if (boundary_edge(cur, w))
+      {
+        ends.push_back(w);
+      }
+    }
+    if (ends.size() != 2)
+    {
+      return 0;
+    }
+    const int next = ends[0] != prev ? ends[0] : ends[1];
+    prev = cur;
+    cur = next;
+    ++count;
+  } while (cur != x && count < limit);
+  return count;
+}
+
+bool BandRemesher::split_boundary(int a, int b)
+{
+  TriMesh& m = em_.mesh();
+  int c = -1;
+  int f = em_.directed_face(a, b, &c);
+  if (f < 0)
+  {
+    std::swap(a, b);
+    f = em_.directed_face(a, b, &c);
+  }
+  if (f < 0 || line_.count(edge_key(a, b)))
+  {
+    return false;
+  }
+  const Vec3 &pa = m.points[a], &pb = m.points[b], &pc = m.points[c];
+  const int far = rim_->farthest_vertex(pa, pb, boundary_tolerance_);
+  const Vec3 p = far >= 0 ? boundary_->surface().points[far]
+                          : boundary_->onto_boundary(0.5 * (pa + pb));
+  const Vec3 nf = triangle_normal(pa, pb, pc);
+  // A split onto the rim may make a sliver: the band's flips and relaxation see to it, and
+  // the shape comes first.
+  const double before = far >= 0 ? 0.0 : face_min_angle(m, m.faces[f]);
+  for (const std::array<Vec3, 3>& t : { std::array<Vec3, 3>{ pa, p, pc },
+         std::array<Vec3, 3>{ p, pb, pc } })
+  {
+    const double after = triangle_min_angle(t[0], t[1], t[2]);
+    if (triangle_normal(t[0], t[1], t[2]).dot(nf) <= 0 ||
+      (after < o_.collapse_min_angle && after < before))
+    {
+      return false;
+    }
+  }
+  const int v = em_.add_vertex(p, true);
+  fc_.kind.push_back(FeatureConstraints::Smooth);
+  fc_.chain.push_back(-1);
+  fc_.region.push_back(region_between(a, b, p));
+  fc_.line_neighbors.push_back({ -1, -1 });
+  fc_.corner_position.push_back(Vec3::Zero());
+  target_.push_back(edge_target(a, b));
+  band_.push_back(1);
+  if (flags_)
+  {
+    flags_->push_back(0);
+  }
+  const Face tf = m.faces[f];
+  em_.set_face(f, replaced(tf, b, v));
+  const int f2 = em_.add_face(replaced(tf, a, v));
+  if (guard_)
+  {
+    guard_->inherit(f2, f);
+  }
+  if (face_data_)
+  {
+    face_data_->push_back((*face_data_)[f]);
+  }
+  return true;
+}
+
 bool BandRemesher::split(int a, int b)
 {
   TriMesh& m = em_.mesh();
+  if (boundary_ && boundary_edge(a, b))
+  {
+    return split_boundary(a, b);
+  }
   int c = -1, d = -1;
   const int f = em_.directed_face(a, b, &c);
   const int g = em_.directed_face(b, a, &d);
@@ -522,7 +648,16 @@ bool BandRemesher::split(int a, int b)
 bool BandRemesher::collapse(int x, int y)
 {
   TriMesh& m = em_.mesh();
-  if (em_.boundary(x) || em_.boundary(y) || fc_.kind[x] == FeatureConstraints::Corner)
+  const bool bx = em_.boundary(x), by = em_.boundary(y);
+  if (fc_.kind[x] == FeatureConstraints::Corner || ((bx || by) && !boundary_))
+  {
+    return false;
+  }
+  // With boundary edits: an interior vertex onto a boundary one, or a boundary vertex along a
+  // boundary edge of a loop of four vertices or more; never off the boundary or across it.
+  const bool along = bx && by;
+  if ((bx && !by) || (bx && constrained(x)) ||
+    (along && (!boundary_edge(x, y) || boundary_loop_size(x, 4) < 4)))
   {
     return false;
   }
@@ -547,11 +682,12 @@ bool BandRemesher::collapse(int x, int y)
     return false;
   }
   int c = -1, d = -1;
-  if (em_.directed_face(x, y, &c) < 0 || em_.directed_face(y, x, &d) < 0 || c == d)
+  const bool fxy = em_.directed_face(x, y, &c) >= 0, fyx = em_.directed_face(y, x, &d) >= 0;
+  if (along ? fxy == fyx : (!fxy || !fyx || c == d))
   {
     return false;
   }
-  // Link condition: x and y share exactly the two opposite vertices.
+  // Link condition: x and y share exactly the opposite vertices (one along the boundary).
   em_.neighbors(x, nx_);
   em_.neighbors(y, ny_);
   int common = 0;
@@ -559,13 +695,14 @@ bool BandRemesher::collapse(int x, int y)
   {
     common += std::find(ny_.begin(), ny_.end(), w) != ny_.end();
   }
-  if (common != 2)
+  if (common != (along ? 1 : 2))
   {
     return false;
   }
   const int vx = static_cast<int>(nx_.size()), vy = static_cast<int>(ny_.size());
-  auto min_valence = [&](int v) { return constrained(v) ? 3 : 4; };
-  if (vx + vy - 4 > 9 || em_.valence(c) - 1 < min_valence(c) || em_.valence(d) - 1 < min_valence(d))
+  auto min_valence = [&](int v) { return constrained(v) || (boundary_ && em_.boundary(v)) ? 3 : 4; };
+  auto keeps_valence = [&](int v) { return v < 0 || em_.valence(v) - 1 >= min_valence(v); };
+  if (vx + vy - common - 2 > 9 || !keeps_valence(c) || !keeps_valence(d))
   {
     return false;
   }
@@ -575,6 +712,10 @@ bool BandRemesher::collapse(int x, int y)
     if (w != y && (m.points[w] - py).norm() > o_.split_ratio * edge_target(w, y))
     {
       return false; // would make an edge to split again
+    }
+    if (along && w != y && boundary_edge(x, w) && !near_boundary(m.points[w], py))
+    {
+      return false; // the new boundary edge would cut across the input's rim
     }
   }
   for (int f : em_.faces_of(x))
@@ -598,6 +739,18 @@ bool BandRemesher::collapse(int x, int y)
     }
   }
   const std::vector<int> faces = em_.faces_of(x);
+  if (bx || by)
+  {
+    for (int f : faces)
+    {
+      const Face u = replaced(m.faces[f], x, y);
+      if (u[0] != u[1] && u[1] != u[2] && u[0] != u[2] &&
+        !over_input({ m.points[u[0]], m.points[u[1]], m.points[u[2]] }))
+      {
+        return false;
+      }
+    }
+  }
   if (guard_)
   {
     std::vector<std::array<Vec3, 3>> after;
@@ -609,7 +762,9 @@ bool BandRemesher::collapse(int x, int y)
         after.push_back({ m.points[u[0]], m.points[u[1]], m.points[u[2]] });
       }
     }
-    if (!guard_->keeps(m, faces, after, o_.guard_tolerance * edge_target(x, y)))
+    // Along the boundary the input's rim stays as near as split_far_boundary_edges wants it.
+    const double tol = o_.guard_tolerance * edge_target(x, y);
+    if (!guard_->keeps(m, faces, after, along ? std::min(tol, boundary_tolerance_) : tol))
     {
       return false;
     }
@@ -653,7 +808,7 @@ bool BandRemesher::collapse(int x, int y)
 bool BandRemesher::flip(int a, int b)
 {
   TriMesh& m = em_.mesh();
-  if (line_.count(edge_key(a, b)) || em_.boundary(a) || em_.boundary(b))
+  if (line_.count(edge_key(a, b)) || ((em_.boundary(a) || em_.boundary(b)) && !boundary_))
   {
     return false;
   }
@@ -693,6 +848,11 @@ bool BandRemesher::flip(int a, int b)
   }
   const FlipAngles q = flip_angles(pa, pb, pc, pd);
   if (q.after < std::min(q.before, o_.flip_min_angle))
+  {
+    return false;
+  }
+  if (boundary_ && (em_.boundary(a) || em_.boundary(b) || em_.boundary(c) || em_.boundary(d)) &&
+    (!over_input({ pa, pd, pc }) || !over_input({ pd, pb, pc })))
   {
     return false;
   }

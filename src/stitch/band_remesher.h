@@ -19,6 +19,9 @@
 namespace srmesh
 {
 
+class SurfaceProjector;
+class InputRim;
+
 // The input points each output face is nearest to, so an edit can be refused when it would
 // leave one of them farther from the output than it was (and than a tolerance): the shape the
 // earlier passes fitted stays.
@@ -66,9 +69,9 @@ struct BandRound
 };
 
 // The band remeshing of one round on `mesh`: the band is the `seeds` vertices (by default the
-// constrained ones) and options.rings rings around them, without boundary vertices. Line edges
-// are split into line edges; a line vertex only collapses onto a neighbour along its line;
-// corners and boundary vertices never go. With a `guard` (remesh_bad_regions passes one
+// constrained ones) and options.rings rings around them, without boundary vertices unless
+// edit_boundary was called. Line edges are split into line edges; a line vertex only collapses
+// onto a neighbour along its line; corners never go. With a `guard` (remesh_bad_regions passes one
 // when FeatureBandOptions::guard_tolerance > 0), collapses and flips keep the input points near
 // (guard_tolerance, flip_guard_tolerance) and splits and collapses keep its ownership. compact()
 // renumbers the mesh and everything that follows it (fc, targets, the per-vertex `flags`, face
@@ -80,6 +83,15 @@ public:
     const FeatureBandOptions& options, std::vector<int>* face_data, std::vector<double>& target,
     const std::vector<char>* seeds = nullptr, std::vector<char>* flags = nullptr,
     InputGuard* guard = nullptr);
+
+  /// With FeatureBandOptions::boundary_edits and an input with a boundary: boundary edges are
+  /// split (the new vertex on the input's boundary) and collapsed along the boundary (a loop
+  /// keeps three vertices or more), interior vertices collapse onto boundary ones and interior
+  /// edges with boundary ends flip. Otherwise boundary vertices are never edited.
+  /// A boundary edge that cuts across the input's rim (farther than
+  /// FeatureBandOptions::boundary_tolerance from it) is split too, at the rim vertex `rim`
+  /// finds farthest from it (else at the rim point nearest its middle).
+  void edit_boundary(const SurfaceProjector& surface, const InputRim& rim);
 
   int band_size() const { return static_cast<int>(std::count(band_.begin(), band_.end(), 1)); }
   /// Per vertex: in the band (boundary vertices included; they are never edited).
@@ -101,7 +113,18 @@ public:
 
 private:
   bool constrained(int v) const { return fc_.kind[v] != FeatureConstraints::Smooth; }
-  bool in_band(int v) const { return band_[v] != 0 && !em_.boundary(v); }
+  bool in_band(int v) const { return band_[v] != 0 && (boundary_ || !em_.boundary(v)); }
+  bool boundary_edge(int a, int b) const;
+  // The vertices of x's boundary loop, counted up to `limit`; 0 when a vertex on the way has
+  // other than two boundary edges.
+  int boundary_loop_size(int x, int limit) const;
+  // The split of the boundary edge (a, b) at a new boundary vertex.
+  bool split_boundary(int a, int b);
+  // Whether the segment [p, q] stays within boundary_tolerance_ of the input's boundary.
+  bool near_boundary(const Vec3& p, const Vec3& q) const;
+  // Whether the centroid and edge midpoints of `t` lie within boundary_tolerance_ of the input:
+  // a triangle at the boundary may not span a hole (the input guard only sees input points).
+  bool over_input(const std::array<Vec3, 3>& t) const;
   double edge_target(int a, int b) const { return 0.5 * (target_[a] + target_[b]); }
 
 
@@ -130,6 +153,9 @@ private:
   std::vector<char>* flags_; ///< per vertex, renumbered and extended (0) with the mesh
 
   InputGuard* guard_;
+  const SurfaceProjector* boundary_ = nullptr; ///< set by edit_boundary
+  const InputRim* rim_ = nullptr;              ///< set by edit_boundary
+  double boundary_tolerance_ = 0.0;            ///< absolute, set by edit_boundary
   std::unordered_set<std::uint64_t> line_;
   std::vector<char> band_;
   std::vector<int> nx_, ny_;

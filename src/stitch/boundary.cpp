@@ -97,94 +97,73 @@ int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
 }
 
 
-namespace
+InputRim::InputRim(const SurfaceProjector& surface)
+  : surface_(surface)
+  , input_(surface.surface())
+  , loops_(Topology(input_).boundary_loops())
+  , where_(input_.points.size(), { -1, -1 })
 {
+  for (std::size_t l = 0; l < loops_.size(); ++l)
+  {
+    for (std::size_t i = 0; i < loops_[l].size(); ++i)
+    {
+      where_[loops_[l][i]] = { static_cast<int>(l), static_cast<int>(i) };
+    }
+  }
+}
 
-// The input's boundary loops, for the search of the rim vertex a chord cuts across.
-class InputRim
+int InputRim::farthest_vertex(const Vec3& pa, const Vec3& pb, double tau) const
 {
-public:
-  explicit InputRim(const SurfaceProjector& surface)
-    : surface_(surface)
-    , input_(surface.surface())
-    , loops_(Topology(input_).boundary_loops())
-    , where_(input_.points.size(), { -1, -1 })
+  const int ia = nearest_loop_vertex(pa), ib = nearest_loop_vertex(pb);
+  if (ia < 0 || ib < 0 || ia == ib || where_[ia].first != where_[ib].first)
   {
-    for (std::size_t l = 0; l < loops_.size(); ++l)
+    return -1;
+  }
+  const std::vector<int>& loop = loops_[where_[ia].first];
+  const int n = static_cast<int>(loop.size());
+  const int forward = (where_[ib].second - where_[ia].second + n) % n;
+  const int step = forward <= n - forward ? 1 : n - 1;
+  const int count = std::min(forward, n - forward);
+  int far = -1;
+  double far_d = tau;
+  for (int i = 1, j = (where_[ia].second + step) % n; i < count; ++i, j = (j + step) % n)
+  {
+    const double d = segment_distance(input_.points[loop[j]], pa, pb);
+    if (d > far_d)
     {
-      for (std::size_t i = 0; i < loops_[l].size(); ++i)
+      far_d = d;
+      far = loop[j];
+    }
+  }
+  return far;
+}
+
+int InputRim::nearest_loop_vertex(const Vec3& p) const
+{
+  const Vec3 q = surface_.onto_boundary(p);
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const auto& loop : loops_)
+  {
+    for (int v : loop)
+    {
+      const double d = (input_.points[v] - q).squaredNorm();
+      if (d < best_d)
       {
-        where_[loops_[l][i]] = { static_cast<int>(l), static_cast<int>(i) };
+        best_d = d;
+        best = v;
       }
     }
   }
+  return best;
+}
 
-  // The input rim between the loop vertices nearest a and b (on one loop, the shorter way
-  // round): its vertex farthest from the segment [a, b], when farther than `tau` (else -1).
-  int farthest_vertex(const Vec3& pa, const Vec3& pb, double tau) const
-  {
-    const int ia = nearest_loop_vertex(pa), ib = nearest_loop_vertex(pb);
-    if (ia < 0 || ib < 0 || ia == ib || where_[ia].first != where_[ib].first)
-    {
-      return -1;
-    }
-    const std::vector<int>& loop = loops_[where_[ia].first];
-    const int n = static_cast<int>(loop.size());
-    const int forward = (where_[ib].second - where_[ia].second + n) % n;
-    const int step = forward <= n - forward ? 1 : n - 1;
-    const int count = std::min(forward, n - forward);
-    int far = -1;
-    double far_d = tau;
-    for (int i = 1, j = (where_[ia].second + step) % n; i < count; ++i, j = (j + step) % n)
-    {
-      const double d = segment_distance(input_.points[loop[j]], pa, pb);
-      if (d > far_d)
-      {
-        far_d = d;
-        far = loop[j];
-      }
-    }
-    return far;
-  }
-
-private:
-  // The loop vertex nearest the input boundary point closest to p; the first in loop order on
-  // a tie (coincident copies of a split vertex lie on different loops). A linear scan: it runs
-  // only for the few boundary edges far from the input boundary.
-  int nearest_loop_vertex(const Vec3& p) const
-  {
-    const Vec3 q = surface_.onto_boundary(p);
-    int best = -1;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (const auto& loop : loops_)
-    {
-      for (int v : loop)
-      {
-        const double d = (input_.points[v] - q).squaredNorm();
-        if (d < best_d)
-        {
-          best_d = d;
-          best = v;
-        }
-      }
-    }
-    return best;
-  }
-
-  static double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b)
-  {
-    const Vec3 ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    return (a + t * ab - p).norm();
-  }
-
-  const SurfaceProjector& surface_;
-  const TriMesh& input_;
-  std::vector<std::vector<int>> loops_;
-  std::vector<std::pair<int, int>> where_; ///< per input vertex: its loop and place in it
-};
-
-} // namespace
+double InputRim::segment_distance(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
 
 namespace
 {

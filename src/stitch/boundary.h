@@ -4,6 +4,7 @@
 
 #include "mesh/tri_mesh.h"
 
+#include <utility>
 #include <vector>
 
 namespace srmesh
@@ -30,6 +31,30 @@ struct BoundaryApexOptions
 /// and pass). Returns the number of triangles dropped.
 int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
   const BoundaryApexOptions& options = {}, std::vector<int>* face_data = nullptr);
+
+/// The input's boundary loops, for the search of the rim vertex an output boundary edge (a
+/// chord) cuts across.
+class InputRim
+{
+public:
+  explicit InputRim(const SurfaceProjector& surface);
+
+  /// The input rim between the loop vertices nearest a and b (on one loop, the shorter way
+  /// round): its vertex farthest from the segment [a, b], when farther than `tau` (else -1).
+  int farthest_vertex(const Vec3& pa, const Vec3& pb, double tau) const;
+
+private:
+  // The loop vertex nearest the input boundary point closest to p; the first in loop order on
+  // a tie (coincident copies of a split vertex lie on different loops). A linear scan: it runs
+  // only for the few boundary edges far from the input boundary.
+  int nearest_loop_vertex(const Vec3& p) const;
+  static double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b);
+
+  const SurfaceProjector& surface_;
+  const TriMesh& input_;
+  std::vector<std::vector<int>> loops_;
+  std::vector<std::pair<int, int>> where_; ///< per input vertex: its loop and place in it
+};
 
 struct HoleChordOptions
 {

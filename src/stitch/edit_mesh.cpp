@@ -165,11 +165,11 @@ std::vector<std::uint64_t> EdgeMesh::interior_edges() const
   return interior;
 }
 
-int EdgeMesh::add_vertex(const Vec3& p)
+int EdgeMesh::add_vertex(const Vec3& p, bool on_boundary)
 {
   mesh_->points.push_back(p);
   vf_.emplace_back();
-  boundary_.push_back(0);
+  boundary_.push_back(on_boundary ? 1 : 0);
   return mesh_->num_vertices() - 1;
 }
 

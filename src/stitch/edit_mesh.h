@@ -21,7 +21,7 @@ namespace srmesh
 /// made theirs: ascending face index until a face is edited); faces may die (kill_face) and be
 /// added. Edges are not stored: they are found through the faces of their ends. boundary(v)
 /// is whether v lay on a boundary edge (an edge with one face) of the mesh given to the
-/// constructor; vertices added later are interior.
+/// constructor; vertices added later are interior unless add_vertex says otherwise.
 class EdgeMesh
 {
 public:
@@ -52,7 +52,8 @@ public:
   /// edge_key of every edge with exactly two faces, ascending.
   std::vector<std::uint64_t> interior_edges() const;
 
-  int add_vertex(const Vec3& p);
+  /// A new vertex; `on_boundary` marks it as a boundary vertex (a split of a boundary edge).
+  int add_vertex(const Vec3& p, bool on_boundary = false);
   int add_face(const Face& t);
   void set_face(int f, const Face& t);
   void kill_face(int f);

@@ -43,6 +43,17 @@ struct FeatureBandOptions
   /// the mesh's own local lengths carry the density the segmentation chose, and also the
   /// unevenness of the patches (remesh_bad_regions smooths 10 times to take it out). Default 2.
   int target_smoothing = 2;
+  /// Boundary edges are split and collapsed too (new vertices on the input's boundary, a
+  /// boundary loop keeps at least three vertices), and interior edges at the boundary flip and
+  /// collapse onto it: the merge leaves the boundary with the input's own spacing, often a tenth
+  /// of the target edge on a scan's small holes. Needs the SurfaceProjector's boundary (see
+  /// BandRemesher::edit_boundary). Default false (boundary vertices are never edited).
+  bool boundary_edits = false;
+  /// A collapse along the boundary may not make a boundary edge whose points (at 1/4, 1/2, 3/4)
+  /// lie farther than this from the input's boundary (fraction of the input's bounding-box
+  /// diagonal; the threshold of split_far_boundary_edges, so that pass finds nothing to split
+  /// again). Default 0.004.
+  double boundary_tolerance = 0.004;
   int relax_iterations = 4;   ///< relaxation iterations after every round. Default 4.
   double relax_step = 0.5;    ///< relaxation step. Default 0.5.
 };

@@ -155,7 +155,7 @@ void finish_boundary(FinishResult& r, const SurfaceProjector& projector, const F
   {
     r.boundary_apexes = pass("absorb_boundary_apexes",
       absorb_boundary_apexes(r.mesh, projector, o.boundary_apexes, face_data(r)));
-    r.boundary_splits = pass("split_far_boundary_edges",
+    r.boundary_splits += pass("split_far_boundary_edges",
       split_far_boundary_edges(r.mesh, projector, o.hole_chords, face_data(r)));
   }
   r.unprojected_fixes =
@@ -310,6 +310,8 @@ void finish_plain(FinishResult& r, const SurfaceProjector& projector,
     r.far_edge_flips = far.flips;
     r.far_edge_splits = far.splits;
     pass("flip_far_edges", far.flips + far.splits);
+    r.boundary_splits = pass("split_far_boundary_edges",
+      split_far_boundary_edges(mesh, projector, o.hole_chords, face_data(r)));
     const FeatureBandResult band =
       remesh_bad_regions(mesh, projector, o.bad_regions, &r.snap.moved, face_data(r));
     r.band_splits = band.splits;

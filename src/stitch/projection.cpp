@@ -104,4 +104,19 @@ double edge_distance(const SurfaceProjector& surface, const Vec3& p, const Vec3&
   return e;
 }
 
+double boundary_edge_distance(const SurfaceProjector& surface, const Vec3& p, const Vec3& q)
+{
+  double e = 0;
+  if (!surface.has_boundary())
+  {
+    return e;
+  }
+  for (double s : { 0.25, 0.5, 0.75 })
+  {
+    const Vec3 x = p + s * (q - p);
+    e = std::max(e, (surface.onto_boundary(x) - x).norm());
+  }
+  return e;
+}
+
 } // namespace srmesh

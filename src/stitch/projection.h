@@ -56,4 +56,7 @@ private:
 /// 1/2 and 3/4.
 double edge_distance(const SurfaceProjector& surface, const Vec3& p, const Vec3& q);
 
+/// The same against the surface's boundary edges (0 when the surface is closed).
+double boundary_edge_distance(const SurfaceProjector& surface, const Vec3& p, const Vec3& q);
+
 } // namespace srmesh
