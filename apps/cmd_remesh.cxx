@@ -114,8 +114,8 @@ void print_help()
        "  --keep-stages DIR    write clean.vtp, curvature.vtp, segments.vtp, patches.vtp,\n"
        "                       submeshes.vtp, remeshed.vtp and stitch-passes/NN-PASS.vtp (the\n"
        "                       mesh after each stitching pass) of the kept pass into DIR, with\n"
-       "                       stitch-passes/passes.tsv (each pass's name, count and triangles\n"
-       "                       folded against the cleaned input)\n"
+       "                       stitch-passes/passes.tsv (each pass's name, count, triangles\n"
+       "                       folded against the cleaned input and seconds)\n"
        "  --quiet              no progress bars (they are off anyway when stderr is no terminal)\n";
 }
 

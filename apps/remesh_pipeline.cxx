@@ -78,7 +78,8 @@ void prepare_stage_directory(const std::string& dir)
 namespace
 {
 // DIR/stitch-passes/NN-<pass>.vtp: the mesh after each stitching pass of the kept pass, and
-// DIR/stitch-passes/passes.tsv: one line per pass, its number, name, count and folded triangles.
+// DIR/stitch-passes/passes.tsv: one line per pass, its number, name, count, folded triangles
+// and wall time.
 void write_stitch_passes(const StitchResult& stitch, const std::string& dir)
 {
   const std::string sub = dir + "/stitch-passes";
@@ -88,11 +89,11 @@ void write_stitch_passes(const StitchResult& stitch, const std::string& dir)
     throw processing_error("cannot create '" + sub + "': " + std::strerror(made));
   }
   std::ostringstream table;
-  table << "pass\tname\tcount\tfolded\n";
+  table << "pass\tname\tcount\tfolded\tseconds\n";
   for (std::size_t i = 0; i < stitch.passes.size(); ++i)
   {
     table << i + 1 << "\t" << stitch.passes[i].name << "\t" << stitch.passes[i].count << "\t"
-          << stitch.passes[i].folded << "\n";
+          << stitch.passes[i].folded << "\t" << stitch.passes[i].seconds << "\n";
   }
   write_output_file(sub + "/passes.tsv", table.str());
   for (std::size_t i = 0; i < stitch.pass_meshes.size() && i < stitch.passes.size(); ++i)

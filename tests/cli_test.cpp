@@ -312,17 +312,22 @@ TEST(Cli, KeepStagesWritesTheKeptPass)
     ::closedir(d);
   }
   EXPECT_GE(passes, 10);
-  // passes.tsv: a header, then one line per pass file, each with a measured folded count.
+  // passes.tsv: a header, then one line per pass file, each with a measured folded count and
+  // a wall time.
   std::istringstream table(slurp(stages + "/stitch-passes/passes.tsv"));
   std::string line;
   std::getline(table, line);
-  EXPECT_EQ(line, "pass\tname\tcount\tfolded");
+  EXPECT_EQ(line, "pass\tname\tcount\tfolded\tseconds");
   int rows = 0;
   while (std::getline(table, line))
   {
     ++rows;
-    const std::string folded = line.substr(line.rfind('\t') + 1);
+    std::istringstream fields(line);
+    std::string number, name, count, folded;
+    double seconds = -1;
+    fields >> number >> name >> count >> folded >> seconds;
     EXPECT_FALSE(folded.empty() || folded[0] == '-') << line;
+    EXPECT_GE(seconds, 0.0) << line;
   }
   EXPECT_EQ(rows, passes);
 }

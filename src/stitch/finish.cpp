@@ -10,6 +10,7 @@
 #include "stitch/unfold.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace srmesh
@@ -50,7 +51,10 @@ public:
   // Pass `name` changed `count` elements; returns `count`.
   int operator()(const char* name, int count)
   {
-    r_.passes.push_back({ name, count, fold_ ? count_folded_against(r_.mesh, projector_) : -1 });
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    r_.passes.push_back(
+      { name, count, fold_ ? count_folded_against(r_.mesh, projector_) : -1, seconds });
     if (keep_)
     {
       r_.pass_meshes.push_back(r_.mesh);
@@ -65,12 +69,14 @@ public:
       throw ProcessingError(std::string("stitching pass ") + name +
         " changed the connectivity it must keep (keep_connectivity)");
     }
+    start_ = std::chrono::steady_clock::now();
     return count;
   }
 
 private:
   FinishResult& r_;
   const SurfaceProjector& projector_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   bool check_;
   bool fold_;
   bool keep_;

@@ -167,6 +167,8 @@ struct PassReport
   /// Triangles folded against the input after the pass (count_folded_against); -1 when not
   /// measured (FinishOptions::count_folded and check_invariants off).
   int folded = -1;
+  /// Wall time of the pass (seconds), without the checks and counts made after it.
+  double seconds = 0.0;
 };
 
 /// A mesh being finished, the segment of each of its faces (which follows face edits) and what

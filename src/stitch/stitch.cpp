@@ -5,6 +5,7 @@
 #include "stitch/invariants.h"
 #include "stitch/projection.h"
 
+#include <chrono>
 #include <exception>
 #include <iterator>
 #include <thread>
@@ -62,8 +63,14 @@ int project_onto_input(TriMesh& out, const SurfaceProjector& projector)
 StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   const std::vector<Submesh>& submeshes, const StitchOptions& options)
 {
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
   validate_mesh(input);
+  Clock::time_point start = Clock::now();
   MergeResult merged = merge_submeshes(layout, submeshes, options.mode);
+  const double merge_seconds = since(start);
   report_progress(options.progress, 0.2);
   check_merged_topology(merged.mesh, input);
   StitchResult result;
@@ -82,7 +89,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     return count_folded ? count_folded_against(result.mesh, projector) : -1;
   };
   std::vector<PassReport> steps{ { "merge_submeshes",
-    merged.merged_vertices + merged.strip_faces + merged.corner_faces, folded() } };
+    merged.merged_vertices + merged.strip_faces + merged.corner_faces, folded(), merge_seconds } };
   std::vector<TriMesh> step_meshes;
   if (options.keep_pass_meshes)
   {
@@ -91,8 +98,10 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
 
   if (options.project)
   {
+    start = Clock::now();
     const int moved = project_onto_input(result.mesh, projector);
-    steps.push_back({ "project_onto_input", moved, folded() });
+    const double project_seconds = since(start);
+    steps.push_back({ "project_onto_input", moved, folded(), project_seconds });
     if (options.keep_pass_meshes)
     {
       step_meshes.push_back(result.mesh);
@@ -128,6 +137,7 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
   }
   feature_finish.join();
 
+  start = Clock::now();
   const bool use_features = have_featured &&
     prefer_features(score_finish(input, featured.mesh, options.choice.targets),
       score_finish(input, result.mesh, options.choice.targets), options.choice);
@@ -142,7 +152,8 @@ StitchResult stitch_submeshes(const TriMesh& input, const PatchLayout& layout,
     result.feature_chains_skipped = featured.feature_chains_skipped;
   }
   steps.insert(steps.end(), result.passes.begin(), result.passes.end());
-  steps.push_back({ "prefer_features", use_features ? 1 : 0, folded() });
+  const double choice_seconds = since(start);
+  steps.push_back({ "prefer_features", use_features ? 1 : 0, folded(), choice_seconds });
   result.passes = std::move(steps);
   if (options.keep_pass_meshes)
   {
