@@ -147,26 +147,30 @@ bool InputGuard::keeps(const TriMesh& m, const std::vector<int>& old_faces,
     }
     for (int i : owned_[f])
     {
+      // Kept when a new triangle is within the tolerance, or none of the old ones was nearer
+      // than the new ones are (both searches stop at the first triangle that decides).
       const Vec3& p = points_[i];
       double after = std::numeric_limits<double>::infinity();
       for (const auto& t : new_triangles)
       {
         after = std::min(after, (closest_point_on_triangle(p, t[0], t[1], t[2]) - p).squaredNorm());
+        if (after <= tol2)
+        {
+          break;
+        }
       }
       if (after <= tol2)
       {
         continue;
       }
-      double before = std::numeric_limits<double>::infinity();
       for (int g : old_faces)
       {
         const Face& t = m.faces[g];
-        before = std::min(before, (closest_point_on_triangle(p, m.points[t[0]], m.points[t[1]],
-          m.points[t[2]]) - p).squaredNorm());
-      }
-      if (after > before)
-      {
-        return false;
+        if ((closest_point_on_triangle(p, m.points[t[0]], m.points[t[1]], m.points[t[2]]) - p)
+              .squaredNorm() < after)
+        {
+          return false;
+        }
       }
     }
   }

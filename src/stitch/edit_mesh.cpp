@@ -85,7 +85,7 @@ void EdgeMesh::neighbors(int v, std::vector<int>& out) const
 
 int EdgeMesh::valence(int v) const
 {
-  std::vector<int> n;
+  thread_local std::vector<int> n; // no allocation per call (the finishes run on two threads)
   neighbors(v, n);
   return static_cast<int>(n.size());
 }
