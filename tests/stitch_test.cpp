@@ -727,6 +727,23 @@ TEST(AbsorbBoundaryApexes, FlatTrianglesOverTheBoundaryGo)
   EXPECT_EQ(absorb_boundary_apexes(sphere, SurfaceProjector(test::icosphere(3))), 0);
 }
 
+TEST(AbsorbBoundaryApexes, AnApexStaysWhenTheRimWouldFlattenItsOtherTriangle)
+{
+  // Apex c = (1.5, 0.05) over the boundary edge a b at 168.6 degrees, and a second triangle
+  // (g, a, c) over the boundary edge g a: on the rim c would be on the line of g and a, and
+  // (g, a, c) flat (a small hole's rim left the dragon's result with such a triangle).
+  const TriMesh plane = test::grid(12, 4, 3.0, 1.0);
+  const SurfaceProjector projector(plane);
+  TriMesh m;
+  m.points = { Vec3(0.5, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(1.5, 0.05, 0),
+    Vec3(1.5, 1, 0) }; // g a b c t
+  m.faces = { { 1, 2, 3 }, { 0, 1, 3 }, { 0, 3, 4 }, { 3, 2, 4 } };
+  const TriMesh before = m;
+  EXPECT_EQ(absorb_boundary_apexes(m, projector), 0);
+  EXPECT_EQ(m.faces, before.faces);
+  EXPECT_EQ(m.points, before.points);
+}
+
 // The invariant check names the pass and the first invariant broken.
 TEST(StitchInvariants, BrokenMeshesFailWithTheExactMessage)
 {

@@ -13,6 +13,52 @@
 namespace srmesh
 {
 
+namespace
+{
+
+// Moves apex c of face f onto the rim point `rim` when every other triangle of c keeps its
+// orientation and a smallest angle of min(min_angle, its angle before); false (and c stays)
+// otherwise. A point within 1e-9 of the rim is there already.
+bool apex_onto_rim(TriMesh& mesh, const Topology& topo, int f, int c, const Vec3& rim,
+  double min_angle)
+{
+  const Vec3 old = mesh.points[c];
+  if ((rim - old).norm() <= 1e-9 * std::max(1.0, old.norm()))
+  {
+    return true;
+  }
+  std::vector<Vec3> normal;
+  std::vector<double> angle;
+  for (const int* g = topo.vertex_faces_begin(c); g != topo.vertex_faces_end(c); ++g)
+  {
+    normal.push_back(face_normal(mesh, mesh.faces[*g]));
+    angle.push_back(face_min_angle(mesh, mesh.faces[*g]));
+  }
+  mesh.points[c] = rim;
+  int k = 0;
+  for (const int* g = topo.vertex_faces_begin(c); g != topo.vertex_faces_end(c); ++g, ++k)
+  {
+    if (*g == f)
+    {
+      continue;
+    }
+    if (face_normal(mesh, mesh.faces[*g]).dot(normal[k]) <= 0 ||
+      face_min_angle(mesh, mesh.faces[*g]) < std::min(min_angle, angle[k]))
+    {
+      mesh.points[c] = old;
+      return false;
+    }
+  }
+  return true;
+}
+
+// A move of an apex onto the rim may not leave one of its other triangles with a smallest angle
+// under this (degrees) that was larger before: on a rim whose holes are a few edges long the
+// apex can land on the line of two rim vertices and flatten their triangle.
+constexpr double kAbsorbMinAngle = 1.0;
+
+} // namespace
+
 int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
   const BoundaryApexOptions& options, std::vector<int>* face_data)
 {
@@ -71,13 +117,13 @@ int absorb_boundary_apexes(TriMesh& mesh, const SurfaceProjector& surface,
         }
         bool ok = false;
         const Vec3 p = surface.onto_boundary(mesh.points[c], &ok);
-        if (!ok)
+        // The apex's other triangles keep their orientation and do not become flat.
+        if (!ok || !apex_onto_rim(mesh, topo, f, c, p, kAbsorbMinAngle))
         {
           continue;
         }
         drop[f] = 1;
         touched[a] = touched[b] = touched[c] = 1;
-        mesh.points[c] = p;
         ++dropped;
         break;
       }
@@ -165,46 +211,6 @@ double InputRim::segment_distance(const Vec3& p, const Vec3& a, const Vec3& b)
   return (a + t * ab - p).norm();
 }
 
-namespace
-{
-
-// Moves apex c of face f onto the rim point `rim` when every other triangle of c keeps its
-// orientation and a smallest angle of min(min_angle, its angle before); false (and c stays)
-// otherwise. A point within 1e-9 of the rim is there already.
-bool apex_onto_rim(TriMesh& mesh, const Topology& topo, int f, int c, const Vec3& rim,
-  double min_angle)
-{
-  const Vec3 old = mesh.points[c];
-  if ((rim - old).norm() <= 1e-9 * std::max(1.0, old.norm()))
-  {
-    return true;
-  }
-  std::vector<Vec3> normal;
-  std::vector<double> angle;
-  for (const int* g = topo.vertex_faces_begin(c); g != topo.vertex_faces_end(c); ++g)
-  {
-    normal.push_back(face_normal(mesh, mesh.faces[*g]));
-    angle.push_back(face_min_angle(mesh, mesh.faces[*g]));
-  }
-  mesh.points[c] = rim;
-  int k = 0;
-  for (const int* g = topo.vertex_faces_begin(c); g != topo.vertex_faces_end(c); ++g, ++k)
-  {
-    if (*g == f)
-    {
-      continue;
-    }
-    if (face_normal(mesh, mesh.faces[*g]).dot(normal[k]) <= 0 ||
-      face_min_angle(mesh, mesh.faces[*g]) < std::min(min_angle, angle[k]))
-    {
-      mesh.points[c] = old;
-      return false;
-    }
-  }
-  return true;
-}
-
-} // namespace
 
 int split_far_boundary_edges(TriMesh& mesh, const SurfaceProjector& surface,
   const HoleChordOptions& options, std::vector<int>* face_data)
