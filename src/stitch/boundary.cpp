@@ -149,13 +149,50 @@ InputRim::InputRim(const SurfaceProjector& surface)
   , loops_(Topology(input_).boundary_loops())
   , where_(input_.points.size(), { -1, -1 })
 {
+  double length = 0;
+  int count = 0;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (std::size_t l = 0; l < loops_.size(); ++l)
   {
-    for (std::size_t i = 0; i < loops_[l].size(); ++i)
+    const std::vector<int>& loop = loops_[l];
+    for (std::size_t i = 0; i < loop.size(); ++i)
     {
-      where_[loops_[l][i]] = { static_cast<int>(l), static_cast<int>(i) };
+      where_[loop[i]] = { static_cast<int>(l), static_cast<int>(i) };
+      const Vec3& p = input_.points[loop[i]];
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+      length += (input_.points[loop[(i + 1) % loop.size()]] - p).norm();
+      ++count;
     }
   }
+  if (count == 0)
+  {
+    return;
+  }
+  // Cells of the mean rim edge (at least a millionth of the rim's box, at most 2^20 a side).
+  const double extent = (hi - lo).maxCoeff();
+  cell_ = std::max({ length / count, 1e-6 * extent, extent / (1 << 20), 1e-300 });
+  origin_ = lo;
+  int order = 0;
+  for (const std::vector<int>& loop : loops_)
+  {
+    for (int v : loop)
+    {
+      grid_[cell_key(cell_of(input_.points[v]))].push_back({ order++, v });
+    }
+  }
+  cells_ = ((hi - lo) / cell_).cast<int>() + Eigen::Vector3i::Ones();
+}
+
+Eigen::Vector3i InputRim::cell_of(const Vec3& p) const
+{
+  return ((p - origin_) / cell_).array().floor().cast<int>();
+}
+
+std::uint64_t InputRim::cell_key(const Eigen::Vector3i& c)
+{
+  const auto u = [](int x) { return static_cast<std::uint64_t>(x + (1 << 20)) & 0x1fffffu; };
+  return (u(c.x()) << 42) | (u(c.y()) << 21) | u(c.z());
 }
 
 int InputRim::farthest_vertex(const Vec3& pa, const Vec3& pb, double tau) const
@@ -187,18 +224,52 @@ int InputRim::farthest_vertex(const Vec3& pa, const Vec3& pb, double tau) const
 int InputRim::nearest_loop_vertex(const Vec3& p) const
 {
   const Vec3 q = surface_.onto_boundary(p);
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (const auto& loop : loops_)
+  if (grid_.empty())
   {
-    for (int v : loop)
+    return -1;
+  }
+  // Shells of cells around q's cell, until no unvisited cell can hold a vertex as near as the
+  // best (cells of shell r + 1 are at least r cells away). Among equally near vertices the
+  // first in loop order wins.
+  const Eigen::Vector3i c = cell_of(q);
+  int best = -1, best_order = std::numeric_limits<int>::max();
+  double best_d = std::numeric_limits<double>::infinity();
+  int max_r = 1; // the farthest cell of the grid from c
+  for (int k = 0; k < 3; ++k)
+  {
+    max_r = std::max({ max_r, std::abs(c[k]), std::abs(cells_[k] - 1 - c[k]) });
+  }
+  for (int r = 0; r <= max_r; ++r)
+  {
+    for (int dx = -r; dx <= r; ++dx)
     {
-      const double d = (input_.points[v] - q).squaredNorm();
-      if (d < best_d)
+      for (int dy = -r; dy <= r; ++dy)
       {
-        best_d = d;
-        best = v;
+        // The shell's cells only: all of a column on its sides, its two ends inside them.
+        const bool side = std::abs(dx) == r || std::abs(dy) == r;
+        for (int dz = -r; dz <= r; dz += side || r == 0 ? 1 : 2 * r)
+        {
+          const auto it = grid_.find(cell_key(c + Eigen::Vector3i(dx, dy, dz)));
+          if (it == grid_.end())
+          {
+            continue;
+          }
+          for (const auto& [order, v] : it->second)
+          {
+            const double d = (input_.points[v] - q).squaredNorm();
+            if (d < best_d || (d == best_d && order < best_order))
+            {
+              best_d = d;
+              best = v;
+              best_order = order;
+            }
+          }
+        }
       }
+    }
+    if (best >= 0 && best_d < (r * cell_) * (r * cell_))
+    {
+      break;
     }
   }
   return best;

@@ -4,6 +4,8 @@
 
 #include "mesh/tri_mesh.h"
 
+#include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -45,15 +47,22 @@ public:
 
 private:
   // The loop vertex nearest the input boundary point closest to p; the first in loop order on
-  // a tie (coincident copies of a split vertex lie on different loops). A linear scan: it runs
-  // only for the few boundary edges far from the input boundary.
+  // a tie (coincident copies of a split vertex lie on different loops). A search in a grid of
+  // the loop vertices.
   int nearest_loop_vertex(const Vec3& p) const;
   static double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b);
+  Eigen::Vector3i cell_of(const Vec3& p) const;
+  static std::uint64_t cell_key(const Eigen::Vector3i& c);
 
   const SurfaceProjector& surface_;
   const TriMesh& input_;
   std::vector<std::vector<int>> loops_;
   std::vector<std::pair<int, int>> where_; ///< per input vertex: its loop and place in it
+  double cell_ = 1.0;
+  Vec3 origin_ = Vec3::Zero();
+  Eigen::Vector3i cells_ = Eigen::Vector3i::Ones(); ///< the grid's extent in cells
+  /// Per cell: (order in the loops, vertex) of the loop vertices in it.
+  std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>> grid_;
 };
 
 struct HoleChordOptions
