@@ -893,6 +893,39 @@ TEST(Unfold, ASheetSunkIntoAThinPlateGoesBackToTheSideItFaces)
   }
 }
 
+TEST(FlipFoldedEdges, APleatIsFlippedFlatAndAFlatGridStays)
+{
+  // On a plane, (a, b, c) and (b, a, d) with d inside (a, b, c): the second triangle is folded
+  // over the first. Flipping a b to c d gives two triangles facing up (smallest angle 26.6
+  // degrees) without moving a vertex; the flat grid has nothing to flip.
+  const TriMesh plane = test::grid(12, 10, 3.0, 2.5);
+  const SurfaceProjector projector(plane);
+  TriMesh m;
+  const Vec3 o(1, 1, 0);
+  m.points = { o + Vec3(0, 0, 0), o + Vec3(1, 0, 0), o + Vec3(0.5, 1, 0), o + Vec3(0.5, 0.3, 0),
+    o + Vec3(-0.5, -0.8, 0), o + Vec3(1.5, -0.8, 0), o + Vec3(-0.6, 0.8, 0),
+    o + Vec3(1.6, 0.8, 0) }; // a b c d e h l r
+  m.faces = { { 0, 1, 2 }, { 1, 0, 3 }, { 6, 0, 2 }, { 4, 0, 6 }, { 1, 7, 2 }, { 5, 7, 1 } };
+  const ClosestPointQuery query(plane);
+  ASSERT_EQ(count_folded(folded_triangles(m, query)), 1);
+  const TriMesh before = m;
+  EXPECT_EQ(flip_folded_edges(m, projector), 1);
+  EXPECT_EQ(count_folded(folded_triangles(m, query)), 0);
+  EXPECT_EQ(m.points, before.points);
+  // The pair is (a, d, c), (d, b, c) now, in some rotation.
+  auto sorted = [](Face t) { std::sort(t.begin(), t.end()); return t; };
+  EXPECT_EQ(sorted(m.faces[0]), (Face{ 0, 2, 3 }));
+  EXPECT_EQ(sorted(m.faces[1]), (Face{ 1, 2, 3 }));
+  EXPECT_GT(test::min_angle(m), 26.0);
+  // Held ends: the edge stays.
+  TriMesh held = before;
+  const std::vector<char> fixed(held.num_vertices(), 1);
+  EXPECT_EQ(flip_folded_edges(held, projector, &fixed), 0);
+  TriMesh flat = test::grid(4, 4);
+  EXPECT_EQ(flip_folded_edges(flat, projector), 0);
+  EXPECT_EQ(flat.faces, test::grid(4, 4).faces);
+}
+
 TEST(Unfold, FixedVerticesAndAFoldFreeMeshStay)
 {
   const double t = 0.01;

@@ -135,6 +135,9 @@ struct FinishOptions
   /// (unfold_against_input; both finishes, vertex moves only, the feature vertices held).
   /// `rounds` 0 disables.
   UnfoldOptions unfold;
+  /// The pleats left after the unfolding (flip_folded_edges; connectivity edits, so not with
+  /// keep_connectivity).
+  FoldFlipOptions fold_flips;
   /// Slivers over boundary edges (absorb_boundary_apexes).
   BoundaryApexOptions boundary_apexes;
   /// Boundary edges across holes of the input (split_far_boundary_edges).
@@ -185,6 +188,7 @@ struct FinishResult
   int far_edge_splits = 0;        ///< and split (one vertex each)
   int normal_fit_moves = 0;       ///< vertex moves along the normals (fit_along_normals)
   int unfold_moves = 0;           ///< vertices moved back from the wrong side (unfold_against_input)
+  int fold_flips = 0;             ///< edges of folded triangles flipped (flip_folded_edges)
   int unprojected_fixes = 0;      ///< vertices moved off the surface to undo a zero-area triangle
   int feature_chains = 0;         ///< input feature lines reproduced by an output edge chain
   int feature_chains_skipped = 0; ///< feature lines too short or without an output path

@@ -3,6 +3,7 @@
 #include "mesh/closest_point.h"
 #include "mesh/topology.h"
 #include "quality/quality.h"
+#include "stitch/edit_mesh.h"
 #include "stitch/mesh_geometry.h"
 #include "stitch/projection.h"
 
@@ -309,6 +310,87 @@ UnfoldResult unfold_against_input(TriMesh& mesh, const SurfaceProjector& surface
     }
   }
   return result;
+}
+
+int flip_folded_edges(TriMesh& mesh, const SurfaceProjector& surface,
+  const std::vector<char>* fixed, const FoldFlipOptions& options)
+{
+  const ClosestPointQuery& query = surface.surface_query();
+  if (options.passes <= 0 || mesh.faces.empty() || query.empty())
+  {
+    return 0;
+  }
+  std::vector<char> folded = folded_triangles(mesh, query, 1);
+  if (count_folded(folded) == 0)
+  {
+    return 0;
+  }
+  const TriMesh& input = query.mesh();
+  const double max_error = options.max_edge_error * bounding_box_diagonal(input.points);
+  // Folded against the input: as folded_triangles() measures it.
+  const auto folded_tri = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 n = (b - a).cross(c - a);
+    if (n.squaredNorm() == 0.0)
+    {
+      return false;
+    }
+    return n.dot(face_normal(input, input.faces[query.closest((a + b + c) / 3.0).face])) < 0.0;
+  };
+  EdgeMesh em(mesh);
+  int flips = 0;
+  for (int pass = 0; pass < options.passes; ++pass)
+  {
+    int done = 0;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+    {
+      if (!folded[f] || !em.alive(f))
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const Face t = mesh.faces[f];
+        const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+        int g = -1, d = -1;
+        if ((fixed && (*fixed)[a] && (*fixed)[b]) || !em.opposite(f, a, b, g, d) ||
+          em.has_edge(c, d))
+        {
+          continue;
+        }
+        const auto min_valence = [&](int v) { return em.boundary(v) ? 3 : 4; };
+        if (em.valence(a) - 1 < min_valence(a) || em.valence(b) - 1 < min_valence(b))
+        {
+          continue;
+        }
+        const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c],
+                   &pd = mesh.points[d];
+        const int before = folded[f] + folded[g];
+        const int after = folded_tri(pa, pd, pc) + folded_tri(pd, pb, pc);
+        const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
+        const FlipAngles q = flip_angles(pa, pb, pc, pd);
+        if (after >= before || n1.dot(n2) <= 0 || q.after < std::min(q.before, options.min_angle))
+        {
+          continue;
+        }
+        if (max_error > 0 && edge_distance(surface, pc, pd) >
+              std::max(max_error, edge_distance(surface, pa, pb)))
+        {
+          continue;
+        }
+        em.flip(f, g, a, b, c, d);
+        folded[f] = static_cast<char>(folded_tri(pa, pd, pc));
+        folded[g] = static_cast<char>(folded_tri(pd, pb, pc));
+        ++done;
+        break;
+      }
+    }
+    flips += done;
+    if (done == 0)
+    {
+      break;
+    }
+  }
+  return flips;
 }
 
 } // namespace srmesh

@@ -44,4 +44,27 @@ struct UnfoldResult
 UnfoldResult unfold_against_input(TriMesh& mesh, const SurfaceProjector& surface,
   const std::vector<char>* fixed = nullptr, const UnfoldOptions& options = {});
 
+struct FoldFlipOptions
+{
+  /// A flip may not leave the pair's smallest angle under min(this, before) (degrees).
+  /// Default 20.
+  double min_angle = 20.0;
+  /// The new edge may not run farther than this from the input (fraction of the input's
+  /// bounding-box diagonal) unless the old one did. Default 0.004 (see FlipOptions).
+  double max_edge_error = 0.004;
+  /// Passes over the folded triangles. Default 2; 0 disables.
+  int passes = 2;
+};
+
+/// The pleats unfold_against_input leaves (two triangles folded against each other over an
+/// edge, on a part of the input creased sharper than the output's resolution): the edge of a
+/// folded triangle is flipped when fewer of the two new triangles than of the old pair are
+/// folded against the input, the new triangles face each other's way, keep the pair's smallest
+/// angle at min(FoldFlipOptions::min_angle, before) and their edge near the input. No interior
+/// vertex is left with fewer than 4 edges (boundary 3); edges between two `fixed` vertices (the
+/// feature finish's line and corner vertices; optional, one entry per vertex) stay. Faces keep
+/// their index. Returns the number of flips.
+int flip_folded_edges(TriMesh& mesh, const SurfaceProjector& surface,
+  const std::vector<char>* fixed = nullptr, const FoldFlipOptions& options = {});
+
 } // namespace srmesh
