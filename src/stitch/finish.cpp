@@ -159,7 +159,11 @@ void finish_boundary(FinishResult& r, const SurfaceProjector& projector, const F
   r.unfold_moves = pass("unfold_against_input", unfold.moves);
   if (!o.keep_connectivity)
   {
-    r.fold_flips = pass("flip_folded_edges", flip_folded_edges(r.mesh, projector, fixed, o.fold_flips));
+    if (o.flip)
+    {
+      r.fold_flips =
+        pass("flip_folded_edges", flip_folded_edges(r.mesh, projector, fixed, o.fold_flips));
+    }
     r.boundary_apexes = pass("absorb_boundary_apexes",
       absorb_boundary_apexes(r.mesh, projector, o.boundary_apexes, face_data(r)));
     r.boundary_splits += pass("split_far_boundary_edges",

@@ -135,7 +135,7 @@ struct FinishOptions
   /// (unfold_against_input; both finishes, vertex moves only, the feature vertices held).
   /// `rounds` 0 disables.
   UnfoldOptions unfold;
-  /// The pleats left after the unfolding (flip_folded_edges; connectivity edits, so not with
+  /// The pleats left after the unfolding (flip_folded_edges; with `flip`, and not with
   /// keep_connectivity).
   FoldFlipOptions fold_flips;
   /// Slivers over boundary edges (absorb_boundary_apexes).
