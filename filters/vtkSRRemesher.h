@@ -135,7 +135,8 @@ public:
   /// Rounds of the local remeshing around the triangles still under 30 degrees after the
   /// flips of both finishes (splits, collapses, valence flips and relaxation of the band
   /// around them, or of the whole mesh when over a fifth of the triangles touch a bad one;
-  /// an edit is refused where an input point would get farther away than half an edge).
+  /// the boundary too, along the input's rim; an edit is refused where an input point would
+  /// get farther away than half an edge).
   /// Default 6; 0 disables it. Not used with the semi-regular connectivity.
   vtkSetClampMacro(BadRegionRounds, int, 0, 100);
   vtkGetMacro(BadRegionRounds, int);

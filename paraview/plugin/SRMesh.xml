@@ -69,7 +69,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="BadRegionRounds" command="SetBadRegionRounds" number_of_elements="1" default_values="6">
         <IntRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Rounds of the local remeshing around the triangles still under 30 degrees after the flips (splits, collapses, valence flips, relaxation; the whole mesh when over a fifth of the triangles touch a bad one; an edit is refused where an input point would get farther away than half an edge); 0 disables it.</Documentation>
+        <Documentation>Rounds of the local remeshing around the triangles still under 30 degrees after the flips (splits, collapses, valence flips, relaxation; the whole mesh when over a fifth of the triangles touch a bad one; the boundary too, along the input's rim; an edit is refused where an input point would get farther away than half an edge); 0 disables it.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RepairBadTriangles" command="SetRepairBadTriangles" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
@@ -364,7 +364,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="BadRegionRounds" command="SetBadRegionRounds" number_of_elements="1" default_values="6">
         <IntRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Rounds of the local remeshing around the triangles still under 30 degrees after the flips (splits, collapses, valence flips, relaxation; the whole mesh when over a fifth of the triangles touch a bad one; an edit is refused where an input point would get farther away than half an edge); 0 disables it.</Documentation>
+        <Documentation>Rounds of the local remeshing around the triangles still under 30 degrees after the flips (splits, collapses, valence flips, relaxation; the whole mesh when over a fifth of the triangles touch a bad one; the boundary too, along the input's rim; an edit is refused where an input point would get farther away than half an edge); 0 disables it.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RepairBadTriangles" command="SetRepairBadTriangles" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
