@@ -94,7 +94,7 @@ public:
   void edit_boundary(const SurfaceProjector& surface, const InputRim& rim);
 
   int band_size() const { return static_cast<int>(std::count(band_.begin(), band_.end(), 1)); }
-  /// Per vertex: in the band (boundary vertices included; they are never edited).
+  /// Per vertex: in the band (boundary vertices included; edited only after edit_boundary).
   const std::vector<char>& band() const { return band_; }
 
   int split_long();
