@@ -276,7 +276,11 @@ RepairResult repair_rounds(TriMesh& mesh, const SurfaceProjector& surface,
 
 } // namespace
 
-RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+namespace
+{
+
+// The rounds, then the last-resort rounds for the triangles still under the floor.
+RepairResult repair_with_floor(TriMesh& mesh, const SurfaceProjector& surface,
   const RepairOptions& options)
 {
   RepairResult result = repair_rounds(mesh, surface, options);
@@ -303,6 +307,28 @@ RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface
       result.bad_after += a < options.target_angle ? 1 : 0;
     }
     result.min_angle_after = worst;
+  }
+  return result;
+}
+
+} // namespace
+
+RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
+  const RepairOptions& options)
+{
+  const TriMesh before = mesh;
+  RepairResult result = repair_with_floor(mesh, surface, options);
+  // Where most triangles are bad the pattern search spends good triangles on the worst ones: a
+  // repair that leaves more triangles under the target and no better smallest angle is undone.
+  if (result.bad_after > result.bad_before && result.min_angle_after <= result.min_angle_before)
+  {
+    const int bad = result.bad_before;
+    const double worst = result.min_angle_before;
+    mesh = before;
+    result = RepairResult();
+    result.bad_before = result.bad_after = bad;
+    result.min_angle_before = result.min_angle_after = worst;
+    result.undone = true;
   }
   return result;
 }

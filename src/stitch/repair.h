@@ -54,6 +54,9 @@ struct RepairResult
   double min_angle_before = 180.0;
   double min_angle_after = 180.0;
   bool floor_rounds_used = false; ///< the last-resort rounds ran
+  /// The repair left more triangles under the target and no better smallest angle, so the
+  /// mesh is as it was (moves and flips 0).
+  bool undone = false;
 };
 
 /// Local repair of badly shaped triangles: every vertex of a
