@@ -65,7 +65,9 @@ struct RepairResult
 /// position that minimises sum max(0, target - smallest angle)^2 over its triangles without
 /// lowering their smallest angle or folding a triangle against the surface; rounds of moves
 /// alternate with valence-aware flips (see RepairOptions). The moved vertex is projected onto
-/// the input, so the approximation error hardly changes. Deterministic.
+/// the input, so the approximation error hardly changes. When the whole repair leaves more
+/// triangles under `target_angle` and no better smallest angle than it found, the mesh is put
+/// back as it was (RepairResult::undone). Deterministic.
 RepairResult repair_bad_triangles(TriMesh& mesh, const SurfaceProjector& surface,
   const RepairOptions& options = {});
 
