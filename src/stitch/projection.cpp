@@ -93,30 +93,37 @@ Vec3 SurfaceProjector::onto_boundary(const Vec3& p, bool* ok) const
   return boundary_query_->closest(p).point;
 }
 
-double edge_distance(const SurfaceProjector& surface, const Vec3& p, const Vec3& q)
+namespace
+{
+
+// The largest distance of the points at 1/4, 1/2 and 3/4 of [p, q] from their images under
+// `onto`.
+template <class Onto>
+double segment_distance(const Vec3& p, const Vec3& q, const Onto& onto)
 {
   double e = 0;
   for (double s : { 0.25, 0.5, 0.75 })
   {
     const Vec3 x = p + s * (q - p);
-    e = std::max(e, (surface.onto_surface(x).point - x).norm());
+    e = std::max(e, (onto(x) - x).norm());
   }
   return e;
 }
 
+} // namespace
+
+double edge_distance(const SurfaceProjector& surface, const Vec3& p, const Vec3& q)
+{
+  return segment_distance(p, q, [&](const Vec3& x) { return surface.onto_surface(x).point; });
+}
+
 double boundary_edge_distance(const SurfaceProjector& surface, const Vec3& p, const Vec3& q)
 {
-  double e = 0;
   if (!surface.has_boundary())
   {
-    return e;
+    return 0.0;
   }
-  for (double s : { 0.25, 0.5, 0.75 })
-  {
-    const Vec3 x = p + s * (q - p);
-    e = std::max(e, (surface.onto_boundary(x) - x).norm());
-  }
-  return e;
+  return segment_distance(p, q, [&](const Vec3& x) { return surface.onto_boundary(x); });
 }
 
 } // namespace srmesh
