@@ -219,14 +219,20 @@ std::vector<char> folded_triangles(const TriMesh& mesh, const ClosestPointQuery&
 
 bool face_folded_against(const TriMesh& mesh, int f, const ClosestPointQuery& reference)
 {
-  const Vec3 n = face_normal(mesh, f);
+  const Face& t = mesh.faces[f];
+  return triangle_folded_against(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]],
+    reference);
+}
+
+bool triangle_folded_against(const Vec3& a, const Vec3& b, const Vec3& c,
+  const ClosestPointQuery& reference)
+{
+  const Vec3 n = (b - a).cross(c - a);
   if (n.squaredNorm() == 0.0)
   {
     return false; // zero area: the dot product below would be 0 too
   }
-  const Face& t = mesh.faces[f];
-  const Vec3 centroid = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
-  return n.dot(face_normal(reference.mesh(), reference.closest(centroid).face)) < 0.0;
+  return n.dot(face_normal(reference.mesh(), reference.closest((a + b + c) / 3.0).face)) < 0.0;
 }
 
 int count_folded(const std::vector<char>& folded)

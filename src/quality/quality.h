@@ -112,6 +112,10 @@ std::vector<char> folded_triangles(const TriMesh& mesh, const ClosestPointQuery&
 /// gives it.
 bool face_folded_against(const TriMesh& mesh, int f, const ClosestPointQuery& reference);
 
+/// The same test for the triangle (a, b, c), e.g. one an edit would make.
+bool triangle_folded_against(const Vec3& a, const Vec3& b, const Vec3& c,
+  const ClosestPointQuery& reference);
+
 /// The number of 1 entries of folded_triangles().
 int count_folded(const std::vector<char>& folded);
 

@@ -120,10 +120,10 @@ constexpr double kSliverAngle = 5.0;
 
 // Tangential relaxation of the band alone (along the lines and within the regions when there
 // are feature constraints); with a guard a move is made only when it keeps the input points
-// near.
+// near (a boundary vertex's within `rim`, absolute).
 void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const FeatureProjector& fp,
   const FeatureConstraints* fc, const BadRegionOptions& o, const std::vector<double>& target,
-  InputGuard* guard, double guard_radius)
+  InputGuard* guard, double guard_radius, double rim)
 {
   const std::vector<char> band = around_bad_triangles(mesh, o);
   RelaxOptions relax;
@@ -135,9 +135,6 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const FeaturePro
     relax.fixed[v] = !band[v];
   }
   const Topology topo(mesh);
-  // A boundary vertex keeps the input's rim as near as split_far_boundary_edges wants it.
-  const double rim_tolerance =
-    o.band.boundary_tolerance * bounding_box_diagonal(surface.surface().points);
   if (guard)
   {
     guard->assign(mesh, band, guard_radius);
@@ -161,8 +158,9 @@ void relax_band(TriMesh& mesh, const SurfaceProjector& surface, const FeaturePro
         }
       }
       const double tol = o.band.guard_tolerance * target[v];
+      // A boundary vertex keeps the input's rim as near as split_far_boundary_edges wants it.
       return guard->keeps(mesh, faces, after,
-        topo.is_boundary_vertex(v) ? std::min(tol, rim_tolerance) : tol, true);
+        topo.is_boundary_vertex(v) ? std::min(tol, rim) : tol, true);
     };
   }
   if (fc)
@@ -203,9 +201,8 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
   const std::vector<Vec3> points = guard_points(surface.surface_query().mesh(), mesh);
   InputGuard input_guard(points, surface.surface_query());
   InputGuard* guard = options.band.guard_tolerance > 0 ? &input_guard : nullptr;
-  const InputRim rim(surface);
-  const double rim_tolerance =
-    options.band.boundary_tolerance * bounding_box_diagonal(surface.surface().points);
+  const InputRim input_rim(surface);
+  const double rim = rim_tolerance(options.band, surface);
   // No edit of the band reaches farther than two of its longest target edges.
   const double guard_radius = 2.0 * *std::max_element(target.begin(), target.end());
   for (int it = 0; it < options.band.iterations; ++it)
@@ -213,7 +210,7 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     std::vector<char> seeds = bad_seeds(mesh, options.bad_angle, options.whole_mesh_share);
     if (options.band.boundary_edits && surface.has_boundary())
     {
-      add_far_boundary_seeds(mesh, surface, rim_tolerance, seeds);
+      add_far_boundary_seeds(mesh, surface, rim, seeds);
     }
     if (std::find(seeds.begin(), seeds.end(), 1) == seeds.end())
     {
@@ -223,7 +220,7 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     {
       BandRemesher band(mesh, fp, fc, options.band, face_data, target, &seeds, vertex_flags,
         guard);
-      band.edit_boundary(surface, rim);
+      band.edit_boundary(surface, input_rim, rim);
       if (guard)
       {
         guard->assign(mesh, band.band(), guard_radius);
@@ -240,7 +237,8 @@ FeatureBandResult remesh_bad_regions(TriMesh& mesh, const SurfaceProjector& surf
     result.flips += round.flips;
     if (options.band.relax_iterations > 0)
     {
-      relax_band(mesh, surface, fp, lines ? &fc : nullptr, options, target, guard, guard_radius);
+      relax_band(mesh, surface, fp, lines ? &fc : nullptr, options, target, guard, guard_radius,
+        rim);
     }
     if (round.changes() == 0)
     {

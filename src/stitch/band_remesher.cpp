@@ -441,13 +441,19 @@ int BandRemesher::region_between(int a, int b, const Vec3& p) const
   return face >= 0 ? fp_.lines().face_region[face] : -1;
 }
 
-void BandRemesher::edit_boundary(const SurfaceProjector& surface, const InputRim& rim)
+double rim_tolerance(const FeatureBandOptions& options, const SurfaceProjector& surface)
+{
+  return options.boundary_tolerance * bounding_box_diagonal(surface.surface().points);
+}
+
+void BandRemesher::edit_boundary(const SurfaceProjector& surface, const InputRim& rim,
+  double tolerance)
 {
   if (o_.boundary_edits && surface.has_boundary())
   {
     boundary_ = &surface;
     rim_ = &rim;
-    boundary_tolerance_ = o_.boundary_tolerance * bounding_box_diagonal(surface.surface().points);
+    boundary_tolerance_ = tolerance;
   }
 }
 
@@ -477,20 +483,25 @@ bool BandRemesher::boundary_edge(int a, int b) const
 
 int BandRemesher::boundary_loop_size(int x, int limit) const
 {
-  std::vector<int> nb, ends;
+  thread_local std::vector<int> nb; // no allocation per call (the finishes run on two threads)
   int prev = -1, cur = x, count = 0;
   do
   {
     em_.neighbors(cur, nb);
-    ends.clear();
+    int ends[2] = { -1, -1 };
+    int found = 0;
     for (int w : nb)
     {
       if (boundary_edge(cur, w))
       {
-        ends.push_back(w);
+        if (found < 2)
+        {
+          ends[found] = w;
+        }
+        ++found;
       }
     }
-    if (ends.size() != 2)
+    if (found != 2)
     {
       return 0;
     }

@@ -76,6 +76,11 @@ struct BandRound
 // (guard_tolerance, flip_guard_tolerance) and splits and collapses keep its ownership. compact()
 // renumbers the mesh and everything that follows it (fc, targets, the per-vertex `flags`, face
 // data).
+/// FeatureBandOptions::boundary_tolerance in the units of `surface` (a fraction of its
+/// bounding-box diagonal): how far a new boundary edge, or an input point a boundary edit
+/// leaves, may be from the input's rim.
+double rim_tolerance(const FeatureBandOptions& options, const SurfaceProjector& surface);
+
 class BandRemesher
 {
 public:
@@ -88,10 +93,10 @@ public:
   /// split (the new vertex on the input's boundary) and collapsed along the boundary (a loop
   /// keeps three vertices or more), interior vertices collapse onto boundary ones and interior
   /// edges with boundary ends flip. Otherwise boundary vertices are never edited.
-  /// A boundary edge that cuts across the input's rim (farther than
-  /// FeatureBandOptions::boundary_tolerance from it) is split too, at the rim vertex `rim`
-  /// finds farthest from it (else at the rim point nearest its middle).
-  void edit_boundary(const SurfaceProjector& surface, const InputRim& rim);
+  /// A boundary edge that cuts across the input's rim (farther than `tolerance`, absolute:
+  /// rim_tolerance()) is split too, at the rim vertex `rim` finds farthest from it (else at the
+  /// rim point nearest its middle).
+  void edit_boundary(const SurfaceProjector& surface, const InputRim& rim, double tolerance);
 
   int band_size() const { return static_cast<int>(std::count(band_.begin(), band_.end(), 1)); }
   /// Per vertex: in the band (boundary vertices included; edited only after edit_boundary).

@@ -33,6 +33,10 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
   // of projecting the same point again (valid while the vertex has not been moved elsewhere).
   std::vector<Vec3> foot(nv), foot_normal(nv);
   std::vector<char> has_foot(nv, 0);
+  // The facing and normal of each incident triangle before a move (reused: no allocation per
+  // move).
+  std::vector<double> before;
+  std::vector<Vec3> before_n;
   for (int it = 0; it < options.iterations; ++it)
   {
     for (int v = 0; v < nv; ++v)
@@ -79,13 +83,13 @@ RelaxResult relax_on_surface(TriMesh& mesh, const SurfaceProjector& surface,
       // triangle either faces the surface's way (cosine above 0.2) afterwards or faces it
       // no worse than before, so folded or sliver triangles can still be repaired.
       const Vec3 n_surface = topo.is_boundary_vertex(v) ? Vec3::Zero() : moved_normal;
-      std::vector<double> before;
       auto facing = [&](int f) {
         const Vec3 n = face_normal(mesh, mesh.faces[f]);
         const double len = n.norm();
         return len > 0 ? n.dot(n_surface) / len : -1.0;
       };
-      std::vector<Vec3> before_n;
+      before.clear();
+      before_n.clear();
       for (const int* f = topo.vertex_faces_begin(v); f != topo.vertex_faces_end(v); ++f)
       {
         before.push_back(facing(*f));

@@ -325,16 +325,9 @@ int flip_folded_edges(TriMesh& mesh, const SurfaceProjector& surface,
   {
     return 0;
   }
-  const TriMesh& input = query.mesh();
-  const double max_error = options.max_edge_error * bounding_box_diagonal(input.points);
-  // Folded against the input: as folded_triangles() measures it.
+  const double max_error = options.max_edge_error * bounding_box_diagonal(query.mesh().points);
   const auto folded_tri = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 n = (b - a).cross(c - a);
-    if (n.squaredNorm() == 0.0)
-    {
-      return false;
-    }
-    return n.dot(face_normal(input, input.faces[query.closest((a + b + c) / 3.0).face])) < 0.0;
+    return triangle_folded_against(a, b, c, query);
   };
   EdgeMesh em(mesh);
   int flips = 0;
