@@ -480,6 +480,27 @@ TEST(RemeshImage, RockerArm)
   expect_render_matches(r.pipeline.result(), "remesh_rocker_arm");
 }
 
+// Once the calibration has found the target out of reach, a pinned pass segments once at the
+// kept site count: fewer sites cannot go below the disk rule's floor.
+TEST(Remesh, PassesAfterAnUnreachableTargetSegmentOnce)
+{
+  // The torus's floor is about 98 vertices (measured); at a target of 48 the calibration tries
+  // its three rounds.
+  RemeshOptions o;
+  o.target_vertices = 48;
+  o.pin_threshold = 1e-6; // every input vertex off the result is missed: a pinned pass runs
+  o.pin_worthwhile = 0.0;
+  const RemeshResult r = srmesh::remesh(test::torus(32, 16, 1.0, 0.35), o);
+  ASSERT_GE(r.full_runs, 2);
+  const RemeshResult first = [&] {
+    RemeshOptions one = o;
+    one.pin_threshold = 0.0;
+    return srmesh::remesh(test::torus(32, 16, 1.0, 0.35), one);
+  }();
+  EXPECT_GE(first.segmentations, 2) << "the calibration tries more than one round";
+  EXPECT_EQ(r.segmentations, first.segmentations + r.full_runs - 1);
+}
+
 // A torus cannot be cut into fewer than a few disk segments: a target of 8 vertices is refused
 // by a note as soon as the calibration knows it, before the fit, with the count it reaches.
 TEST(Remesh, UnreachableTargetIsSaidBeforeTheFit)

@@ -297,7 +297,9 @@ void Remesher::segment(Pass& pass, int sites)
 // Segmentation and patch layout with `sites` sites (capped at the input's vertex count) and,
 // when target > 0, corrections of the site count towards the target from the layout's
 // predicted vertex count; a round within the tolerance stops. The segmentation may add sites
-// (disk invariant), so the count is not proportional: the closest round is kept.
+// (disk invariant), so the count is not proportional: the closest round is kept. Once a
+// calibration has found the target out of reach (warn_unreachable), later passes (seed retries,
+// pinned passes) segment once: fewer sites than the disk rule's floor give the same count.
 void Remesher::segment_to_target(Pass& pass, int sites, long target)
 {
   const long used = surface_->num_vertices();
@@ -307,7 +309,8 @@ void Remesher::segment_to_target(Pass& pass, int sites, long target)
   bool have_best = false;
   double best_err = 0.0;
   long best_predicted = 0;
-  for (int round = 0; round < (target > 0 ? o_.calibration_rounds : 1); ++round)
+  const int rounds = target > 0 && !reach_warned_ ? o_.calibration_rounds : 1;
+  for (int round = 0; round < rounds; ++round)
   {
     sites = static_cast<int>(std::max(1L, std::min<long>(sites, used)));
     Pass current;
