@@ -294,11 +294,26 @@ std::shared_ptr<const ClosestPointQuery::Tree> ClosestPointQuery::build(
   tree->hi = nodes[0].hi;
   tree->faces = std::move(faces);
   tree->corners.resize(items.size());
+  tree->planes.resize(items.size());
   for (std::size_t i = 0; i < items.size(); ++i)
   {
     tree->faces[i] = items[i].face;
-    tree->corners[i] = mesh.faces[items[i].face];
+    const Face& t = mesh.faces[items[i].face];
+    tree->corners[i] = t;
+    const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+    const double len = n.norm();
+    if (len > 0.0)
+    {
+      const Vec3 u = n / len;
+      tree->planes[i] = { u.x(), u.y(), u.z(), u.dot(mesh.points[t[0]]) };
+    }
+    else
+    {
+      tree->planes[i] = { 0.0, 0.0, 0.0, 0.0 };
+    }
   }
+  const double reach = std::max(tree->lo.cwiseAbs().maxCoeff(), tree->hi.cwiseAbs().maxCoeff());
+  tree->slack = 1e-9 * (reach + (tree->hi - tree->lo).norm());
   return tree;
 }
 
@@ -339,6 +354,13 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best, const Accept& accept) c
       const std::array<int, 2>& leaf = tree.leaves[~e.ref];
       for (int i = leaf[0]; i < leaf[1]; ++i)
       {
+        const std::array<double, 4>& plane = tree.planes[i];
+        const double h = plane[0] * p.x() + plane[1] * p.y() + plane[2] * p.z() - plane[3];
+        const double reach = std::sqrt(best.distance2) + tree.slack;
+        if (h * h > reach * reach)
+        {
+          continue;
+        }
         const Face& t = tree.corners[i];
         if (!accept(t))
         {

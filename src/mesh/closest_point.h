@@ -57,6 +57,11 @@ private:
   {
     std::vector<int> faces;              ///< face indices in leaf order
     std::vector<Face> corners;           ///< their corners, in the same order
+    /// Their planes in the same order: unit normal and offset (n.x = offset on the plane; all
+    /// 0 for a triangle of zero area). A triangle whose plane is farther from the query point
+    /// than the best distance found plus `slack` cannot be nearer, and is not measured.
+    std::vector<std::array<double, 4>> planes;
+    double slack = 0.0; ///< far above the rounding of both distances (1e-9 of the coordinates)
     std::vector<Inner> inner;
     std::vector<std::array<int, 2>> leaves; ///< range [begin, end) of faces per leaf
     int root = 0;                        ///< encoded like Inner::child
