@@ -104,36 +104,45 @@ TEST(TriangleQuality, MinAngleIsTheSmallestOfTheThreeCornersExactly)
 TEST(ClosestPoint, TreeGivesTheBruteForceAnswer)
 {
   // The tree's nearest distance equals the least over all triangles tested in turn, for points
-  // on, near and far from a torus, over all its faces and over half of them.
-  const TriMesh torus = test::torus(40, 20, 2.0, 0.5);
-  std::vector<int> every(torus.num_faces()), half;
-  for (int f = 0; f < torus.num_faces(); ++f)
+  // on, near and far from a torus, over all its faces and over half of them; also far from the
+  // origin, where the rounding of both distances is largest against the plane test's slack.
+  for (const Vec3& offset : { Vec3(0, 0, 0), Vec3(1e5, -2e5, 3e5) })
   {
-    every[f] = f;
-    if (f % 2 == 0)
+    TriMesh torus = test::torus(40, 20, 2.0, 0.5);
+    for (Vec3& x : torus.points)
     {
-      half.push_back(f);
+      x += offset;
     }
-  }
-  const ClosestPointQuery all(torus), some(torus, half);
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-3.0, 3.0);
-  for (int i = 0; i < 3000; ++i)
-  {
-    const Vec3 p = i % 3 == 0 ? torus.points[i % torus.num_vertices()] : Vec3(u(rng), u(rng), u(rng) / 3);
-    for (const bool subset : { false, true })
+    std::vector<int> every(torus.num_faces()), half;
+    for (int f = 0; f < torus.num_faces(); ++f)
     {
-      double best = std::numeric_limits<double>::infinity();
-      for (const int f : subset ? half : every)
+      every[f] = f;
+      if (f % 2 == 0)
       {
-        const Face& t = torus.faces[f];
-        const Vec3 q = closest_point_on_triangle(p, torus.points[t[0]], torus.points[t[1]], torus.points[t[2]]);
-        best = std::min(best, (q - p).squaredNorm());
+        half.push_back(f);
       }
-      const ClosestPointQuery::Hit hit = (subset ? some : all).closest(p);
-      ASSERT_EQ(hit.distance2, best) << "point " << i << (subset ? " (subset)" : "");
-      const Face& t = torus.faces[hit.face];
-      EXPECT_EQ(hit.point, closest_point_on_triangle(p, torus.points[t[0]], torus.points[t[1]], torus.points[t[2]]));
+    }
+    const ClosestPointQuery all(torus), some(torus, half);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int i = 0; i < 3000; ++i)
+    {
+      const Vec3 p = i % 3 == 0 ? torus.points[i % torus.num_vertices()]
+                                : Vec3(Vec3(u(rng), u(rng), u(rng) / 3) + offset);
+      for (const bool subset : { false, true })
+      {
+        double best = std::numeric_limits<double>::infinity();
+        for (const int f : subset ? half : every)
+        {
+          const Face& t = torus.faces[f];
+          const Vec3 q = closest_point_on_triangle(p, torus.points[t[0]], torus.points[t[1]], torus.points[t[2]]);
+          best = std::min(best, (q - p).squaredNorm());
+        }
+        const ClosestPointQuery::Hit hit = (subset ? some : all).closest(p);
+        ASSERT_EQ(hit.distance2, best) << "point " << i << (subset ? " (subset)" : "");
+        const Face& t = torus.faces[hit.face];
+        EXPECT_EQ(hit.point, closest_point_on_triangle(p, torus.points[t[0]], torus.points[t[1]], torus.points[t[2]]));
+      }
     }
   }
 }
