@@ -305,15 +305,16 @@ std::shared_ptr<const ClosestPointQuery::Tree> ClosestPointQuery::build(
     if (len > 0.0)
     {
       const Vec3 u = n / len;
-      tree->planes[i] = { u.x(), u.y(), u.z(), u.dot(mesh.points[t[0]]) };
+      tree->planes[i] = { static_cast<float>(u.x()), static_cast<float>(u.y()),
+        static_cast<float>(u.z()), static_cast<float>(u.dot(mesh.points[t[0]])) };
     }
     else
     {
-      tree->planes[i] = { 0.0, 0.0, 0.0, 0.0 };
+      tree->planes[i] = { 0.0f, 0.0f, 0.0f, 0.0f };
     }
   }
-  const double reach = std::max(tree->lo.cwiseAbs().maxCoeff(), tree->hi.cwiseAbs().maxCoeff());
-  tree->slack = 1e-9 * (reach + (tree->hi - tree->lo).norm());
+  tree->reach = std::max(tree->lo.cwiseAbs().maxCoeff(), tree->hi.cwiseAbs().maxCoeff()) +
+    (tree->hi - tree->lo).norm();
   return tree;
 }
 
@@ -342,6 +343,7 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best, const Accept& accept) c
   int top = 0;
   stack[top++] = { tree.root, box_distance2(p, tree.lo, tree.hi) };
   const std::vector<Vec3>& points = mesh_->points;
+  const double slack = 1e-6 * (tree.reach + p.cwiseAbs().maxCoeff());
   while (top > 0)
   {
     const Entry e = stack[--top];
@@ -354,10 +356,11 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best, const Accept& accept) c
       const std::array<int, 2>& leaf = tree.leaves[~e.ref];
       for (int i = leaf[0]; i < leaf[1]; ++i)
       {
-        const std::array<double, 4>& plane = tree.planes[i];
-        const double h = plane[0] * p.x() + plane[1] * p.y() + plane[2] * p.z() - plane[3];
-        const double reach = std::sqrt(best.distance2) + tree.slack;
-        if (h * h > reach * reach)
+        const std::array<float, 4>& plane = tree.planes[i];
+        const double h = double(plane[0]) * p.x() + double(plane[1]) * p.y() +
+          double(plane[2]) * p.z() - double(plane[3]);
+        const double limit = std::sqrt(best.distance2) + slack;
+        if (h * h > limit * limit)
         {
           continue;
         }

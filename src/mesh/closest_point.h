@@ -57,11 +57,13 @@ private:
   {
     std::vector<int> faces;              ///< face indices in leaf order
     std::vector<Face> corners;           ///< their corners, in the same order
-    /// Their planes in the same order: unit normal and offset (n.x = offset on the plane; all
-    /// 0 for a triangle of zero area). A triangle whose plane is farther from the query point
-    /// than the best distance found plus `slack` cannot be nearer, and is not measured.
-    std::vector<std::array<double, 4>> planes;
-    double slack = 0.0; ///< far above the rounding of both distances (1e-9 of the coordinates)
+    /// Their planes in the same order, in single precision: unit normal and offset (n.x =
+    /// offset on the plane; all 0 for a triangle of zero area). A triangle whose plane is
+    /// farther from the query point than the best distance found plus a slack cannot be nearer,
+    /// and is not measured. The slack, 1e-6 of the coordinates' magnitude (`reach`, the box's
+    /// diagonal and the query point's), is far above the rounding of the stored planes.
+    std::vector<std::array<float, 4>> planes;
+    double reach = 0.0; ///< largest absolute coordinate of the box plus its diagonal
     std::vector<Inner> inner;
     std::vector<std::array<int, 2>> leaves; ///< range [begin, end) of faces per leaf
     int root = 0;                        ///< encoded like Inner::child
