@@ -480,6 +480,26 @@ TEST(RemeshImage, RockerArm)
   expect_render_matches(r.pipeline.result(), "remesh_rocker_arm");
 }
 
+// A stray vertex far from the rest makes most triangles zero-area at the scale of the box, which
+// the output check would refuse for every seed: the remesher says so before segmenting.
+TEST(Remesh, AFarStrayVertexIsRefusedAtOnceWithItsPosition)
+{
+  TriMesh torus = test::torus(32, 16, 1.0, 0.35);
+  torus.points[0] = Vec3(1e9, 0, 0);
+  try
+  {
+    srmesh::remesh(torus);
+    FAIL() << "no error";
+  }
+  catch (const InvalidInput& e)
+  {
+    EXPECT_STREQ(e.what(),
+      "1018 of the 1024 triangles of the cleaned input have zero area at the scale of its "
+      "bounding box (diagonal 1e+09), so no remeshed surface would be valid: a few vertices lie "
+      "far from the rest (the farthest from the median point: (1e+09, 0, 0)); remove them first");
+  }
+}
+
 // Once the calibration has found the target out of reach, a pinned pass segments once at the
 // kept site count: fewer sites cannot go below the disk rule's floor.
 TEST(Remesh, PassesAfterAnUnreachableTargetSegmentOnce)

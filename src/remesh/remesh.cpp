@@ -67,6 +67,7 @@ public:
 
 private:
   void clean_input();
+  void check_scale() const;
   void check_settings();
   void compute_curvature_density();
   void sample_surface();
@@ -172,6 +173,51 @@ void Remesher::clean_input()
       " are remeshed (drop small ones first: srmesh clean --min-component-faces N)");
   }
   diag_ = bounding_box_diagonal(r_.clean.mesh.points);
+  check_scale();
+}
+
+// The output check refuses triangles of zero area at the scale of the bounding box
+// (degenerate_triangle). When most of the cleaned input's triangles are that small already, the
+// box is set by a few stray vertices far from the rest, and no remeshing can give a valid
+// output: said at once, with the vertex farthest from the median point.
+void Remesher::check_scale() const
+{
+  const TriMesh& m = r_.clean.mesh;
+  std::size_t zero = 0;
+  for (const Face& t : m.faces)
+  {
+    zero += degenerate_triangle(m.points[t[0]], m.points[t[1]], m.points[t[2]], diag_) ? 1 : 0;
+  }
+  if (m.faces.empty() || 2 * zero <= m.faces.size())
+  {
+    return;
+  }
+  Vec3 median;
+  for (int k = 0; k < 3; ++k)
+  {
+    std::vector<double> c(m.points.size());
+    for (std::size_t v = 0; v < m.points.size(); ++v)
+    {
+      c[v] = m.points[v][k];
+    }
+    std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
+    median[k] = c[c.size() / 2];
+  }
+  std::size_t far = 0;
+  for (std::size_t v = 1; v < m.points.size(); ++v)
+  {
+    if ((m.points[v] - median).norm() > (m.points[far] - median).norm())
+    {
+      far = v;
+    }
+  }
+  std::ostringstream msg;
+  msg << zero << " of the " << m.faces.size() << " triangles of the cleaned input have zero area "
+      << "at the scale of its bounding box (diagonal " << diag_ << "), so no remeshed surface "
+      << "would be valid: a few vertices lie far from the rest (the farthest from the median "
+      << "point: (" << m.points[far].x() << ", " << m.points[far].y() << ", " << m.points[far].z()
+      << ")); remove them first";
+  throw InvalidInput(msg.str());
 }
 
 void Remesher::check_settings()

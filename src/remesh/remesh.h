@@ -161,7 +161,9 @@ struct RemeshResult
   SemiRegularHierarchy hierarchy;
 };
 
-/// Remeshes `input`. Throws InvalidInput when nothing usable is left after cleaning,
+/// Remeshes `input`. Throws InvalidInput when nothing usable is left after cleaning, when it has
+/// over 1000 components, or when most of its triangles have zero area at the scale of its
+/// bounding box (stray vertices far from the rest: no output could pass the validity check),
 /// InvalidParameter for impossible settings (a target far above what the levels can give, an
 /// output over max_output_triangles), ProcessingError when every seed failed (with the last
 /// stage's message), Aborted when `progress` asked to stop.
