@@ -354,12 +354,13 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best, const Accept& accept) c
     if (e.ref < 0)
     {
       const std::array<int, 2>& leaf = tree.leaves[~e.ref];
+      // A triangle whose plane is beyond this cannot be nearer than the best so far.
+      double limit = std::sqrt(best.distance2) + slack;
       for (int i = leaf[0]; i < leaf[1]; ++i)
       {
         const std::array<float, 4>& plane = tree.planes[i];
         const double h = double(plane[0]) * p.x() + double(plane[1]) * p.y() +
           double(plane[2]) * p.z() - double(plane[3]);
-        const double limit = std::sqrt(best.distance2) + slack;
         if (h * h > limit * limit)
         {
           continue;
@@ -378,6 +379,7 @@ void ClosestPointQuery::search(const Vec3& p, Hit& best, const Accept& accept) c
           best.point = q;
           best.bary = bary;
           best.face = tree.faces[i];
+          limit = std::sqrt(d2) + slack;
         }
       }
       continue;

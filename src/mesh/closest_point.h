@@ -57,8 +57,8 @@ private:
   {
     std::vector<int> faces;              ///< face indices in leaf order
     std::vector<Face> corners;           ///< their corners, in the same order
-    /// Their planes in the same order, in single precision: unit normal and offset (n.x =
-    /// offset on the plane; all 0 for a triangle of zero area). A triangle whose plane is
+    /// Their planes in the same order, in single precision: unit normal n and offset n.a (a
+    /// corner; all 0 for a triangle of zero area). A triangle whose plane is
     /// farther from the query point than the best distance found plus a slack cannot be nearer,
     /// and is not measured. The slack, 1e-6 of the coordinates' magnitude (`reach`, the box's
     /// diagonal and the query point's), is far above the rounding of the stored planes.

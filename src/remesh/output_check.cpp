@@ -39,12 +39,7 @@ void check_output_mesh(const TriMesh& m, const std::string& what)
     throw ProcessingError(what + " has " + std::to_string(repeated) +
       " triangles with a repeated corner (a bug: please report it with the input)");
   }
-  const double diag = used_bounding_box_diagonal(m);
-  long degenerate = 0;
-  for (const Face& f : m.faces)
-  {
-    degenerate += degenerate_triangle(m.points[f[0]], m.points[f[1]], m.points[f[2]], diag);
-  }
+  const long degenerate = zero_area_triangles(m);
   const Topology topo(m);
   const int nm_edges = topo.num_nonmanifold_edges();
   const int nm_vertices = topo.num_nonmanifold_vertices();
@@ -54,6 +49,17 @@ void check_output_mesh(const TriMesh& m, const std::string& what)
       " non-manifold edges, " + std::to_string(nm_vertices) + " non-manifold vertices, " +
       std::to_string(degenerate) + " degenerate triangles); nothing was written");
   }
+}
+
+long zero_area_triangles(const TriMesh& m)
+{
+  const double diag = used_bounding_box_diagonal(m);
+  long degenerate = 0;
+  for (const Face& f : m.faces)
+  {
+    degenerate += degenerate_triangle(m.points[f[0]], m.points[f[1]], m.points[f[2]], diag);
+  }
+  return degenerate;
 }
 
 } // namespace srmesh

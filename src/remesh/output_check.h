@@ -14,4 +14,8 @@ namespace srmesh
 /// non-manifold vertices.
 void check_output_mesh(const TriMesh& mesh, const std::string& what);
 
+/// The triangles check_output_mesh counts as zero-area: degenerate_triangle() against the
+/// diagonal of the used points.
+long zero_area_triangles(const TriMesh& mesh);
+
 } // namespace srmesh

@@ -177,18 +177,14 @@ void Remesher::clean_input()
 }
 
 // The output check refuses triangles of zero area at the scale of the bounding box
-// (degenerate_triangle). When most of the cleaned input's triangles are that small already, the
+// (zero_area_triangles). When most of the cleaned input's triangles are that small already, the
 // box is set by a few stray vertices far from the rest, and no remeshing can give a valid
 // output: said at once, with the vertex farthest from the median point.
 void Remesher::check_scale() const
 {
   const TriMesh& m = r_.clean.mesh;
-  std::size_t zero = 0;
-  for (const Face& t : m.faces)
-  {
-    zero += degenerate_triangle(m.points[t[0]], m.points[t[1]], m.points[t[2]], diag_) ? 1 : 0;
-  }
-  if (m.faces.empty() || 2 * zero <= m.faces.size())
+  const long zero = zero_area_triangles(m);
+  if (m.faces.empty() || 2 * static_cast<std::size_t>(zero) <= m.faces.size())
   {
     return;
   }

@@ -70,10 +70,7 @@ void InputGuard::hand_over(int from, const std::vector<int>& to)
 
 int InputGuard::folded(const std::array<Vec3, 3>& t) const
 {
-  const Vec3 n = triangle_normal(t[0], t[1], t[2]);
-  const Face& hit = input_.mesh().faces[input_.closest((t[0] + t[1] + t[2]) / 3.0).face];
-  const TriMesh& in = input_.mesh();
-  return n.dot(triangle_normal(in.points[hit[0]], in.points[hit[1]], in.points[hit[2]])) < 0.0;
+  return triangle_folded_against(t[0], t[1], t[2], input_) ? 1 : 0;
 }
 
 void InputGuard::assign(const TriMesh& mesh, const std::vector<char>& band, double radius)

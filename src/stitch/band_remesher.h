@@ -59,6 +59,11 @@ private:
   std::vector<std::vector<int>> owned_;
 };
 
+/// FeatureBandOptions::boundary_tolerance in the units of `surface` (a fraction of its
+/// bounding-box diagonal): how far a new boundary edge, or an input point a boundary edit
+/// leaves, may be from the input's rim.
+double rim_tolerance(const FeatureBandOptions& options, const SurfaceProjector& surface);
+
 /// What one round of a BandRemesher did.
 struct BandRound
 {
@@ -76,11 +81,6 @@ struct BandRound
 // (guard_tolerance, flip_guard_tolerance) and splits and collapses keep its ownership. compact()
 // renumbers the mesh and everything that follows it (fc, targets, the per-vertex `flags`, face
 // data).
-/// FeatureBandOptions::boundary_tolerance in the units of `surface` (a fraction of its
-/// bounding-box diagonal): how far a new boundary edge, or an input point a boundary edit
-/// leaves, may be from the input's rim.
-double rim_tolerance(const FeatureBandOptions& options, const SurfaceProjector& surface);
-
 class BandRemesher
 {
 public:

@@ -326,9 +326,6 @@ int flip_folded_edges(TriMesh& mesh, const SurfaceProjector& surface,
     return 0;
   }
   const double max_error = options.max_edge_error * bounding_box_diagonal(query.mesh().points);
-  const auto folded_tri = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-    return triangle_folded_against(a, b, c, query);
-  };
   EdgeMesh em(mesh);
   int flips = 0;
   for (int pass = 0; pass < options.passes; ++pass)
@@ -358,7 +355,8 @@ int flip_folded_edges(TriMesh& mesh, const SurfaceProjector& surface,
         const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c],
                    &pd = mesh.points[d];
         const int before = folded[f] + folded[g];
-        const int after = folded_tri(pa, pd, pc) + folded_tri(pd, pb, pc);
+        const int after = triangle_folded_against(pa, pd, pc, query) +
+          triangle_folded_against(pd, pb, pc, query);
         const Vec3 n1 = (pd - pa).cross(pc - pa), n2 = (pb - pd).cross(pc - pd);
         const FlipAngles q = flip_angles(pa, pb, pc, pd);
         if (after >= before || n1.dot(n2) <= 0 || q.after < std::min(q.before, options.min_angle))
@@ -371,8 +369,8 @@ int flip_folded_edges(TriMesh& mesh, const SurfaceProjector& surface,
           continue;
         }
         em.flip(f, g, a, b, c, d);
-        folded[f] = static_cast<char>(folded_tri(pa, pd, pc));
-        folded[g] = static_cast<char>(folded_tri(pd, pb, pc));
+        folded[f] = static_cast<char>(triangle_folded_against(pa, pd, pc, query));
+        folded[g] = static_cast<char>(triangle_folded_against(pd, pb, pc, query));
         ++done;
         break;
       }
